@@ -1,0 +1,100 @@
+// Label-mask reading with the checks that keep bad masks out of `pack`.
+#include "tbc/image/label_mask.hpp"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "tbc/core/errors.hpp"
+#include "tbc/core/packing.hpp"
+
+namespace tbc {
+namespace fs = std::filesystem;
+
+std::uint8_t LabelMask::label_at(double x, double y) const {
+  const int col = static_cast<int>(std::floor(x / pixel_size));
+  const int row_from_bottom = static_cast<int>(std::floor(y / pixel_size));
+  if (col < 0 || col >= labels.cols || row_from_bottom < 0 || row_from_bottom >= labels.rows) return kPore;
+  return labels.at<std::uint8_t>(labels.rows - 1 - row_from_bottom, col);
+}
+
+namespace {
+double pixel_size_from_json(const fs::path& json_path) {
+  std::ifstream f(json_path);
+  if (!f) throw IoError(json_path.string() + ": cannot open metadata file");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(f);
+  } catch (const std::exception& e) {
+    throw InputError(json_path.string() + ": not valid JSON (" + e.what() + ")");
+  }
+  if (!j.contains("pixel_size") || !j["pixel_size"].is_number())
+    throw InputError(json_path.string() + ": field 'pixel_size' missing or not a number (expected metres)");
+  return j["pixel_size"].get<double>();
+}
+}  // namespace
+
+LabelMask read_label_mask(const fs::path& path, std::optional<double> pixel_size) {
+  if (!fs::exists(path)) throw IoError(path.string() + ": mask file does not exist");
+  cv::Mat img = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+  if (img.empty()) throw IoError(path.string() + ": not a readable image (expected an 8-bit label PNG)");
+  if (img.depth() != CV_8U)
+    throw InputError(path.string() + ": mask must be 8-bit (one byte per pixel), found another bit depth");
+  if (img.channels() == 3 || img.channels() == 4) {
+    std::vector<cv::Mat> ch;
+    cv::split(img, ch);
+    if (cv::countNonZero(ch[0] != ch[1]) != 0 || cv::countNonZero(ch[0] != ch[2]) != 0)
+      throw InputError(path.string() + ": mask is a colour image; expected one channel of labels 0..3");
+    img = ch[0];
+  } else if (img.channels() != 1) {
+    throw InputError(path.string() + ": mask must have one channel");
+  }
+  if (img.cols < 2 || img.rows < 2)
+    throw InputError(path.string() + ": mask is " + std::to_string(img.cols) + "x" + std::to_string(img.rows) +
+                     " pixels; expected at least 2x2");
+  double max_label = 0;
+  cv::Point where;
+  cv::minMaxLoc(img, nullptr, &max_label, nullptr, &where);
+  if (max_label > kMaxLabel)
+    throw InputError(path.string() + ": unknown label " + std::to_string(static_cast<int>(max_label)) + " at pixel (" +
+                     std::to_string(where.x) + ", " + std::to_string(where.y) +
+                     "); expected 0 (pore), 1 (BC), 2 (TGO) or 3 (TC)");
+  if (cv::countNonZero(img) == 0) throw InputError(path.string() + ": mask holds no material (every pixel is label 0, pore)");
+
+  LabelMask m;
+  m.labels = img;
+  m.source = path.string();
+  if (pixel_size) {
+    m.pixel_size = *pixel_size;
+  } else {
+    fs::path meta = path;
+    meta.replace_extension(".json");
+    if (!fs::exists(meta))
+      throw InputError(path.string() + ": no pixel size given (--pixel-size) and no metadata file " + meta.string());
+    m.pixel_size = pixel_size_from_json(meta);
+  }
+  if (!(m.pixel_size > 0) || !std::isfinite(m.pixel_size))
+    throw InputError(path.string() + ": pixel size " + std::to_string(m.pixel_size) + " m; expected a positive length in metres");
+  return m;
+}
+
+LabelMask read_label_mask_from_metadata(const fs::path& json_path) {
+  std::ifstream f(json_path);
+  if (!f) throw IoError(json_path.string() + ": cannot open metadata file");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(f);
+  } catch (const std::exception& e) {
+    throw InputError(json_path.string() + ": not valid JSON (" + e.what() + ")");
+  }
+  fs::path mask = json_path;
+  mask.replace_extension(".png");
+  if (j.contains("mask")) {
+    if (!j["mask"].is_string()) throw InputError(json_path.string() + ": field 'mask' must be a file name");
+    mask = json_path.parent_path() / j["mask"].get<std::string>();
+  }
+  return read_label_mask(mask, pixel_size_from_json(json_path));
+}
+
+}  // namespace tbc

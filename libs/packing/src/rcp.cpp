@@ -1,0 +1,326 @@
+// FIRE relaxation of polydisperse discs in a periodic or walled box, with a cell-list Verlet
+// neighbour list. Periodic by default: a flat wall leaves a strip of lower density along each edge
+// (0.832 instead of 0.844 for a thousand discs), so the box is packed as bulk and the domain edge cuts
+// it; discs on an edge then stick out of it by less than their radius. Walls give flush edges.
+#include "tbc/packing/rcp.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <sstream>
+#include <tuple>
+
+#include "tbc/core/errors.hpp"
+#include "tbc/core/log.hpp"
+
+namespace tbc {
+namespace {
+
+/// Uniform double in [0, 1) from 53 random bits: the same on every standard library.
+double uniform01(std::mt19937_64& rng) { return (rng() >> 11) * 0x1.0p-53; }
+
+/// Discs in units of the mean radius, relaxed in a box [0, W] x [0, H].
+class Relaxer {
+ public:
+  Relaxer(std::vector<double> x, std::vector<double> y, std::vector<double> r, double W, double H, bool periodic)
+      : x_(std::move(x)), y_(std::move(y)), r_(std::move(r)), W_(W), H_(H), periodic_(periodic), n_(x_.size()),
+        vx_(n_, 0), vy_(n_, 0), fx_(n_, 0), fy_(n_, 0), x_ref_(n_), y_ref_(n_) {
+    r_max_ = *std::max_element(r_.begin(), r_.end());
+  }
+
+  /// FIRE until the largest net force is below `ftol` (units: k * r_m: the discs are jammed) or
+  /// the largest overlap ratio is at most `overlap_ok` (nothing more to gain); returns iterations.
+  std::int64_t minimise(double ftol, double overlap_ok, std::int64_t max_iter) {
+    const double dt_max = 0.4, f_inc = 1.1, f_dec = 0.5, alpha0 = 0.1, f_alpha = 0.99;
+    double dt = 0.05, alpha = alpha0;
+    int positive_steps = 0;
+    std::fill(vx_.begin(), vx_.end(), 0.0);
+    std::fill(vy_.begin(), vy_.end(), 0.0);
+    build_neighbours();
+    double fmax = compute_forces();
+    std::int64_t it = 0;
+    for (; it < max_iter && fmax > ftol && max_overlap_ > overlap_ok; ++it) {
+      double power = 0, vnorm2 = 0, fnorm2 = 0;
+      for (std::size_t i = 0; i < n_; ++i) {
+        power += fx_[i] * vx_[i] + fy_[i] * vy_[i];
+        vnorm2 += vx_[i] * vx_[i] + vy_[i] * vy_[i];
+        fnorm2 += fx_[i] * fx_[i] + fy_[i] * fy_[i];
+      }
+      if (power > 0) {
+        const double mix = fnorm2 > 0 ? alpha * std::sqrt(vnorm2 / fnorm2) : 0.0;
+        for (std::size_t i = 0; i < n_; ++i) {
+          vx_[i] = (1 - alpha) * vx_[i] + mix * fx_[i];
+          vy_[i] = (1 - alpha) * vy_[i] + mix * fy_[i];
+        }
+        if (++positive_steps > 5) {
+          dt = std::min(dt * f_inc, dt_max);
+          alpha *= f_alpha;
+        }
+      } else {
+        positive_steps = 0;
+        dt *= f_dec;
+        alpha = alpha0;
+        std::fill(vx_.begin(), vx_.end(), 0.0);
+        std::fill(vy_.begin(), vy_.end(), 0.0);
+      }
+      double max_disp2 = 0;
+      for (std::size_t i = 0; i < n_; ++i) {  // semi-implicit Euler, unit masses
+        vx_[i] += dt * fx_[i];
+        vy_[i] += dt * fy_[i];
+        x_[i] += dt * vx_[i];
+        y_[i] += dt * vy_[i];
+        const double dx = x_[i] - x_ref_[i], dy = y_[i] - y_ref_[i];  // unwrapped between rebuilds
+        max_disp2 = std::max(max_disp2, dx * dx + dy * dy);
+      }
+      if (4 * max_disp2 > skin_ * skin_) build_neighbours();
+      fmax = compute_forces();
+    }
+    return it;
+  }
+
+  /// Scales all radii by `factor` (positions kept).
+  void shrink(double factor) {
+    for (auto& r : r_) r *= factor;
+    r_max_ *= factor;
+  }
+
+  /// Largest and mean overlap / min(r_i, r_j) over overlapping disc pairs.
+  std::pair<double, double> overlap_stats() {
+    build_neighbours();
+    double mx = 0, sum = 0;
+    std::int64_t count = 0;
+    for (std::size_t k = 0; k < pi_.size(); ++k) {
+      const auto i = pi_[k], j = pj_[k];
+      const double dx = image_dx(x_[j] - x_[i]), dy = image_dy(y_[j] - y_[i]);
+      const double d = std::sqrt(dx * dx + dy * dy), ov = r_[i] + r_[j] - d;
+      if (ov <= 0) continue;
+      const double ratio = ov / std::min(r_[i], r_[j]);
+      mx = std::max(mx, ratio);
+      sum += ratio;
+      ++count;
+    }
+    return {mx, count ? sum / count : 0.0};
+  }
+
+  std::vector<double> x_, y_, r_;
+
+  /// Wraps every centre into [0, W) x [0, H).
+  void wrap_all() {
+    if (!periodic_) return;
+    for (std::size_t i = 0; i < n_; ++i) {
+      x_[i] -= W_ * std::floor(x_[i] / W_);
+      y_[i] -= H_ * std::floor(y_[i] / H_);
+      if (x_[i] >= W_) x_[i] = 0;
+      if (y_[i] >= H_) y_[i] = 0;
+    }
+  }
+
+ private:
+  /// Minimum-image separation components.
+  double image_dx(double d) const { return periodic_ ? d - W_ * std::nearbyint(d / W_) : d; }
+  double image_dy(double d) const { return periodic_ ? d - H_ * std::nearbyint(d / H_) : d; }
+
+  /// Verlet list of pairs closer than r_i + r_j + skin (minimum image), from a periodic cell grid.
+  void build_neighbours() {
+    wrap_all();
+    const double cell = 2 * r_max_ + skin_;
+    const int nx = std::max(1, int(W_ / cell)), ny = std::max(1, int(H_ / cell));
+    const double cx = W_ / nx, cy = H_ / ny;
+    std::vector<int> head(std::size_t(nx) * ny, -1), next(n_, -1);
+    auto cell_of = [&](double v, double size, int count) { return std::clamp(int(v / size), 0, count - 1); };
+    for (std::size_t i = n_; i-- > 0;) {  // reverse so that each cell lists ids in increasing order
+      const int c = cell_of(y_[i], cy, ny) * nx + cell_of(x_[i], cx, nx);
+      next[i] = head[c];
+      head[c] = int(i);
+    }
+    // Neighbour cells with wrap-around, each once even when the grid is narrower than 3 cells.
+    auto neighbour_cells = [this](int c, int count) {
+      std::vector<int> out;
+      for (int d = -1; d <= 1; ++d) {
+        if (!periodic_ && (c + d < 0 || c + d >= count)) continue;
+        const int w = ((c + d) % count + count) % count;
+        if (std::find(out.begin(), out.end(), w) == out.end()) out.push_back(w);
+      }
+      return out;
+    };
+    pi_.clear();
+    pj_.clear();
+    for (std::size_t i = 0; i < n_; ++i) {
+      const int ci = cell_of(x_[i], cx, nx), cj = cell_of(y_[i], cy, ny);
+      for (int b : neighbour_cells(cj, ny))
+        for (int a : neighbour_cells(ci, nx))
+          for (int j = head[b * nx + a]; j >= 0; j = next[j]) {
+            if (std::size_t(j) <= i) continue;
+            const double dx = image_dx(x_[j] - x_[i]), dy = image_dy(y_[j] - y_[i]), reach = r_[i] + r_[j] + skin_;
+            if (dx * dx + dy * dy < reach * reach) {
+              pi_.push_back(int(i));
+              pj_.push_back(j);
+            }
+          }
+      x_ref_[i] = x_[i];
+      y_ref_[i] = y_[i];
+    }
+  }
+
+  /// Harmonic repulsion of overlapping pairs; returns max |net force|.
+  double compute_forces() {
+    std::fill(fx_.begin(), fx_.end(), 0.0);
+    std::fill(fy_.begin(), fy_.end(), 0.0);
+    double max_ov = 0;
+    for (std::size_t k = 0; k < pi_.size(); ++k) {
+      const auto i = pi_[k], j = pj_[k];
+      const double dx = image_dx(x_[j] - x_[i]), dy = image_dy(y_[j] - y_[i]), sum_r = r_[i] + r_[j];
+      const double d2 = dx * dx + dy * dy;
+      if (d2 >= sum_r * sum_r) continue;
+      const double d = std::sqrt(d2);
+      if (d == 0) continue;  // coincident centres: other pairs separate them
+      max_ov = std::max(max_ov, (sum_r - d) / std::min(r_[i], r_[j]));
+      const double f = (sum_r - d) / d;
+      fx_[i] -= f * dx;
+      fy_[i] -= f * dy;
+      fx_[j] += f * dx;
+      fy_[j] += f * dy;
+    }
+    double fmax2 = 0;
+    if (!periodic_) {  // flat walls on the box edges, touching the disc surfaces
+      for (std::size_t i = 0; i < n_; ++i) {
+        const double r = r_[i];
+        if (x_[i] < r) fx_[i] += r - x_[i];
+        if (x_[i] > W_ - r) fx_[i] -= x_[i] - (W_ - r);
+        if (y_[i] < r) fy_[i] += r - y_[i];
+        if (y_[i] > H_ - r) fy_[i] -= y_[i] - (H_ - r);
+      }
+    }
+    for (std::size_t i = 0; i < n_; ++i) fmax2 = std::max(fmax2, fx_[i] * fx_[i] + fy_[i] * fy_[i]);
+    max_overlap_ = max_ov;
+    return std::sqrt(fmax2);
+  }
+
+  double W_, H_;
+  bool periodic_;
+  std::size_t n_;
+  double r_max_ = 1, skin_ = 0.4;
+  double max_overlap_ = 0;  // largest overlap / min radius at the last force evaluation
+  std::vector<double> vx_, vy_, fx_, fy_, x_ref_, y_ref_;
+  std::vector<int> pi_, pj_;
+};
+
+/// Orders discs along rows of a coarse grid so that neighbours sit close in memory.
+void sort_spatially(std::vector<double>& x, std::vector<double>& y, std::vector<double>& r, double cell, double W) {
+  const std::size_t n = x.size();
+  const long nx = std::max(1L, long(W / cell));
+  std::vector<std::size_t> order(n);
+  std::vector<long> key(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const long row = long(y[i] / cell), col = std::min(nx - 1, long(x[i] / cell));
+    key[i] = row * nx + (row % 2 ? nx - 1 - col : col);  // serpentine rows
+    order[i] = i;
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
+  auto permute = [&](std::vector<double>& v) {
+    std::vector<double> out(n);
+    for (std::size_t i = 0; i < n; ++i) out[i] = v[order[i]];
+    v.swap(out);
+  };
+  permute(x);
+  permute(y);
+  permute(r);
+}
+
+}  // namespace
+
+DiscSet random_close_packing(double width, double height, const RcpOptions& o) {
+  if (!(width > 0) || !(height > 0)) throw InputError("packing box must have positive width and height (m)");
+  if (!(o.radius_spread >= 0 && o.radius_spread <= 0.9))
+    throw InputError("radius spread " + std::to_string(o.radius_spread) + "; expected a value in [0, 0.9]");
+  if (!(o.packing_fraction > 0.1 && o.packing_fraction < 0.91))
+    throw InputError("packing fraction " + std::to_string(o.packing_fraction) + "; expected a value in (0.1, 0.91)");
+  const double area = width * height, s = o.radius_spread;
+  const double mean_r2 = 1 + s * s / 3;  // E[(1 + s u)^2], u uniform in [-1, 1]
+  std::int64_t n = o.particles;
+  double r_m = o.mean_radius;
+  if (n > 0 && r_m > 0) throw InputError("give either a particle count or a mean radius, not both");
+  if (n <= 0 && !(r_m > 0)) throw InputError("give a particle count (> 0) or a mean radius (> 0 m)");
+  if (n <= 0) n = std::max<std::int64_t>(1, std::llround(o.packing_fraction * area / (std::numbers::pi * r_m * r_m * mean_r2)));
+  std::mt19937_64 rng(o.seed);
+  std::vector<double> r(n), x(n), y(n);
+  double sum_r2 = 0;
+  for (auto& ri : r) {
+    ri = 1 + s * (2 * uniform01(rng) - 1);
+    sum_r2 += ri * ri;
+  }
+  // Scale so that the discs cover the target fraction of the box exactly (units of r_m below).
+  r_m = std::sqrt(o.packing_fraction * area / (std::numbers::pi * sum_r2));
+  const double W = width / r_m, H = height / r_m, r_max = 1 + s;
+  if (4 * r_max > W || 4 * r_max > H) {  // the periodic box must hold two of the largest discs each way
+    std::ostringstream msg;
+    msg << "domain " << width << " x " << height << " m is too small: it must span at least two of the largest discs"
+        << " (diameter " << 2 * r_max * r_m << " m) each way; use more or smaller particles";
+    throw InputError(msg.str());
+  }
+  const bool walls = o.edges == PackingEdges::kWalls;
+  for (std::int64_t i = 0; i < n; ++i) {
+    x[i] = walls ? r[i] + (W - 2 * r[i]) * uniform01(rng) : W * uniform01(rng);
+    y[i] = walls ? r[i] + (H - 2 * r[i]) * uniform01(rng) : H * uniform01(rng);
+  }
+  sort_spatially(x, y, r, 4.0, W);
+
+  Relaxer relax(std::move(x), std::move(y), std::move(r), W, H, o.edges == PackingEdges::kPeriodicCut);
+  DiscSet out;
+  // Net force / (k r_m) below which the discs count as jammed (overlaps ~1e-3: balanced to ~10 %).
+  // Balance beyond that buys nothing: bonds are made stress-free at their initial length.
+  const double ftol = 1e-4;
+  const std::int64_t max_iter = 60000; // per round; generous, the usual need is a few thousand
+  // 1. Quench at the target fraction until roughly jammed.
+  // 2. Approach the jamming point from above: shrink all radii in steps of 0.1 % of packing
+  //    fraction, each followed by a bounded relaxation, until the largest overlap is allowed.
+  // 3. If rounds run out, shrink once more without relaxing: a radius factor f lowers every
+  //    overlap ratio by at least 2 (1 - f) without moving any disc.
+  // (Tried and dropped: slow compression from below jams at the same fraction, 0.844 for s = 0.3,
+  // at four times the cost; a quench at 0.85 followed by step 3 alone ends at 0.833.)
+  out.iterations = relax.minimise(10 * ftol, o.max_overlap_ratio, max_iter);
+  auto [mx, mean] = relax.overlap_stats();
+  double scale = 1.0;
+  const double step = 0.001;
+  const std::int64_t round_iterations = 3000;
+  while (mx > o.max_overlap_ratio && out.shrink_rounds < 30) {
+    const double fraction = o.packing_fraction * scale * scale;
+    const double factor = std::sqrt((fraction - step) / fraction);
+    relax.shrink(factor);
+    scale *= factor;
+    out.iterations += relax.minimise(ftol, o.max_overlap_ratio, round_iterations);
+    std::tie(mx, mean) = relax.overlap_stats();
+    ++out.shrink_rounds;
+    if (o.progress) {
+      std::ostringstream m;
+      m << "relaxation round " << out.shrink_rounds << ": fraction " << o.packing_fraction * scale * scale
+        << ", max overlap " << mx << ", iterations " << out.iterations;
+      log_info(m.str());
+    }
+  }
+  if (mx > o.max_overlap_ratio) {
+    const double factor = 1 - 0.5 * (mx - o.max_overlap_ratio);
+    relax.shrink(factor);
+    scale *= factor;
+    std::tie(mx, mean) = relax.overlap_stats();
+  }
+  relax.wrap_all();
+  out.mean_radius = r_m * scale;
+  out.x = std::move(relax.x_);
+  out.y = std::move(relax.y_);
+  out.r = std::move(relax.r_);
+  double disc_area = 0;
+  for (std::int64_t i = 0; i < n; ++i) {
+    out.x[i] *= r_m;
+    out.y[i] *= r_m;
+    out.r[i] *= r_m;
+    disc_area += std::numbers::pi * out.r[i] * out.r[i];
+  }
+  out.packing_fraction = disc_area / area;
+  out.max_overlap_ratio = mx;
+  out.mean_overlap_ratio = mean;
+  return out;
+}
+
+}  // namespace tbc

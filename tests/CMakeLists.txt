@@ -1,0 +1,48 @@
+# Tests are discovered by name: tests/unit/<lib>/test_*.cpp form one GoogleTest program per
+# library (test_<lib>), and tests/cli/*.cases list bad-input cases for the tools.
+file(GLOB unit_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)
+foreach(dir ${unit_dirs})
+  if(IS_DIRECTORY ${dir})
+    get_filename_component(lib ${dir} NAME)
+    file(GLOB sources CONFIGURE_DEPENDS ${dir}/test_*.cpp)
+    if(sources)
+      add_executable(test_${lib} ${sources})
+      target_link_libraries(test_${lib} PRIVATE GTest::gtest_main tbc_${lib})
+      if(EXISTS ${dir}/CMakeLists.txt)
+        include(${dir}/CMakeLists.txt)  # extra links of this library's tests
+      endif()
+      target_compile_definitions(test_${lib} PRIVATE TBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                     TBC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+      gtest_discover_tests(test_${lib} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+    endif()
+  endif()
+endforeach()
+
+# Bad-input cases: each line of tests/cli/<tool>.cases is
+#   name | expected message substring | arguments (run from a scratch directory)
+# The case passes when the tool exits non-zero, prints the substring on stderr and leaves no
+# file in the scratch directory besides the inputs it was given.
+file(GLOB case_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cases)
+foreach(case_file ${case_files})
+  get_filename_component(tool ${case_file} NAME_WE)
+  file(READ ${case_file} content)
+  string(REPLACE ";" "<semicolon>" content "${content}")  # keep ';' in messages out of CMake lists
+  string(REPLACE "\n" ";" lines "${content}")
+  foreach(line ${lines})
+    if(line MATCHES "^#" OR line STREQUAL "")
+      continue()
+    endif()
+    if(NOT line MATCHES "^([^|]*)\\|([^|]*)\\|(.*)$")
+      message(FATAL_ERROR "${case_file}: bad case line: ${line}")
+    endif()
+    string(STRIP "${CMAKE_MATCH_1}" name)
+    string(STRIP "${CMAKE_MATCH_2}" expected)
+    string(STRIP "${CMAKE_MATCH_3}" args)
+    string(REPLACE "<semicolon>" "\\;" expected "${expected}")
+    string(REPLACE "<semicolon>" "\\;" args "${args}")
+    add_test(NAME cli.${tool}.${name}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_case.sh $<TARGET_FILE:${tool}>
+                     ${CMAKE_CURRENT_SOURCE_DIR}/cli/inputs "${expected}" "${args}")
+    set_tests_properties(cli.${tool}.${name} PROPERTIES LABELS cli)
+  endforeach()
+endforeach()

@@ -1,0 +1,221 @@
+// pack quality on several seeds, against the targets of the method (Haddad et al. 2015):
+// packing fraction 0.85 +- 0.01, coordination 4.6 +- 0.1, fabric anisotropy < 0.05,
+// largest overlap < 1 % of the smaller radius, no isolated disc, one bonded component;
+// bulk and near-interface figures alike; determinism; labels, pores and boundary sets.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "tbc/core/errors.hpp"
+#include "tbc/io/packing_io.hpp"
+#include "tbc/packing/pack.hpp"
+#include "tbc/packing/quality.hpp"
+
+namespace fs = std::filesystem;
+using tbc::Packing;
+
+namespace {
+Packing pack_rectangle(std::int64_t n, std::uint64_t seed, double w = 1e-5, double h = 1e-5) {
+  tbc::PackOptions o;
+  o.rcp.particles = n;
+  o.rcp.seed = seed;
+  return tbc::make_packing(*tbc::make_rectangle_domain(w, h), o);
+}
+
+Packing pack_cell(std::int64_t n, std::uint64_t seed) {
+  tbc::PackOptions o;
+  o.rcp.particles = n;
+  o.rcp.seed = seed;
+  return tbc::make_packing(*tbc::make_reference_cell_domain(), o);
+}
+
+void expect_quality(const Packing& p) {
+  const auto& q = p.quality;
+  EXPECT_NEAR(q.packing_fraction, 0.85, 0.01);
+  EXPECT_NEAR(q.coordination, 4.6, 0.1);
+  EXPECT_LT(q.fabric_anisotropy, 0.05);
+  EXPECT_LT(q.max_overlap_ratio, 0.01);
+  EXPECT_EQ(q.isolated_particles, 0);
+  EXPECT_EQ(q.components, 1);
+  EXPECT_NEAR(q.bulk_packing_fraction, 0.85, 0.01);
+  EXPECT_NEAR(q.bulk_coordination, 4.6, 0.1);
+}
+}  // namespace
+
+class RectangleSeeds : public ::testing::TestWithParam<int> {};
+
+TEST_P(RectangleSeeds, MeetsTheQualityTargets) {
+  const auto p = pack_rectangle(1500, GetParam());
+  EXPECT_EQ(p.particles(), 1500u);
+  expect_quality(p);
+  // Independent recomputation of two figures from the raw arrays.
+  double area = 0;
+  for (double r : p.radius) area += M_PI * r * r;
+  EXPECT_NEAR(area / (1e-5 * 1e-5), p.quality.packing_fraction, 1e-12);
+  EXPECT_DOUBLE_EQ(2.0 * p.bonds() / p.particles(), p.quality.coordination);
+}
+INSTANTIATE_TEST_SUITE_P(Seeds, RectangleSeeds, ::testing::Values(1, 2, 3, 4));
+
+class CellSeeds : public ::testing::TestWithParam<int> {};
+
+TEST_P(CellSeeds, InterfacesAreNoSeamOfHoles) {
+  // 8000 discs put about 900 within two radii of an interface: the standard error of their mean
+  // coordination is then about 0.04, well inside the 0.1 tolerance.
+  const auto p = pack_cell(8000, GetParam());
+  expect_quality(p);
+  const auto& q = p.quality;
+  EXPECT_GT(q.interface_particles, 100);
+  EXPECT_NEAR(q.interface_packing_fraction, 0.85, 0.01);
+  EXPECT_NEAR(q.interface_coordination, 4.6, 0.1);
+  EXPECT_NEAR(q.interface_packing_fraction, q.bulk_packing_fraction, 0.01);
+}
+INSTANTIATE_TEST_SUITE_P(Seeds, CellSeeds, ::testing::Values(1, 2));
+
+TEST(Pack, LabelsFollowTheInterfaceCurves) {
+  const auto p = pack_cell(3000, 5);
+  std::size_t counts[4] = {0, 0, 0, 0};
+  for (std::size_t k = 0; k < p.particles(); ++k) {
+    const double x = p.x[k] * 1e6, y = p.y[k] * 1e6;  // um
+    const double yb = 16 + 5 * std::cos(2 * M_PI * x / 12), yt = yb + 5;
+    const int expected = y <= yb ? 1 : (y <= yt ? 2 : 3);
+    ASSERT_EQ(p.layer[k], expected) << "particle " << k << " at (" << x << ", " << y << ") um";
+    ++counts[p.layer[k]];
+  }
+  // Area shares: TGO is a 5 um band of a 36 um cell, BC 16 um on average.
+  EXPECT_NEAR(double(counts[2]) / p.particles(), 5.0 / 36, 0.02);
+  EXPECT_NEAR(double(counts[1]) / p.particles(), 16.0 / 36, 0.02);
+  for (std::size_t b = 0; b < p.bonds(); ++b)
+    ASSERT_EQ(p.bond_interface[b], p.layer[p.bond_i[b]] != p.layer[p.bond_j[b]]);
+  EXPECT_GT(std::count(p.bond_interface.begin(), p.bond_interface.end(), 1), 50);
+}
+
+TEST(Pack, BoundarySetsCoverEachEdge) {
+  const auto p = pack_rectangle(2000, 7);
+  const double band = 0.5 * p.generator.mean_radius;  // documented in docs/formats.md
+  auto check = [&](const std::string& set, auto distance_to_edge, auto along) {
+    const auto& ids = p.boundary.at(set);
+    ASSERT_FALSE(ids.empty()) << set;
+    // The tagged discs' extents along the edge, merged: how much of the edge they cover and the
+    // longest stretch they leave bare. The domain edge cuts a random packing, and only the discs
+    // with their centre inside are kept, so some bare stretches are expected; a missing tag is not.
+    std::vector<std::pair<double, double>> spans;
+    for (auto id : ids) {
+      EXPECT_LE(distance_to_edge(id), (p.radius[id] + band) * (1 + 1e-9)) << set << " particle " << id;
+      spans.emplace_back(along(id) - p.radius[id], along(id) + p.radius[id]);
+    }
+    std::sort(spans.begin(), spans.end());
+    double covered = 0, reach = 0, longest_bare = std::max(0.0, spans.front().first);
+    for (const auto& [a, b] : spans) {
+      const double lo = std::max(a, reach), hi = std::min(b, 1e-5);
+      if (a > reach) longest_bare = std::max(longest_bare, a - reach);
+      if (hi > lo) covered += hi - lo;
+      reach = std::max(reach, b);
+    }
+    longest_bare = std::max(longest_bare, 1e-5 - reach);
+    std::printf("%s: %zu discs cover %.3f of the edge, longest bare stretch %.2f mean diameters\n", set.c_str(),
+                ids.size(), covered / 1e-5, longest_bare / (2 * p.generator.mean_radius));
+    // Measured at 2000 discs, seed 7: coverage 0.72 to 0.82 per edge, longest bare stretch 2.4
+    // mean diameters. These bounds catch a tagger that drops part of an edge.
+    EXPECT_GT(covered / 1e-5, 0.6) << set;
+    EXPECT_LT(longest_bare, 3 * 2 * p.generator.mean_radius) << set;
+  };
+  check("left", [&](int i) { return p.x[i]; }, [&](int i) { return p.y[i]; });
+  check("right", [&](int i) { return 1e-5 - p.x[i]; }, [&](int i) { return p.y[i]; });
+  check("bottom", [&](int i) { return p.y[i]; }, [&](int i) { return p.x[i]; });
+  check("top", [&](int i) { return 1e-5 - p.y[i]; }, [&](int i) { return p.x[i]; });
+  // Every disc not tagged is clear of the edges.
+  std::set<int> tagged;
+  for (const auto& [name, ids] : p.boundary) tagged.insert(ids.begin(), ids.end());
+  for (std::size_t k = 0; k < p.particles(); ++k) {
+    if (tagged.count(int(k))) continue;
+    const double d = std::min({p.x[k], 1e-5 - p.x[k], p.y[k], 1e-5 - p.y[k]});
+    ASSERT_GT(d, p.radius[k] + band) << "particle " << k;
+  }
+}
+
+TEST(Pack, WallEdgesAreFlush) {
+  tbc::PackOptions o;
+  o.rcp.particles = 1500;
+  o.rcp.seed = 4;
+  o.rcp.edges = tbc::PackingEdges::kWalls;
+  const auto p = tbc::make_packing(*tbc::make_rectangle_domain(1e-5, 1e-5), o);
+  // Every disc lies inside; each tagged one touches its wall (within 1 % of a mean radius).
+  const double touch = 0.01 * p.generator.mean_radius + 0.01 * p.generator.mean_radius;
+  for (std::size_t k = 0; k < p.particles(); ++k) {
+    ASSERT_GE(p.x[k] - p.radius[k], -0.01 * p.radius[k]);
+    ASSERT_LE(p.x[k] + p.radius[k], 1e-5 + 0.01 * p.radius[k]);
+  }
+  for (auto id : p.boundary.at("left")) EXPECT_LE(p.x[id] - p.radius[id], touch);
+  EXPECT_GT(p.boundary.at("left").size(), 20u);
+  // The looser strip along the walls lowers the whole-domain fraction (documented), not the bulk.
+  EXPECT_LT(p.quality.packing_fraction, p.quality.bulk_packing_fraction);
+  EXPECT_NEAR(p.quality.bulk_packing_fraction, 0.85, 0.01);
+  EXPECT_NEAR(p.quality.coordination, 4.6, 0.1);
+  EXPECT_LT(p.quality.max_overlap_ratio, 0.01);
+}
+
+TEST(Pack, MaskPoresHoldNoParticles) {
+  // 60 x 60 px mask, 1e-7 m pixels: BC below row 40, TGO rows 30..39, TC above, a 12 px pore in TC.
+  cv::Mat labels(60, 60, CV_8UC1);
+  for (int r = 0; r < 60; ++r)
+    for (int c = 0; c < 60; ++c) labels.at<std::uint8_t>(r, c) = r < 30 ? 3 : (r < 40 ? 2 : 1);
+  cv::Mat pore = labels(cv::Rect(20, 5, 12, 12));
+  pore.setTo(0);
+  tbc::LabelMask mask{labels, 1e-7, "synthetic"};
+  tbc::PackOptions o;
+  o.rcp.particles = 3000;
+  o.rcp.seed = 3;
+  const auto p = tbc::make_packing(*tbc::make_mask_domain(mask), o);
+  EXPECT_NEAR(double(p.particles()), 3000, 150);  // count asked for the material, pores excluded
+  for (std::size_t k = 0; k < p.particles(); ++k) {
+    ASSERT_NE(mask.label_at(p.x[k], p.y[k]), 0) << "particle " << k << " in the pore";
+    ASSERT_EQ(p.layer[k], mask.label_at(p.x[k], p.y[k]));
+  }
+  EXPECT_EQ(p.quality.components, 1);
+  EXPECT_EQ(p.quality.isolated_particles, 0);
+  EXPECT_NEAR(p.quality.packing_fraction, 0.85, 0.015);  // a pore edge is cut through discs
+  ASSERT_EQ(p.label_purity.size(), p.particles());
+  double mean_purity = 0;
+  for (float v : p.label_purity) mean_purity += v;
+  EXPECT_GT(mean_purity / p.particles(), 0.95);
+}
+
+TEST(Pack, SameSeedGivesBitIdenticalFileOtherSeedDiffers) {
+  auto d = fs::temp_directory_path() / ("tbc_pack_det_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  tbc::write_packing(d / "a.h5", pack_cell(1500, 11));
+  tbc::write_packing(d / "b.h5", pack_cell(1500, 11));
+  tbc::write_packing(d / "c.h5", pack_cell(1500, 12));
+  auto bytes = [](const fs::path& p) {
+    std::ifstream f(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(f), {});
+  };
+  EXPECT_EQ(bytes(d / "a.h5"), bytes(d / "b.h5"));
+  EXPECT_NE(bytes(d / "a.h5"), bytes(d / "c.h5"));
+  fs::remove_all(d);
+}
+
+TEST(BondNetwork, BondsAreDelaunayEdgesWithinTheTolerance) {
+  const auto p = pack_rectangle(800, 9);
+  const double tol = p.generator.gap_tolerance;
+  std::size_t beyond = 0;
+  for (std::size_t b = 0; b < p.bonds(); ++b) {
+    const int i = p.bond_i[b], j = p.bond_j[b];
+    ASSERT_LT(i, j);
+    const double gap = (std::hypot(p.x[j] - p.x[i], p.y[j] - p.y[i]) - p.radius[i] - p.radius[j]) /
+                       std::min(p.radius[i], p.radius[j]);
+    if (gap > tol + 1e-12) ++beyond;  // kept so that a disc is not loose
+    ASSERT_LT(gap, 0.5);
+  }
+  EXPECT_LT(beyond, p.bonds() / 50);
+}
+
+TEST(Pack, RefusesADomainTooSmallForADisc) {
+  tbc::PackOptions o;
+  o.rcp.mean_radius = 1e-6;
+  EXPECT_THROW(tbc::make_packing(*tbc::make_rectangle_domain(1e-6, 1e-6), o), tbc::InputError);
+}
