@@ -1,0 +1,64 @@
+// BeamBond: one 2D Euler-Bernoulli beam between two disc centres, and its force kernels.
+// Each particle carries (x, y, theta); a bond gives forces and moments on both ends for axial,
+// shear and bending response, either linearised about the reference configuration (small strain)
+// or co-rotational (finite rigid rotations, small local strain). The section definitions are the
+// project's (docs/beam_model.md): per unit out-of-plane thickness t,
+//   h = 2 r_mu r_mean, r_mean = (r_i + r_j) / 2,  A = h t,  I = t h^3 / 12,
+// and a bond between two materials is two half-beams of length L/2 in series (E_eff = harmonic mean).
+#pragma once
+#include <array>
+
+namespace tbc {
+
+/// Section of one beam: effective modulus and section constants.
+struct BeamSection {
+  double E = 0;  ///< effective Young's modulus [Pa]
+  double A = 0;  ///< cross-section area [m^2] (= h t)
+  double I = 0;  ///< second moment of area [m^4] (= t h^3 / 12)
+};
+
+/// A = 2 r_mu r_mean t, I = t (2 r_mu r_mean)^3 / 12 with r_mean = (r_i + r_j) / 2; E given.
+BeamSection beam_section(double E_mu, double r_mu, double r_i, double r_j, double thickness);
+
+/// Two half-beams of length L/2 with moduli E_i, E_j in series, same section: the axial stiffness
+/// and the pure-bending rotational stiffness of the pair are those of one beam with the harmonic
+/// mean E_eff = 2 E_i E_j / (E_i + E_j) (exact for axial force and for a constant moment).
+double series_modulus(double E_i, double E_j);
+
+/// Reference geometry and state of one bond. rest_length and eigen_axial may be set by effects
+/// (thermal expansion, creep, growth): the axial strain measure is (L - rest_length - eigen_axial).
+struct BeamBond {
+  int i = 0, j = 0;          ///< end particles
+  double length0 = 0;        ///< reference centre distance at assembly [m]
+  double angle0 = 0;         ///< reference direction atan2(yj - yi, xj - xi) [rad]
+  double rest_length = 0;    ///< stress-free length [m] (= length0 unless an effect changes it)
+  double eigen_axial = 0;    ///< extra stress-free elongation set by effects [m]
+  BeamSection section;
+};
+
+/// End forces of one bond: on i (fx, fy, moment) then on j, as exerted by the beam on the particles.
+using BondForces = std::array<double, 6>;
+
+/// Linear (small-strain) beam: forces from the end displacements (ux, uy, theta) of i and j
+/// relative to the reference configuration. Equal to K_e u_e with K_e from beam_stiffness().
+BondForces beam_forces_linear(const BeamBond& b, const double* ui, const double* uj);
+
+/// Co-rotational beam: forces from the current positions and rotations of the two ends.
+/// A rigid motion of any size gives zero force; for small motions it matches the linear kernel.
+BondForces beam_forces_corotational(const BeamBond& b, double xi, double yi, double ti, double xj,
+                                    double yj, double tj);
+
+/// Beam energy [J] of the co-rotational kernel (for the linear kernel pass reference positions + u
+/// with small u: equal to second order).
+double beam_energy_corotational(const BeamBond& b, double xi, double yi, double ti, double xj,
+                                double yj, double tj);
+
+/// Global 6x6 stiffness K_e of the linear beam (row-major, DOFs ux_i, uy_i, t_i, ux_j, uy_j, t_j),
+/// such that the forces on the particles are f = -K_e u_e (+ the eigen-elongation part).
+std::array<double, 36> beam_stiffness(const BeamBond& b);
+
+/// Largest eigenvalue bound of the bond's stiffness per DOF (Gershgorin row sums of |K_e|), for
+/// the critical time step.
+std::array<double, 6> beam_row_abs_sums(const BeamBond& b);
+
+}  // namespace tbc

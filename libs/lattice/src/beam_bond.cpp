@@ -1,0 +1,97 @@
+// The beam kernels: local 2D Euler-Bernoulli frame element, linear and co-rotational.
+// Local frame: e along the reference (linear) or current (co-rotational) bond axis, n = e rotated
+// by +90 degrees. Energy U = 1/2 EA/L0 u^2 + EI/L0 (2 t1^2 + 2 t1 t2 + 2 t2^2) with t1, t2 the end
+// rotations relative to the chord; forces are -dU/dq, so both kernels conserve energy.
+#include "tbc/lattice/beam_bond.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace tbc {
+
+BeamSection beam_section(double E_mu, double r_mu, double r_i, double r_j, double thickness) {
+  const double h = 2.0 * r_mu * 0.5 * (r_i + r_j);
+  return {E_mu, h * thickness, thickness * h * h * h / 12.0};
+}
+
+double series_modulus(double E_i, double E_j) { return 2.0 * E_i * E_j / (E_i + E_j); }
+
+namespace {
+/// Forces on the ends given the axial elongation du, chord rotation (ti, tj relative to the
+/// chord), the current chord direction (c, s) and current length L.
+BondForces local_to_global(const BeamBond& b, double du, double t1, double t2, double c, double s,
+                           double L) {
+  const double L0 = b.length0;
+  const double ka = b.section.E * b.section.A / L0;
+  const double kb = b.section.E * b.section.I / L0;
+  const double N = ka * du;                      // tension positive
+  const double M1 = kb * (4.0 * t1 + 2.0 * t2);  // dU/dt1
+  const double M2 = kb * (2.0 * t1 + 4.0 * t2);  // dU/dt2
+  const double V = (M1 + M2) / L;                // transverse force on j along n
+  // f_j = -N e + V n, f_i = -f_j; moments -M1, -M2. e = (c, s), n = (-s, c).
+  const double fjx = -N * c - V * s, fjy = -N * s + V * c;
+  return {-fjx, -fjy, -M1, fjx, fjy, -M2};
+}
+
+double wrap_angle(double a) {
+  constexpr double pi = std::numbers::pi;
+  a = std::fmod(a + pi, 2.0 * pi);
+  if (a < 0) a += 2.0 * pi;
+  return a - pi;
+}
+}  // namespace
+
+BondForces beam_forces_linear(const BeamBond& b, const double* ui, const double* uj) {
+  const double c = std::cos(b.angle0), s = std::sin(b.angle0);
+  const double dx = uj[0] - ui[0], dy = uj[1] - ui[1];
+  const double du = c * dx + s * dy - (b.rest_length + b.eigen_axial - b.length0);
+  const double dv = -s * dx + c * dy;  // transverse relative displacement
+  const double chord = dv / b.length0;
+  return local_to_global(b, du, ui[2] - chord, uj[2] - chord, c, s, b.length0);
+}
+
+BondForces beam_forces_corotational(const BeamBond& b, double xi, double yi, double ti, double xj,
+                                    double yj, double tj) {
+  const double dx = xj - xi, dy = yj - yi;
+  const double L = std::sqrt(dx * dx + dy * dy);
+  const double c = dx / L, s = dy / L;
+  const double rot = wrap_angle(std::atan2(dy, dx) - b.angle0);
+  const double du = L - b.rest_length - b.eigen_axial;
+  return local_to_global(b, du, wrap_angle(ti - rot), wrap_angle(tj - rot), c, s, L);
+}
+
+double beam_energy_corotational(const BeamBond& b, double xi, double yi, double ti, double xj,
+                                double yj, double tj) {
+  const double dx = xj - xi, dy = yj - yi;
+  const double L = std::sqrt(dx * dx + dy * dy);
+  const double rot = wrap_angle(std::atan2(dy, dx) - b.angle0);
+  const double du = L - b.rest_length - b.eigen_axial;
+  const double t1 = wrap_angle(ti - rot), t2 = wrap_angle(tj - rot);
+  const double ka = b.section.E * b.section.A / b.length0, kb = b.section.E * b.section.I / b.length0;
+  return 0.5 * ka * du * du + kb * (2 * t1 * t1 + 2 * t1 * t2 + 2 * t2 * t2);
+}
+
+std::array<double, 36> beam_stiffness(const BeamBond& b) {
+  // Column k = -(forces for unit displacement of DOF k): the kernel is linear in u.
+  std::array<double, 36> K{};
+  BeamBond z = b;
+  z.rest_length = z.length0;
+  z.eigen_axial = 0;
+  for (int k = 0; k < 6; ++k) {
+    double u[6] = {0, 0, 0, 0, 0, 0};
+    u[k] = 1.0;
+    const BondForces f = beam_forces_linear(z, u, u + 3);
+    for (int r = 0; r < 6; ++r) K[r * 6 + k] = -f[r];
+  }
+  return K;
+}
+
+std::array<double, 6> beam_row_abs_sums(const BeamBond& b) {
+  const auto K = beam_stiffness(b);
+  std::array<double, 6> s{};
+  for (int r = 0; r < 6; ++r)
+    for (int k = 0; k < 6; ++k) s[r] += std::abs(K[r * 6 + k]);
+  return s;
+}
+
+}  // namespace tbc
