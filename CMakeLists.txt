@@ -31,7 +31,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 find_package(OpenMP)
-find_package(VTK 9 QUIET COMPONENTS IOXML CommonCore CommonDataModel)
+find_package(VTK 9 REQUIRED COMPONENTS IOXML CommonCore CommonDataModel)
 
 add_compile_options(-Wall -Wextra)
 

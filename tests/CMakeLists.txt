@@ -38,8 +38,7 @@ foreach(case_file ${case_files})
     string(STRIP "${CMAKE_MATCH_1}" name)
     string(STRIP "${CMAKE_MATCH_2}" expected)
     string(STRIP "${CMAKE_MATCH_3}" args)
-    string(REPLACE "<semicolon>" "\\;" expected "${expected}")
-    string(REPLACE "<semicolon>" "\\;" args "${args}")
+    # (run_case.sh turns <semicolon> back into ';': CTest would split the argument on it.)
     add_test(NAME cli.${tool}.${name}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_case.sh $<TARGET_FILE:${tool}>
                      ${CMAKE_CURRENT_SOURCE_DIR}/cli/inputs "${expected}" "${args}")

@@ -3,7 +3,7 @@
 # Usage: run_case.sh TOOL INPUTS_DIR EXPECTED "ARGS..."   (ARGS split on spaces; run in a scratch dir
 # holding copies of INPUTS_DIR, so that any file the tool leaves behind is seen.)
 set -u
-tool=$1 inputs=$2 expected=$3 args=$4
+tool=$1 inputs=$2 expected=${3//<semicolon>/;} args=${4//<semicolon>/;}
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 cp -r "$inputs"/. "$scratch"/

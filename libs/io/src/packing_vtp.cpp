@@ -1,12 +1,9 @@
 // ParaView view of a packing: particles as points (radius, layer, boundary flags, purity),
 // bonds as line cells (interface flag). Open in ParaView, pick "Point Gaussian", scale by radius.
-#include <stdexcept>
-
 #include "tbc/core/atomic_file.hpp"
 #include "tbc/core/errors.hpp"
 #include "tbc/io/packing_io.hpp"
 
-#ifdef TBC_HAVE_VTK
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
@@ -17,15 +14,10 @@
 #include <vtkPolyData.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkXMLPolyDataWriter.h>
-#endif
 
 namespace tbc {
 
 void write_packing_vtp(const std::filesystem::path& path, const Packing& p) {
-#ifndef TBC_HAVE_VTK
-  (void)p;
-  throw IoError(path.string() + ": this build has no VTK; cannot write .vtp");
-#else
   const auto n = static_cast<vtkIdType>(p.particles());
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -80,7 +72,6 @@ void write_packing_vtp(const std::filesystem::path& path, const Packing& p) {
     writer->SetCompressorTypeToZLib();
     if (writer->Write() != 1) throw IoError(path.string() + ": VTK writer failed");
   });
-#endif
 }
 
 }  // namespace tbc

@@ -51,42 +51,6 @@ double fabric_anisotropy(const Packing& p) {
 }
 
 namespace {
-/// Area of the part of a disc of radius r beyond a line at distance d (>= 0) from its centre.
-double segment_beyond(double r, double d) {
-  if (d >= r) return 0.0;
-  return r * r * std::acos(d / r) - d * std::sqrt(r * r - d * d);
-}
-
-/// Area of the disc (cx, cy, r) beyond both lines x = x0 and y = y0 (the corner quadrant with
-/// sx, sy = -1 for "below", +1 for "above"), by midpoint quadrature across x.
-double corner_beyond(double cx, double cy, double r, double x0, double y0, int sx, int sy) {
-  constexpr int kSteps = 256;
-  const double a = sx < 0 ? cx - r : x0, b = sx < 0 ? x0 : cx + r;
-  if (b <= a) return 0.0;
-  double area = 0;
-  const double h = (b - a) / kSteps;
-  for (int k = 0; k < kSteps; ++k) {
-    const double x = a + (k + 0.5) * h, half = std::sqrt(std::max(0.0, r * r - (x - cx) * (x - cx)));
-    const double lo = sy < 0 ? cy - half : std::max(cy - half, y0), hi = sy < 0 ? std::min(cy + half, y0) : cy + half;
-    area += std::max(0.0, hi - lo) * h;
-  }
-  return area;
-}
-}  // namespace
-
-double disc_area_in_box(double cx, double cy, double r, double x_min, double x_max, double y_min, double y_max) {
-  double area = M_PI * r * r;
-  const double dl = cx - x_min, dr = x_max - cx, db = cy - y_min, dt = y_max - cy;
-  area -= segment_beyond(r, dl) + segment_beyond(r, dr) + segment_beyond(r, db) + segment_beyond(r, dt);
-  // Inclusion-exclusion: the corner parts were removed twice.
-  if (dl < r && db < r) area += corner_beyond(cx, cy, r, x_min, y_min, -1, -1);
-  if (dr < r && db < r) area += corner_beyond(cx, cy, r, x_max, y_min, +1, -1);
-  if (dl < r && dt < r) area += corner_beyond(cx, cy, r, x_min, y_max, -1, +1);
-  if (dr < r && dt < r) area += corner_beyond(cx, cy, r, x_max, y_max, +1, +1);
-  return area;
-}
-
-namespace {
 /// Disc area inside a Delaunay face: the sectors r^2 theta / 2 at its three corners.
 void face_areas(const Packing& p, const std::array<std::int32_t, 3>& t, double* covered, double* area) {
   double sectors = 0;

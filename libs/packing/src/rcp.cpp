@@ -271,7 +271,6 @@ DiscSet random_close_packing(double width, double height, const RcpOptions& o) {
   // Net force / (k r_m) below which the discs count as jammed (overlaps ~1e-3: balanced to ~10 %).
   // Balance beyond that buys nothing: bonds are made stress-free at their initial length.
   const double ftol = 1e-4;
-  const std::int64_t max_iter = 60000; // per round; generous, the usual need is a few thousand
   // 1. Quench at the target fraction until roughly jammed.
   // 2. Approach the jamming point from above: shrink all radii in steps of 0.1 % of packing
   //    fraction, each followed by a bounded relaxation, until the largest overlap is allowed.
@@ -279,7 +278,11 @@ DiscSet random_close_packing(double width, double height, const RcpOptions& o) {
   //    overlap ratio by at least 2 (1 - f) without moving any disc.
   // (Tried and dropped: slow compression from below jams at the same fraction, 0.844 for s = 0.3,
   // at four times the cost; a quench at 0.85 followed by step 3 alone ends at 0.833.)
-  out.iterations = relax.minimise(10 * ftol, o.max_overlap_ratio, max_iter);
+  // The quench is capped: the shrink rounds finish the job, and a longer quench buys nothing
+  // (measured at 45,000 discs: the same fraction, 0.844, with 18 % fewer iterations in all), while
+  // its length would grow with the system size.
+  const std::int64_t quench_iterations = 2000;
+  out.iterations = relax.minimise(10 * ftol, o.max_overlap_ratio, quench_iterations);
   auto [mx, mean] = relax.overlap_stats();
   double scale = 1.0;
   const double step = 0.001;

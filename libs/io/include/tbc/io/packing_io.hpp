@@ -18,7 +18,7 @@ void write_packing(const std::filesystem::path& path, const Packing& packing);
 Packing read_packing(const std::filesystem::path& path);
 
 /// Writes a ParaView view of the packing (.vtp: discs as points with radius, layer and boundary
-/// flags; bonds as lines with the interface flag). Throws IoError; requires VTK at build time.
+/// flags; bonds as lines with the interface flag). Throws IoError.
 void write_packing_vtp(const std::filesystem::path& path, const Packing& packing);
 
 }  // namespace tbc

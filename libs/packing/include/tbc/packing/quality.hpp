@@ -18,9 +18,6 @@ std::vector<int> bond_components(std::size_t particles, const std::vector<std::i
 void compute_quality(Packing& packing, const BondNetwork& network, double max_overlap_ratio, double mean_overlap_ratio,
                      const std::vector<char>& near_interface);
 
-/// Area of the disc (cx, cy, r) inside the box [x_min, x_max] x [y_min, y_max] [m^2].
-double disc_area_in_box(double cx, double cy, double r, double x_min, double x_max, double y_min, double y_max);
-
 /// Deviatoric (Frobenius) norm of the bond fabric tensor F = <n (x) n> (trace 1).
 double fabric_anisotropy(const Packing& packing);
 
