@@ -1,7 +1,20 @@
 #!/usr/bin/env bash
 # The README's second command: set up, build, and run the whole test suite (what CI runs).
+#   scripts/run-tests.sh              Release build in build/, all tests
+#   scripts/run-tests.sh --sanitize   AddressSanitizer + UndefinedBehaviorSanitizer build in
+#                                     build-asan/, all tests (CI runs both)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/build.sh
-cd build
-ctest --output-on-failure -j"$(nproc)" --timeout 900
+if [ "${1:-}" = "--sanitize" ]; then
+  bash scripts/install-deps.sh
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTBC_SANITIZE=ON -DTBC_BUILD_BENCH=OFF
+  cmake --build build-asan -j"$(nproc)"
+  cd build-asan
+  # halt_on_error: a sanitizer report fails the test that caused it.
+  export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+  ctest --output-on-failure -j"$(nproc)" --timeout 1800
+else
+  bash scripts/build.sh
+  cd build
+  ctest --output-on-failure -j"$(nproc)" --timeout 900
+fi
