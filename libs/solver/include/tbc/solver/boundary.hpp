@@ -1,0 +1,62 @@
+// Boundary conditions and loads on the named sets of a lattice, resolved into a DOF map.
+// Sets: the packing's "left", "right", "bottom", "top", or "nearest:X,Y" (the particle nearest
+// to the point (X, Y) in metres). A DofMap sends each full DOF (ux, uy, theta per particle) to a
+// reduced unknown, several DOFs to one ("coupled"), or to a prescribed value (-1).
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tbc/lattice/lattice.hpp"
+
+namespace tbc {
+
+enum class BcKind {
+  kFixed,       ///< ux = uy = theta = 0
+  kSymmetry,    ///< normal displacement zero (normal x for left/right, y for bottom/top)
+  kCoupled,     ///< one common, free normal displacement for the whole set
+  kPrescribed,  ///< the given components (ux, uy, theta) prescribed, times the load factor
+};
+
+struct BoundaryCondition {
+  BcKind kind = BcKind::kFixed;
+  std::string set;
+  std::optional<char> normal;                 ///< 'x' or 'y'; default from the set's name
+  std::optional<double> ux, uy, theta;        ///< kPrescribed only [m, m, rad]
+};
+
+/// A total force (fx, fy) [N] spread equally over the set's particles, or a traction (tx, ty) [Pa]
+/// times the edge length and thickness (left/right: domain height; bottom/top: width).
+struct Load {
+  std::string set;
+  double fx = 0, fy = 0;
+  bool traction = false;
+};
+
+struct DofMap {
+  std::vector<std::int64_t> index;  ///< full DOF -> reduced unknown, or -1 if prescribed
+  std::vector<double> prescribed;   ///< value of prescribed DOFs at load factor 1 (0 elsewhere)
+  std::int64_t reduced = 0;         ///< number of unknowns
+};
+
+/// Particle ids of a set name; InputError listing the valid names if unknown or empty.
+std::vector<std::int32_t> resolve_set(const Lattice& lat, const std::string& name);
+
+/// Resolves the conditions; InputError for an unknown set, a bad normal, or conflicting conditions
+/// on the same DOF. Does not check rigid-body modes (check_rigid_body_modes does).
+DofMap make_dof_map(const Lattice& lat, const std::vector<BoundaryCondition>& bcs);
+
+/// Throws InputError naming the rigid-body motion ("translation in x", "translation in y",
+/// "rotation about (x, y)", or their combination) that the conditions leave free.
+void check_rigid_body_modes(const Lattice& lat, const DofMap& map);
+
+/// Full external force vector for the loads at load factor 1.
+std::vector<double> external_forces(const Lattice& lat, const std::vector<Load>& loads);
+
+/// Full displacement from the reduced unknowns: u = T u_red + factor * prescribed.
+void expand(const DofMap& map, const std::vector<double>& u_red, double factor, std::vector<double>& u);
+/// Reduced vector r_red = T^T r (coupled DOFs summed, prescribed dropped).
+void restrict_to(const DofMap& map, const std::vector<double>& r, std::vector<double>& r_red);
+
+}  // namespace tbc

@@ -1,0 +1,48 @@
+// Implicit quasi-static solver: global sparse stiffness of the linear lattice on the reduced DOFs,
+// symmetric Jacobi scaling for conditioning, then a sparse Cholesky factorisation (CHOLMOD
+// supernodal when built with it, Eigen SimplicialLDLT otherwise), reused for every solve while
+// the stiffness does not change.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tbc/lattice/lattice.hpp"
+#include "tbc/solver/boundary.hpp"
+
+namespace tbc {
+
+/// Timings of the last operations [s].
+struct ImplicitTimings {
+  double assembly = 0, factorisation = 0, solve = 0;
+};
+
+class ImplicitSolver {
+ public:
+  /// Checks rigid-body modes (InputError naming the free motion), assembles and factorises.
+  ImplicitSolver(const Lattice& lattice, DofMap map);
+  ~ImplicitSolver();
+  ImplicitSolver(const ImplicitSolver&) = delete;
+  ImplicitSolver& operator=(const ImplicitSolver&) = delete;
+
+  /// Re-assembles and refactorises (after the bonds' sections changed).
+  void refactorise();
+  /// Displacements (full DOF vector) for external forces f_ext (full) and prescribed DOFs scaled
+  /// by `factor`; includes the bonds' eigen-elongations. NumericalError if not finite.
+  std::vector<double> solve(const std::vector<double>& f_ext, double factor = 1.0);
+
+  /// "cholmod-supernodal" or "eigen-simplicial-ldlt".
+  static std::string backend();
+  const ImplicitTimings& timings() const { return timings_; }
+  std::size_t nonzeros() const;
+  const DofMap& dof_map() const { return map_; }
+
+ private:
+  struct Impl;
+  const Lattice& lat_;
+  DofMap map_;
+  std::unique_ptr<Impl> impl_;
+  ImplicitTimings timings_;
+};
+
+}  // namespace tbc

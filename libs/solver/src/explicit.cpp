@@ -1,0 +1,148 @@
+// Velocity-Verlet in leapfrog form with optional adaptive viscous damping. With damping c:
+//   v_{n+1/2} = ((2 - c dt) v_{n-1/2} + 2 dt M^-1 r_n) / (2 + c dt),  u_{n+1} = u_n + dt v_{n+1/2}.
+// omega_0^2 = (du . dr) / (du . M du) with du the last step's displacement increment and dr the
+// change of the stiffness force -f_int it caused (Underwood 1983).
+#include "tbc/solver/explicit.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "tbc/core/errors.hpp"
+
+namespace tbc {
+
+ExplicitSolver::ExplicitSolver(const Lattice& lattice, DofMap map, ExplicitOptions options)
+    : lat_(lattice), map_(std::move(map)), opt_(options) {
+  check_rigid_body_modes(lat_, map_);
+  const std::size_t nr = std::size_t(map_.reduced);
+  mass_.assign(nr, 0.0);
+  rot_weight_.assign(nr, 1.0);
+  std::vector<double> row(nr, 0.0);
+  for (std::size_t d = 0; d < map_.index.size(); ++d) {
+    const auto k = map_.index[d];
+    if (k < 0) continue;
+    const std::size_t p = d / 3;
+    mass_[k] += d % 3 == 2 ? lat_.inertia[p] : lat_.mass[p];
+    if (d % 3 == 2) rot_weight_[k] = 1.0 / lat_.mean_radius;
+  }
+  for (const BeamBond& b : lat_.bonds) {
+    const auto s = beam_row_abs_sums(b);
+    const std::size_t dof[6] = {3u * b.i, 3u * b.i + 1, 3u * b.i + 2, 3u * b.j, 3u * b.j + 1, 3u * b.j + 2};
+    for (int r = 0; r < 6; ++r)
+      if (map_.index[dof[r]] >= 0) row[map_.index[dof[r]]] += s[r];
+  }
+  double w2 = 0;
+  inv_mass_.resize(nr);
+  for (std::size_t k = 0; k < nr; ++k) {
+    if (!(mass_[k] > 0)) throw InputError("reduced unknown " + std::to_string(k) + " has no mass");
+    inv_mass_[k] = 1.0 / mass_[k];
+    w2 = std::max(w2, row[k] * inv_mass_[k]);
+  }
+  if (!(w2 > 0)) throw InputError("the lattice has no stiffness");
+  dt_ = opt_.safety * 2.0 / std::sqrt(w2);
+  u_red_.assign(nr, 0.0);
+  v_red_.assign(nr, 0.0);
+  expand(map_, u_red_, 0.0, u_);
+}
+
+void ExplicitSolver::set_displacement(const std::vector<double>& u_full) {
+  std::fill(u_red_.begin(), u_red_.end(), 0.0);
+  for (std::size_t d = 0; d < map_.index.size(); ++d)
+    if (map_.index[d] >= 0) u_red_[map_.index[d]] = u_full[d];
+  std::fill(v_red_.begin(), v_red_.end(), 0.0);
+  u_ = u_full;
+}
+
+RelaxResult ExplicitSolver::relax(const std::vector<double>& f_ext, double factor,
+                                  const std::function<void(std::int64_t, double)>& progress) {
+  const std::size_t nr = u_red_.size();
+  std::vector<double> fint, r_full(f_ext.size()), r_red, r_prev, du(nr, 0.0);
+  // Reference force: the external forces plus the reactions that prescribed DOFs need (the
+  // internal force at the first evaluation on the prescribed DOFs), so that pure displacement
+  // loading has a scale too.
+  expand(map_, u_red_, factor, u_);
+  internal_forces(lat_, u_, opt_.kinematics, fint);
+  double react = 0, fext = 0;
+  for (std::size_t d = 0; d < f_ext.size(); ++d) {
+    const double w = d % 3 == 2 ? 1.0 / lat_.mean_radius : 1.0;
+    if (map_.index[d] < 0) react += (w * fint[d]) * (w * fint[d]);
+    else fext += (w * f_ext[d]) * (w * f_ext[d]);
+    r_full[d] = fint[d] + f_ext[d];
+  }
+  const double ref = std::max({std::sqrt(fext), std::sqrt(react), 1e-300});
+  restrict_to(map_, r_full, r_red);
+  RelaxResult res;
+  double c = 0;
+  auto rel = [&](const std::vector<double>& r) {
+    double s = 0;
+    for (std::size_t k = 0; k < nr; ++k) s += (rot_weight_[k] * r[k]) * (rot_weight_[k] * r[k]);
+    return std::sqrt(s) / ref;
+  };
+  res.residual = rel(r_red);
+  std::fill(v_red_.begin(), v_red_.end(), 0.0);
+  for (std::int64_t n = 0; n < opt_.max_steps; ++n) {
+    if (res.residual < opt_.tolerance) {
+      res.converged = true;
+      break;
+    }
+    const double a = opt_.damping ? (2.0 - c * dt_) / (2.0 + c * dt_) : 1.0;
+    const double b = opt_.damping ? 2.0 * dt_ / (2.0 + c * dt_) : dt_;
+    for (std::size_t k = 0; k < nr; ++k) {
+      v_red_[k] = a * v_red_[k] + b * r_red[k] * inv_mass_[k];
+      du[k] = dt_ * v_red_[k];
+      u_red_[k] += du[k];
+    }
+    r_prev = r_red;
+    expand(map_, u_red_, factor, u_);
+    internal_forces(lat_, u_, opt_.kinematics, fint);
+    for (std::size_t d = 0; d < f_ext.size(); ++d) r_full[d] = fint[d] + f_ext[d];
+    restrict_to(map_, r_full, r_red);
+    // omega_0^2 = du.(K du) / du.M du, K du = -(r_new - r_prev)
+    double num = 0, den = 0;
+    for (std::size_t k = 0; k < nr; ++k) {
+      num += -du[k] * (r_red[k] - r_prev[k]);
+      den += du[k] * mass_[k] * du[k];
+    }
+    if (den > 0 && num > 0) c = std::min(2.0 * std::sqrt(num / den), 1.9 / dt_);
+    res.residual = rel(r_red);
+    res.steps = n + 1;
+    if (!std::isfinite(res.residual)) {
+      std::ostringstream os;
+      os << "explicit solver diverged at step " << n + 1 << " (dt = " << dt_ << " s)";
+      throw NumericalError(os.str());
+    }
+    if (progress && (n + 1) % 5000 == 0) progress(n + 1, res.residual);
+  }
+  return res;
+}
+
+void ExplicitSolver::step(const std::vector<double>& f_ext, double factor, std::int64_t nsteps) {
+  const std::size_t nr = u_red_.size();
+  std::vector<double> fint, r_full(f_ext.size()), r_red;
+  auto accel = [&]() {
+    expand(map_, u_red_, factor, u_);
+    internal_forces(lat_, u_, opt_.kinematics, fint);
+    for (std::size_t d = 0; d < f_ext.size(); ++d) r_full[d] = fint[d] + f_ext[d];
+    restrict_to(map_, r_full, r_red);
+  };
+  accel();
+  for (std::int64_t n = 0; n < nsteps; ++n) {  // kick-drift-kick velocity Verlet
+    for (std::size_t k = 0; k < nr; ++k) {
+      v_red_[k] += 0.5 * dt_ * r_red[k] * inv_mass_[k];
+      u_red_[k] += dt_ * v_red_[k];
+    }
+    accel();
+    for (std::size_t k = 0; k < nr; ++k) v_red_[k] += 0.5 * dt_ * r_red[k] * inv_mass_[k];
+  }
+}
+
+double ExplicitSolver::total_energy(const std::vector<double>& f_ext) const {
+  double ek = 0;
+  for (std::size_t k = 0; k < v_red_.size(); ++k) ek += 0.5 * mass_[k] * v_red_[k] * v_red_[k];
+  double w = 0;
+  for (std::size_t d = 0; d < f_ext.size(); ++d) w += f_ext[d] * u_[d];
+  return ek + elastic_energy(lat_, u_, opt_.kinematics) - w;
+}
+
+}  // namespace tbc

@@ -1,0 +1,131 @@
+// Tests of the implicit solver and boundary conditions against theory: a cantilever of a straight
+// beam chain (Euler-Bernoulli tip deflection and rotation), uniform tension of a packing (interior
+// Zhou stress = applied traction), rigid motion gives zero stress, free rigid-body modes are a
+// clear InputError naming the motion.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "tbc/core/errors.hpp"
+#include "tbc/lattice/stress.hpp"
+#include "tbc/packing/pack.hpp"
+#include "tbc/solver/calibration.hpp"
+#include "tbc/solver/implicit.hpp"
+
+namespace {
+
+// A straight chain of n equal discs of radius r along x, bonded neighbour to neighbour.
+tbc::Packing chain(int n, double r) {
+  tbc::Packing p;
+  for (int k = 0; k < n; ++k) {
+    p.x.push_back(2 * r * k);
+    p.y.push_back(0.0);
+    p.radius.push_back(r);
+    p.layer.push_back(tbc::kBondCoat);
+  }
+  for (int k = 0; k + 1 < n; ++k) {
+    p.bond_i.push_back(k);
+    p.bond_j.push_back(k + 1);
+    p.bond_interface.push_back(0);
+  }
+  p.boundary["left"] = {0};
+  p.boundary["right"] = {n - 1};
+  p.boundary["bottom"] = {};
+  p.boundary["top"] = {};
+  p.domain.x_min = -r;
+  p.domain.x_max = 2 * r * (n - 1) + r;
+  p.domain.y_min = -r;
+  p.domain.y_max = r;
+  p.quality.packing_fraction = 0.85;
+  return p;
+}
+
+TEST(Implicit, CantileverMatchesBeamTheory) {
+  const int n = 21;
+  const double r = 1e-6, E = 200e9, r_mu = 0.5, F = 1e-3;
+  const tbc::Lattice lat = tbc::build_lattice(chain(n, r), {{tbc::kBondCoat, {E, r_mu, 1.0}}});
+  tbc::ImplicitSolver solver(lat, tbc::make_dof_map(lat, {{tbc::BcKind::kFixed, "left", {}, {}, {}, {}}}));
+  const auto u = solver.solve(tbc::external_forces(lat, {{"right", 0.0, -F, false}}));
+  const double L = 2 * r * (n - 1), EI = lat.bonds[0].section.E * lat.bonds[0].section.I;
+  // Euler-Bernoulli elements are exact at the nodes for end loads: 1e-9 relative (round-off).
+  EXPECT_NEAR(u[3 * (n - 1) + 1], -F * L * L * L / (3 * EI), 1e-9 * F * L * L * L / (3 * EI));
+  EXPECT_NEAR(u[3 * (n - 1) + 2], -F * L * L / (2 * EI), 1e-9 * F * L * L / (2 * EI));
+  // Axial load: tip elongation F L / (E A).
+  const auto ua = solver.solve(tbc::external_forces(lat, {{"right", F, 0.0, false}}));
+  const double EA = lat.bonds[0].section.E * lat.bonds[0].section.A;
+  EXPECT_NEAR(ua[3 * (n - 1)], F * L / EA, 1e-9 * F * L / EA);
+}
+
+tbc::Packing square_packing(int particles, std::uint64_t seed) {
+  tbc::PackOptions opt;
+  opt.rcp.particles = particles;
+  opt.rcp.seed = seed;
+  return tbc::make_packing(*tbc::make_rectangle_domain(1e-5, 1e-5), opt);
+}
+
+TEST(Implicit, UniformTensionInteriorStressEqualsTraction) {
+  // Cut edges: the packing is the bulk medium up to the edges and phi holds up to them, so the
+  // Omega-weighted Zhou stress of a full-height strip (3 mean radii in from the loaded edges) is
+  // the virial of the strip: free top/bottom, so it must equal the traction. (The interior alone
+  // carries 1-2 % more because the free edge bands, with fewer bonds, carry less.)
+  const tbc::Packing pk = square_packing(2000, 3);
+  const tbc::Lattice lat = tbc::build_lattice(pk, {{tbc::kBondCoat, {100e9, 0.5, 1.0}}});
+  const tbc::TensileResult t = tbc::tensile_test(lat, 2e6);
+  // Issue 3: average stress = applied traction within 1 %.
+  EXPECT_NEAR(t.strip_sxx, t.traction, 0.01 * t.traction);
+  EXPECT_GT(t.E, 0.0);
+  EXPECT_GT(t.nu, 0.0);
+}
+
+TEST(Implicit, RigidMotionGivesZeroStress) {
+  const tbc::Packing pk = square_packing(500, 4);
+  const tbc::Lattice lat = tbc::build_lattice(pk, {{tbc::kBondCoat, {100e9, 0.5, 1.0}}});
+  const double phi = std::numbers::pi / 6, c = std::cos(phi), s = std::sin(phi);
+  std::vector<double> u_small(lat.dofs()), u_big(lat.dofs()), f;
+  const double w = 1e-6;
+  for (std::size_t p = 0; p < lat.particles(); ++p) {
+    u_small[3 * p] = 1e-9 - w * lat.y0[p];
+    u_small[3 * p + 1] = 2e-9 + w * lat.x0[p];
+    u_small[3 * p + 2] = w;
+    u_big[3 * p] = c * lat.x0[p] - s * lat.y0[p] - lat.x0[p] + 1e-7;
+    u_big[3 * p + 1] = s * lat.x0[p] + c * lat.y0[p] - lat.y0[p];
+    u_big[3 * p + 2] = phi;
+  }
+  // Scale: the stress of a strain of 1e-6 (the size of the small rotation), E_M ~ 1e10 Pa.
+  std::vector<tbc::BondForces> bf;
+  tbc::internal_forces(lat, u_small, tbc::Kinematics::kLinear, f, &bf);
+  auto st = tbc::zhou_stress(lat, u_small, bf);
+  for (std::size_t p = 0; p < lat.particles(); ++p)
+    ASSERT_LT(tbc::von_mises(st.xx[p], st.yy[p], st.xy[p]), 1e-9 * 1e10 * w) << p;
+  // Co-rotational, 30 degrees: zero to round-off (1e-9 of E_mu * the rotation).
+  tbc::internal_forces(lat, u_big, tbc::Kinematics::kCorotational, f, &bf);
+  st = tbc::zhou_stress(lat, u_big, bf);
+  for (std::size_t p = 0; p < lat.particles(); ++p)
+    ASSERT_LT(tbc::von_mises(st.xx[p], st.yy[p], st.xy[p]), 1e-9 * 100e9 * phi) << p;
+}
+
+TEST(Implicit, FreeRigidModeIsAnInputError) {
+  const tbc::Packing pk = square_packing(500, 5);
+  const tbc::Lattice lat = tbc::build_lattice(pk, {{tbc::kBondCoat, {100e9, 0.5, 1.0}}});
+  auto message = [&](const std::vector<tbc::BoundaryCondition>& bcs) {
+    try {
+      tbc::ImplicitSolver s(lat, tbc::make_dof_map(lat, bcs));
+    } catch (const tbc::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message({{tbc::BcKind::kSymmetry, "left", {}, {}, {}, {}}}).find("translation in y"), std::string::npos);
+  EXPECT_NE(message({{tbc::BcKind::kSymmetry, "bottom", {}, {}, {}, {}}}).find("translation in x"), std::string::npos);
+  EXPECT_NE(message({{tbc::BcKind::kCoupled, "right", {}, {}, {}, {}},
+                     {tbc::BcKind::kSymmetry, "bottom", {}, {}, {}, {}}})
+                .find("translation in x"),
+            std::string::npos);
+  EXPECT_NE(message({{tbc::BcKind::kPrescribed, "nearest:0,0", {}, 0.0, 0.0, {}}}).find("rotation"), std::string::npos);
+  EXPECT_EQ(message({{tbc::BcKind::kSymmetry, "left", {}, {}, {}, {}}, {tbc::BcKind::kSymmetry, "bottom", {}, {}, {}, {}}}),
+            "no error");
+  EXPECT_THROW(tbc::make_dof_map(lat, {{tbc::BcKind::kFixed, "middle", {}, {}, {}, {}}}), tbc::InputError);
+}
+
+}  // namespace
