@@ -1,5 +1,6 @@
-# tbc_image: label masks and their metadata. May depend on tbc_core, OpenCV, nlohmann_json.
-add_library(tbc_image src/label_mask.cpp)
+# tbc_image: label masks and their metadata; SEM segmentation (multi-level Otsu, interface paths),
+# its measurements and outputs; synthetic SEM images. May depend on tbc_core, OpenCV, nlohmann_json.
+add_library(tbc_image src/label_mask.cpp src/multi_otsu.cpp src/sem_segment.cpp src/sem_report.cpp src/synthetic_sem.cpp)
 target_include_directories(tbc_image PUBLIC include)
 target_link_libraries(tbc_image PUBLIC tbc_core ${OpenCV_LIBS})
 target_include_directories(tbc_image SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -1,0 +1,326 @@
+// Layer segmentation of an SEM cross-section by two optimal interface paths.
+// Each path minimises, column by column, the misfit of the pixels above and below it to the layer
+// grey levels (truncated quadratic, so pores and cracks weigh the same in every layer), minus a
+// horizontal-edge reward, plus a penalty per pixel of jump between columns (at most max_step).
+// Solved exactly by dynamic programming over columns: O(W H max_step) time, W H bytes of memory.
+#include "tbc/image/sem_segment.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "tbc/core/errors.hpp"
+#include "tbc/core/packing.hpp"
+
+namespace tbc {
+namespace fs = std::filesystem;
+
+Orientation parse_orientation(const std::string& name) {
+  if (name == "bottom") return Orientation::kBcBottom;
+  if (name == "top") return Orientation::kBcTop;
+  if (name == "left") return Orientation::kBcLeft;
+  if (name == "right") return Orientation::kBcRight;
+  throw InputError("--orientation '" + name + "': unknown; expected where the bond coat is: bottom, top, left or right");
+}
+
+const char* orientation_name(Orientation o) {
+  switch (o) {
+    case Orientation::kBcTop: return "top";
+    case Orientation::kBcLeft: return "left";
+    case Orientation::kBcRight: return "right";
+    default: return "bottom";
+  }
+}
+
+void check_sem_image(const cv::Mat& grey, const std::string& source) {
+  if (grey.empty()) throw InputError(source + ": image is empty (0 pixels)");
+  if (grey.cols < 16 || grey.rows < 16)
+    throw InputError(source + ": image is " + std::to_string(grey.cols) + "x" + std::to_string(grey.rows) +
+                     " pixels; expected at least 16x16 (a cross-section with three layers)");
+  double lo = 0, hi = 0;
+  cv::minMaxLoc(grey, &lo, &hi);
+  if (lo == hi)
+    throw InputError(source + ": image has one grey level (" + std::to_string(int(lo)) + "); nothing to segment");
+}
+
+SemImage read_sem_image(const fs::path& path, std::optional<cv::Rect> crop, Orientation orientation) {
+  const std::string src = path.string();
+  if (!fs::exists(path)) throw IoError(src + ": image file does not exist");
+  if (fs::is_directory(path)) throw IoError(src + ": is a directory, expected an image file");
+  if (fs::file_size(path) == 0) throw InputError(src + ": file is empty (0 bytes), expected a PNG, TIFF or JPEG image");
+  cv::Mat img = cv::imread(src, cv::IMREAD_ANYDEPTH | cv::IMREAD_ANYCOLOR);
+  if (img.empty()) throw IoError(src + ": not a readable image (expected PNG, TIFF or JPEG)");
+  SemImage s;
+  s.source = src;
+  s.original_width = img.cols;
+  s.original_height = img.rows;
+  s.channels = img.channels();
+  s.bit_depth = img.depth() == CV_16U ? 16 : 8;
+  if (img.depth() != CV_8U && img.depth() != CV_16U)
+    throw InputError(src + ": unsupported bit depth; expected an 8- or 16-bit image");
+  if (img.channels() == 3) cv::cvtColor(img, img, cv::COLOR_BGR2GRAY);
+  else if (img.channels() == 4) cv::cvtColor(img, img, cv::COLOR_BGRA2GRAY);
+  else if (img.channels() != 1) throw InputError(src + ": " + std::to_string(img.channels()) + " channels; expected grey or colour");
+  if (img.cols < 2 || img.rows < 2)
+    throw InputError(src + ": image is " + std::to_string(img.cols) + "x" + std::to_string(img.rows) +
+                     " pixels; expected at least 16x16 (a cross-section with three layers)");
+  s.crop = cv::Rect(0, 0, img.cols, img.rows);
+  if (crop) {
+    if (crop->width <= 0 || crop->height <= 0 || crop->x < 0 || crop->y < 0 || crop->x + crop->width > img.cols ||
+        crop->y + crop->height > img.rows)
+      throw InputError(src + ": --crop " + std::to_string(crop->x) + "," + std::to_string(crop->y) + "," +
+                       std::to_string(crop->width) + "," + std::to_string(crop->height) + " lies outside the " +
+                       std::to_string(img.cols) + "x" + std::to_string(img.rows) + " image");
+    s.crop = *crop;
+    img = img(*crop).clone();
+  }
+  if (img.depth() == CV_16U) {  // stretch the used range onto 8 bits
+    double lo = 0, hi = 0;
+    cv::minMaxLoc(img, &lo, &hi);
+    img.convertTo(img, CV_8U, hi > lo ? 255.0 / (hi - lo) : 1.0, hi > lo ? -lo * 255.0 / (hi - lo) : 0.0);
+  }
+  switch (orientation) {
+    case Orientation::kBcTop: cv::rotate(img, img, cv::ROTATE_180); break;
+    case Orientation::kBcLeft: cv::rotate(img, img, cv::ROTATE_90_COUNTERCLOCKWISE); break;
+    case Orientation::kBcRight: cv::rotate(img, img, cv::ROTATE_90_CLOCKWISE); break;
+    default: break;
+  }
+  s.orientation = orientation;
+  check_sem_image(img, src);
+  s.grey = img;
+  return s;
+}
+
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+/// Truncated quadratic misfit of each grey level to `level`, in [0, 1] (1 beyond `t` grey levels).
+std::vector<float> misfit_lut(double level, double t) {
+  std::vector<float> lut(256);
+  for (int v = 0; v < 256; ++v) lut[v] = static_cast<float>(std::min((v - level) * (v - level), t * t) / (t * t));
+  return lut;
+}
+
+/// Minimum-cost path through `cost` (W rows = columns of the image, H entries = rows), one row per
+/// column, moving at most `max_step` between neighbours at `penalty` per pixel of jump.
+std::vector<int> best_path(const cv::Mat& cost, int max_step, float penalty) {
+  const int W = cost.rows, H = cost.cols;
+  std::vector<float> acc(cost.ptr<float>(0), cost.ptr<float>(0) + H), next(H);
+  cv::Mat back(W, H, CV_8SC1, cv::Scalar(0));
+  for (int x = 1; x < W; ++x) {
+    const float* c = cost.ptr<float>(x);
+    auto* b = back.ptr<std::int8_t>(x);
+    for (int y = 0; y < H; ++y) {
+      if (c[y] == kInf) {
+        next[y] = kInf;
+        continue;
+      }
+      float best = kInf;
+      int arg = 0;
+      for (int d = -max_step; d <= max_step; ++d) {
+        const int yy = y + d;
+        if (yy < 0 || yy >= H) continue;
+        const float v = acc[yy] + penalty * std::abs(d);
+        if (v < best) {
+          best = v;
+          arg = d;
+        }
+      }
+      next[y] = best + c[y];
+      b[y] = static_cast<std::int8_t>(arg);
+    }
+    std::swap(acc, next);
+  }
+  std::vector<int> path(W);
+  path[W - 1] = static_cast<int>(std::min_element(acc.begin(), acc.end()) - acc.begin());
+  for (int x = W - 1; x > 0; --x) path[x - 1] = path[x] + back.ptr<std::int8_t>(x)[path[x]];
+  return path;
+}
+
+/// TGO/TC path: minimises the misfit to the top-coat level above it and, below it, to `below`
+/// (or, without it, one minus the top-coat misfit). With `around`, only rows within `window` of it.
+std::vector<int> top_coat_path(const cv::Mat& smooth_t, double level_tc, std::optional<double> below, double t,
+                               const std::vector<int>& around, int window, const SegmentOptions& opt) {
+  const int W = smooth_t.rows, H = smooth_t.cols;
+  std::vector<float> ctc = misfit_lut(level_tc, t), crest(256);
+  if (below) {
+    crest = misfit_lut(*below, t);
+    // Grey levels far from both (pores, cracks) weigh the same on either side.
+    for (int v = 0; v < 256; ++v)
+      if (std::min(std::abs(v - level_tc), std::abs(v - *below)) > 0.5 * t) ctc[v] = crest[v] = 1.0f;
+  } else {
+    for (int v = 0; v < 256; ++v) crest[v] = 1.0f - ctc[v];
+  }
+  cv::Mat cost(W, H, CV_32FC1, cv::Scalar(kInf));
+  std::vector<float> pa(H + 1), pb(H + 1);
+  for (int x = 0; x < W; ++x) {
+    const auto* p = smooth_t.ptr<std::uint8_t>(x);
+    for (int y = 0; y < H; ++y) {
+      pa[y + 1] = pa[y] + ctc[p[y]];
+      pb[y + 1] = pb[y] + crest[p[y]];
+    }
+    float* c = cost.ptr<float>(x);
+    const int lo = around.empty() ? 1 : std::max(1, around[x] - window), hi = around.empty() ? H - 2 : std::min(H - 2, around[x] + window);
+    for (int y = lo; y <= hi; ++y) c[y] = pa[y] + (pb[H] - pb[y]);
+  }
+  return best_path(cost, opt.max_step, static_cast<float>(opt.step_penalty));
+}
+
+double median_of(std::vector<std::uint8_t> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const std::string& source) {
+  check_sem_image(grey, source);
+  const int W = grey.cols, H = grey.rows;
+  Segmentation s;
+  cv::Mat smooth;
+  cv::GaussianBlur(grey, smooth, cv::Size(0, 0), opt.smooth_sigma);
+  s.otsu = multi_otsu(smooth, std::min(opt.classes, 256));
+  s.level_pore = s.otsu.class_means.front();
+
+  // Layer levels: the top and bottom bands of the image are top coat and bond coat.
+  const int band = std::max(2, H / 10);
+  auto band_median = [&](int r0, int r1) {
+    std::vector<std::uint8_t> v;
+    for (int r = std::max(0, r0); r < std::min(H, r1); ++r) v.insert(v.end(), smooth.ptr<std::uint8_t>(r), smooth.ptr<std::uint8_t>(r) + W);
+    return median_of(std::move(v));
+  };
+  s.level_tc = band_median(0, band);
+  s.level_bc = band_median(H - band, H);
+  cv::Mat smooth_t;  // columns as contiguous rows
+  cv::transpose(smooth, smooth_t);
+
+  // Stage 1: TGO/TC, the top-coat level against everything that is not top-coat-like.
+  s.tgo_top = top_coat_path(smooth_t, s.level_tc, std::nullopt, std::clamp(0.5 * std::abs(s.level_tc - s.level_bc), 8.0, 40.0),
+                            {}, 0, opt);
+
+  // Oxide level: just below the TGO/TC path (2..4 px, clear of the blurred edge).
+  {
+    std::vector<std::uint8_t> v;
+    for (int x = 0; x < W; ++x)
+      for (int y = s.tgo_top[x] + 2; y <= std::min(H - 1, s.tgo_top[x] + 4); ++y) v.push_back(smooth_t.ptr<std::uint8_t>(x)[y]);
+    s.level_tgo = median_of(std::move(v));
+    // The strip is still blurred towards the top coat: snap to the nearest Otsu class mean (not the
+    // top coat's) when one lies within 25 grey levels.
+    double best = 25;
+    for (double m : s.otsu.class_means)
+      if (std::abs(m - s.level_tgo) < best && std::abs(m - s.level_tc) > 10) {
+        best = std::abs(m - s.level_tgo);
+        s.level_tgo = m;
+      }
+  }
+
+  // Stage 1b: with the oxide level known, redo TGO/TC as a two-level fit (top coat vs oxide) in a
+  // window around the first path; the truncation is the full level gap so that the split sits at
+  // the midpoint grey level (the first, one-sided fit places it nearer the top coat).
+  if (std::abs(s.level_tc - s.level_tgo) >= 20)
+    s.tgo_top = top_coat_path(smooth_t, s.level_tc, s.level_tgo, std::max(8.0, std::abs(s.level_tc - s.level_tgo)),
+                              s.tgo_top, std::max(40, H / 20), opt);
+
+  // Horizontal-edge map: |d/dy| of the denoised image, averaged along x, scaled to [0, 1].
+  cv::Mat edge;
+  cv::Sobel(smooth, edge, CV_32F, 0, 1, 3);
+  edge = cv::abs(edge);
+  const int bw = std::max(3, W / 100) | 1;
+  cv::blur(edge, edge, cv::Size(bw, 1));
+  cv::Mat edge_t;
+  cv::transpose(edge, edge_t);
+
+  // Stage 2: BC/TGO below the TGO/TC path.
+  const double contrast = std::abs(s.level_tgo - s.level_bc);
+  const bool by_intensity = contrast >= 20;
+  s.bc_tgo_method = by_intensity ? "intensity+edge" : "edge";
+  // Edge-only mode keeps clear of the blurred TGO/TC edge (smoothing + Sobel reach about 4 sigma).
+  const int gap = by_intensity ? 1 : std::max(static_cast<int>(4 * opt.smooth_sigma) + 2, static_cast<int>(opt.edge_gap * H));
+  {
+    std::vector<float> allowed;
+    for (int x = 0; x < W; ++x) {
+      const float* e = edge_t.ptr<float>(x);
+      for (int y = std::min(H - 1, s.tgo_top[x] + gap); y < H; ++y) allowed.push_back(e[y]);
+    }
+    std::vector<float> sorted = allowed;
+    const std::size_t k99 = sorted.size() * 99 / 100;
+    std::nth_element(sorted.begin(), sorted.begin() + k99, sorted.end());
+    const float scale = sorted[k99] > 0 ? 1.0f / sorted[k99] : 1.0f;
+    const std::size_t k50 = sorted.size() / 2;
+    std::nth_element(sorted.begin(), sorted.begin() + k50, sorted.end());
+    const double median_edge = sorted[k50] * scale;
+
+    const double t = std::max(8.0, contrast);  // the full gap: the split sits at the midpoint grey level
+    auto cox = misfit_lut(s.level_tgo, t), cbc = misfit_lut(s.level_bc, t);
+    for (int v = 0; v < 256; ++v)  // pores and cracks weigh the same in oxide and bond coat
+      if (std::min(std::abs(v - s.level_tgo), std::abs(v - s.level_bc)) > 0.5 * t) cox[v] = cbc[v] = 1.0f;
+    cv::Mat cost(W, H, CV_32FC1, cv::Scalar(kInf));
+    std::vector<float> pa(H + 1), pb(H + 1);
+    for (int x = 0; x < W; ++x) {
+      const auto* p = smooth_t.ptr<std::uint8_t>(x);
+      const float* e = edge_t.ptr<float>(x);
+      float* c = cost.ptr<float>(x);
+      for (int y = 0; y < H; ++y) {
+        pa[y + 1] = pa[y] + cox[p[y]];
+        pb[y + 1] = pb[y] + cbc[p[y]];
+      }
+      const int y0 = std::min(H - 1, s.tgo_top[x] + gap);
+      for (int y = y0; y < H; ++y) {
+        const float reward = static_cast<float>(opt.edge_weight) * std::min(1.0f, e[y] * scale);
+        c[y] = by_intensity ? (pa[y] - pa[s.tgo_top[x]]) + (pb[H] - pb[y]) - reward : -reward;
+      }
+    }
+    s.bc_top = best_path(cost, opt.max_step, static_cast<float>(by_intensity ? opt.step_penalty : 0.25 * opt.edge_weight * opt.step_penalty));
+    double on_path = 0;
+    for (int x = 0; x < W; ++x) on_path += std::min(1.0f, edge_t.ptr<float>(x)[s.bc_top[x]] * scale);
+    on_path /= W;
+    s.bc_tgo_edge_contrast = median_edge > 0 ? on_path / median_edge : (on_path > 0 ? 1e3 : 0);
+    double thick = 0;
+    for (int x = 0; x < W; ++x) thick += s.bc_top[x] - s.tgo_top[x];
+    thick /= W;
+    if ((!by_intensity && s.bc_tgo_edge_contrast < 5.0) || thick < 1.0)
+      throw InputError(source + ": no TGO found: below the top coat (grey " + std::to_string(int(s.level_tc)) +
+                       ") the layer has one grey level (" + std::to_string(int(s.level_tgo)) + " vs bond coat " +
+                       std::to_string(int(s.level_bc)) + ") and no bond-coat/oxide boundary line (edge contrast " +
+                       std::to_string(s.bc_tgo_edge_contrast) + ", need 5)");
+  }
+
+  // Labels from the two paths, then pores: dark components (opened 3x3, area >= min) in each layer.
+  s.labels = cv::Mat(H, W, CV_8UC1);
+  for (int r = 0; r < H; ++r) {
+    auto* l = s.labels.ptr<std::uint8_t>(r);
+    for (int x = 0; x < W; ++x) l[x] = r < s.tgo_top[x] ? kTopCoat : (r < s.bc_top[x] ? kOxide : kBondCoat);
+  }
+  cv::Mat dark(H, W, CV_8UC1, cv::Scalar(0));
+  const double level_of[4] = {0, s.level_bc, s.level_tgo, s.level_tc};
+  for (int lab = kBondCoat; lab <= kTopCoat; ++lab) {
+    if (level_of[lab] - s.level_pore < opt.pore_margin) continue;
+    const double thr = 0.5 * (s.level_pore + level_of[lab]);
+    dark.setTo(255, (s.labels == lab) & (smooth < thr));
+  }
+  cv::morphologyEx(dark, dark, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_CROSS, cv::Size(3, 3)));
+  cv::Mat cc, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(dark, cc, stats, centroids, 8, CV_32S);
+  std::vector<std::uint8_t> keep(n, 0);
+  for (int i = 1; i < n; ++i) keep[i] = stats.at<int>(i, cv::CC_STAT_AREA) >= opt.min_pore_area;
+  for (int r = 0; r < H; ++r) {
+    const int* c = cc.ptr<int>(r);
+    auto* l = s.labels.ptr<std::uint8_t>(r);
+    for (int x = 0; x < W; ++x)
+      if (keep[c[x]]) l[x] = kPore;
+  }
+  return s;
+}
+
+double label_iou(const cv::Mat& a, const cv::Mat& b, int label) {
+  TBC_VERIFY(a.size() == b.size() && a.type() == CV_8UC1 && b.type() == CV_8UC1, "label_iou: masks of different size");
+  const cv::Mat ma = a == label, mb = b == label;
+  const double inter = cv::countNonZero(ma & mb), uni = cv::countNonZero(ma | mb);
+  return uni > 0 ? inter / uni : 1.0;
+}
+
+}  // namespace tbc

@@ -1,0 +1,63 @@
+// Segmentation of synthetic SEM images against their ground truth (issue 5 tolerances):
+// per-layer IoU >= 0.97 on clean images and >= 0.93 at realistic noise, mean TGO thickness within
+// 2 px, TC porosity within 1 % (absolute). Images are 512 x 512 so the suite stays fast.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tbc/core/errors.hpp"
+#include "tbc/core/packing.hpp"
+#include "tbc/image/sem_report.hpp"
+#include "tbc/image/sem_segment.hpp"
+#include "tbc/image/synthetic_sem.hpp"
+
+namespace {
+
+struct Case {
+  const char* name;
+  bool rough;
+  double noise, drift;
+  double min_iou;  // issue 5: 0.97 clean, 0.93 at realistic noise
+};
+
+class SyntheticSegmentation : public ::testing::TestWithParam<Case> {};
+
+TEST_P(SyntheticSegmentation, MatchesTruth) {
+  const Case c = GetParam();
+  tbc::SyntheticSemOptions o;
+  o.rough = c.rough;
+  o.noise_sigma = c.noise;
+  o.drift = c.drift;
+  o.seed = 7;
+  const auto syn = tbc::make_synthetic_sem(o);
+  const auto seg = tbc::segment_sem(syn.image);
+  const double px = 1.0;  // measure in pixels
+  const auto m = tbc::measure_segmentation(seg, px);
+  for (int l = tbc::kBondCoat; l <= tbc::kTopCoat; ++l) {
+    const double iou = tbc::label_iou(seg.labels, syn.truth, l);
+    std::printf("[ %s ] label %d IoU %.4f\n", c.name, l, iou);
+    EXPECT_GE(iou, c.min_iou) << c.name << " label " << l;
+  }
+  std::printf("[ %s ] pore IoU %.4f, TGO %.2f px (truth %.2f), porosity %.4f (truth %.4f), method %s\n", c.name,
+              tbc::label_iou(seg.labels, syn.truth, tbc::kPore), m.tgo_thickness_mean, o.tgo_thickness, m.tc_porosity,
+              syn.tc_porosity, seg.bc_tgo_method.c_str());
+  EXPECT_NEAR(m.tgo_thickness_mean, o.tgo_thickness, 2.0);  // issue 5: within 2 px
+  EXPECT_NEAR(m.tc_porosity, syn.tc_porosity, 0.01);        // issue 5: within 1 % (absolute)
+}
+
+INSTANTIATE_TEST_SUITE_P(Issue5, SyntheticSegmentation,
+                         ::testing::Values(Case{"clean_sine", false, 0, 0, 0.97}, Case{"clean_rough", true, 0, 0, 0.97},
+                                           Case{"noisy_sine", false, 15, 0.1, 0.93}, Case{"noisy_rough", true, 15, 0.1, 0.93}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(SyntheticSem, DeterministicBySeed) {
+  tbc::SyntheticSemOptions o;
+  o.noise_sigma = 10;
+  const auto a = tbc::make_synthetic_sem(o), b = tbc::make_synthetic_sem(o);
+  EXPECT_EQ(cv::countNonZero(a.image != b.image), 0);
+  o.seed = 2;
+  const auto c = tbc::make_synthetic_sem(o);
+  EXPECT_GT(cv::countNonZero(a.image != c.image), 0);
+}
+
+}  // namespace
