@@ -152,7 +152,12 @@ std::vector<int> top_coat_path(const cv::Mat& smooth_t, double level_tc, std::op
     for (int v = 0; v < 256; ++v)
       if (std::min(std::abs(v - level_tc), std::abs(v - *below)) > 0.5 * t) ctc[v] = crest[v] = 1.0f;
   } else {
-    for (int v = 0; v < 256; ++v) crest[v] = 1.0f - ctc[v];
+    // One-sided first fit: a top coat holds pores and grey inclusions, the layers under it hold
+    // almost nothing top-coat-bright, so dark pixels above the path weigh 0.3 of bright ones below.
+    for (int v = 0; v < 256; ++v) {
+      crest[v] = 1.0f - ctc[v];
+      ctc[v] *= 0.3f;
+    }
   }
   cv::Mat cost(W, H, CV_32FC1, cv::Scalar(kInf));
   std::vector<float> pa(H + 1), pb(H + 1);
@@ -169,11 +174,16 @@ std::vector<int> top_coat_path(const cv::Mat& smooth_t, double level_tc, std::op
   return best_path(cost, opt.max_step, static_cast<float>(opt.step_penalty));
 }
 
-double median_of(std::vector<std::uint8_t> v) {
-  if (v.empty()) return 0;
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
+/// Most frequent grey level (histogram smoothed over 7 levels): robust to pores and inclusions.
+double mode_of(const std::vector<std::uint8_t>& v) {
+  std::vector<double> h(256, 0), hs(256, 0);
+  for (auto x : v) h[x] += 1;
+  for (int i = 0; i < 256; ++i)
+    for (int d = -3; d <= 3; ++d)
+      if (i + d >= 0 && i + d < 256) hs[i] += h[i + d];
+  return static_cast<double>(std::max_element(hs.begin(), hs.end()) - hs.begin());
 }
+
 
 }  // namespace
 
@@ -186,12 +196,12 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
   s.otsu = multi_otsu(smooth, std::min(opt.classes, 256));
   s.level_pore = s.otsu.class_means.front();
 
-  // Layer levels: the top and bottom bands of the image are top coat and bond coat.
+  // Layer levels: the most frequent grey of the top and bottom bands (top coat, bond coat).
   const int band = std::max(2, H / 10);
   auto band_median = [&](int r0, int r1) {
     std::vector<std::uint8_t> v;
     for (int r = std::max(0, r0); r < std::min(H, r1); ++r) v.insert(v.end(), smooth.ptr<std::uint8_t>(r), smooth.ptr<std::uint8_t>(r) + W);
-    return median_of(std::move(v));
+    return mode_of(v);
   };
   s.level_tc = band_median(0, band);
   s.level_bc = band_median(H - band, H);
@@ -202,15 +212,20 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
   s.tgo_top = top_coat_path(smooth_t, s.level_tc, std::nullopt, std::clamp(0.5 * std::abs(s.level_tc - s.level_bc), 8.0, 40.0),
                             {}, 0, opt);
 
-  // Oxide level: just below the TGO/TC path (2..4 px, clear of the blurred edge).
+  // Oxide level: the most frequent grey in a strip below the TGO/TC path (from 3 px, clear of the
+  // blurred edge, to 4 % of the height), pores and cracks left out.
   {
     std::vector<std::uint8_t> v;
+    const int depth = std::max(6, H / 25);
     for (int x = 0; x < W; ++x)
-      for (int y = s.tgo_top[x] + 2; y <= std::min(H - 1, s.tgo_top[x] + 4); ++y) v.push_back(smooth_t.ptr<std::uint8_t>(x)[y]);
-    s.level_tgo = median_of(std::move(v));
+      for (int y = s.tgo_top[x] + 3; y <= std::min(H - 1, s.tgo_top[x] + depth); ++y) {
+        const std::uint8_t g = smooth_t.ptr<std::uint8_t>(x)[y];
+        if (g > s.otsu.thresholds.front()) v.push_back(g);  // pores and cracks (darkest class) left out
+      }
+    s.level_tgo = v.empty() ? s.level_bc : mode_of(v);
     // The strip is still blurred towards the top coat: snap to the nearest Otsu class mean (not the
-    // top coat's) when one lies within 25 grey levels.
-    double best = 25;
+    // top coat's) when one lies within 12 grey levels.
+    double best = 12;
     for (double m : s.otsu.class_means)
       if (std::abs(m - s.level_tgo) < best && std::abs(m - s.level_tc) > 10) {
         best = std::abs(m - s.level_tgo);
@@ -225,19 +240,27 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
     s.tgo_top = top_coat_path(smooth_t, s.level_tc, s.level_tgo, std::max(8.0, std::abs(s.level_tc - s.level_tgo)),
                               s.tgo_top, std::max(40, H / 20), opt);
 
-  // Horizontal-edge map: |d/dy| of the denoised image, averaged along x, scaled to [0, 1].
-  cv::Mat edge;
-  cv::Sobel(smooth, edge, CV_32F, 0, 1, 3);
-  edge = cv::abs(edge);
-  const int bw = std::max(3, W / 100) | 1;
-  cv::blur(edge, edge, cv::Size(bw, 1));
-  cv::Mat edge_t;
-  cv::transpose(edge, edge_t);
-
   // Stage 2: BC/TGO below the TGO/TC path.
   const double contrast = std::abs(s.level_tgo - s.level_bc);
   const bool by_intensity = contrast >= 20;
   s.bc_tgo_method = by_intensity ? "intensity+edge" : "edge";
+
+  // Horizontal-edge map: |d/dy| of the denoised image clipped to the oxide and bond-coat grey range
+  // (so that pores and cracks, far darker, give weak edges), averaged along x (an interface line is
+  // long, a pore short), scaled to [0, 1]. Edge-only mode averages over 4 % of the width.
+  cv::Mat edge;
+  {
+    cv::Mat clipped;
+    const double lo = std::min(s.level_tgo, s.level_bc) - 20, hi = std::max(s.level_tgo, s.level_bc) + 20;
+    cv::min(cv::max(smooth, lo), hi, clipped);
+    cv::Sobel(clipped, edge, CV_32F, 0, 1, 3);
+  }
+  edge = cv::abs(edge);
+  const int bw = std::max(3, by_intensity ? W / 100 : W / 25) | 1;
+  cv::blur(edge, edge, cv::Size(bw, 1));
+  cv::Mat edge_t;
+  cv::transpose(edge, edge_t);
+
   // Edge-only mode keeps clear of the blurred TGO/TC edge (smoothing + Sobel reach about 4 sigma).
   const int gap = by_intensity ? 1 : std::max(static_cast<int>(4 * opt.smooth_sigma) + 2, static_cast<int>(opt.edge_gap * H));
   {
