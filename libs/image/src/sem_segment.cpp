@@ -96,6 +96,7 @@ SemImage read_sem_image(const fs::path& path, std::optional<cv::Rect> crop, Orie
 namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
+constexpr double kClip = 10;  // grey levels kept either side of the oxide and bond-coat levels in the edge map
 
 /// Truncated quadratic misfit of each grey level to `level`, in [0, 1] (1 beyond `t` grey levels).
 std::vector<float> misfit_lut(double level, double t) {
@@ -245,13 +246,13 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
   const bool by_intensity = contrast >= 20;
   s.bc_tgo_method = by_intensity ? "intensity+edge" : "edge";
 
-  // Horizontal-edge map: |d/dy| of the denoised image clipped to the oxide and bond-coat grey range
+  // Horizontal-edge map: |d/dy| of the denoised image clipped to the oxide and bond-coat grey range +- kClip
   // (so that pores and cracks, far darker, give weak edges), averaged along x (an interface line is
   // long, a pore short), scaled to [0, 1]. Edge-only mode averages over 4 % of the width.
   cv::Mat edge;
   {
     cv::Mat clipped;
-    const double lo = std::min(s.level_tgo, s.level_bc) - 20, hi = std::max(s.level_tgo, s.level_bc) + 20;
+    const double lo = std::min(s.level_tgo, s.level_bc) - kClip, hi = std::max(s.level_tgo, s.level_bc) + kClip;
     cv::min(cv::max(smooth, lo), hi, clipped);
     cv::Sobel(clipped, edge, CV_32F, 0, 1, 3);
   }
