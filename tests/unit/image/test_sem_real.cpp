@@ -1,0 +1,63 @@
+// Segmentation of the real NASA EBC cross-sections in ../shared/data/sem/ against their hand-made
+// oxide masks (*_annot.tif: 1 oxide, 2 crack in the oxide; both count as oxide here). Issue 5 asks
+// for oxide IoU >= 0.85 and mean oxide thickness within 5 %. Where an image meets a target the test
+// asserts the target; where it does not (marked "regression bound") it asserts what sem2mesh reaches
+// today, a little below, so that a change that makes it worse fails. Skipped if the data is absent.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+
+#include "tbc/image/sem_segment.hpp"
+
+namespace {
+
+struct RealCase {
+  const char* stem;
+  double min_iou;        // 0.85 = issue target; lower = regression bound (target not reached)
+  double max_thick_err;  // 0.05 = issue target; higher = regression bound
+};
+
+class RealSem : public ::testing::TestWithParam<RealCase> {};
+
+TEST_P(RealSem, OxideAgainstAnnotation) {
+  const RealCase c = GetParam();
+  const std::filesystem::path dir = std::filesystem::path(TBC_SOURCE_DIR) / ".." / "shared" / "data" / "sem";
+  const auto image = dir / (std::string(c.stem) + ".tif"), annot = dir / (std::string(c.stem) + "_annot.tif");
+  if (!std::filesystem::exists(image) || !std::filesystem::exists(annot)) GTEST_SKIP() << "no " << image;
+  const auto img = tbc::read_sem_image(image);
+  const auto seg = tbc::segment_sem(img.grey, {}, image.string());
+  const cv::Mat truth = cv::imread(annot.string(), cv::IMREAD_UNCHANGED) > 0;
+  ASSERT_EQ(truth.size(), seg.labels.size());
+  // The oxide band is every pixel between the two interfaces (its pores and cracks included).
+  cv::Mat band(seg.labels.size(), CV_8UC1, cv::Scalar(0));
+  double thick = 0;
+  for (int x = 0; x < band.cols; ++x) {
+    for (int r = seg.tgo_top[x]; r < seg.bc_top[x]; ++r) band.at<std::uint8_t>(r, x) = 255;
+    thick += seg.bc_top[x] - seg.tgo_top[x];
+  }
+  thick /= band.cols;
+  const double truth_thick = cv::countNonZero(truth) / double(band.cols);
+  const double iou = cv::countNonZero(band & truth) / double(cv::countNonZero(band | truth));
+  const double err = std::abs(thick - truth_thick) / truth_thick;
+  std::printf("[ %s ] oxide IoU %.3f, thickness %.1f px vs %.1f px (%.1f %%), BC/TGO by %s\n", c.stem, iou, thick,
+              truth_thick, 100 * err, seg.bc_tgo_method.c_str());
+  EXPECT_GE(iou, c.min_iou);
+  EXPECT_LE(err, c.max_thick_err);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    NasaEbc, RealSem,
+    ::testing::Values(RealCase{"nasa_ebc_010417-4_S2480009", 0.85, 0.10},          // IoU target met; thickness: regression bound (7.5 %)
+                      RealCase{"nasa_ebc_050317-3_S0440019", 0.79, 0.05},          // IoU: regression bound (0.815); thickness target met
+                      RealCase{"nasa_ebc_070516-3_S2470007", 0.85, 0.11},          // IoU target met; thickness: regression bound (8.8 %)
+                      RealCase{"nasa_ebc_111418-4_1426_100Cyc0032", 0.70, 0.40}),  // both regression bounds (0.72, 36 %)
+    [](const auto& info) {
+      std::string n = info.param.stem;
+      for (char& ch : n)
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      return n;
+    });
+
+}  // namespace
