@@ -40,10 +40,15 @@ ProfileStats profile_stats(const std::vector<int>& rows, double pixel_size) {
   int best_k = 0;
   for (int k = 1; k <= n / 2; ++k) {
     double re = 0, im = 0;
-    const double w = 2 * M_PI * k / n;
+    // exp(-i w j) by rotation (a multiply per term instead of two trig calls)
+    const double w = 2 * M_PI * k / n, cw = std::cos(w), sw = std::sin(w);
+    double c = 1, sn = 0;
     for (int i = 0; i < n; ++i) {
-      re += d[i] * std::cos(w * i);
-      im -= d[i] * std::sin(w * i);
+      re += d[i] * c;
+      im -= d[i] * sn;
+      const double c2 = c * cw - sn * sw;
+      sn = sn * cw + c * sw;
+      c = c2;
     }
     const double power = re * re + im * im;
     if (power > best) {
@@ -162,8 +167,9 @@ void write_sem_outputs(const SemOutputPaths& out, const SemImage& img, const Seg
   const cv::Mat overlay = make_overlay(img.grey, s);
   // Encode to memory, then write each through the atomic helpers.
   std::vector<std::uint8_t> mask_png, overlay_png;
-  if (!cv::imencode(".png", s.labels, mask_png)) throw IoError(out.mask.string() + ": PNG encoding failed");
-  if (!cv::imencode(".png", overlay, overlay_png)) throw IoError(out.overlay.string() + ": PNG encoding failed");
+  const std::vector<int> fast = {cv::IMWRITE_PNG_COMPRESSION, 1};
+  if (!cv::imencode(".png", s.labels, mask_png, fast)) throw IoError(out.mask.string() + ": PNG encoding failed");
+  if (!cv::imencode(".png", overlay, overlay_png, fast)) throw IoError(out.overlay.string() + ": PNG encoding failed");
   write_text_atomic(out.mask, std::string(mask_png.begin(), mask_png.end()));
   write_text_atomic(out.interfaces, csv.str());
   write_text_atomic(out.overlay, std::string(overlay_png.begin(), overlay_png.end()));

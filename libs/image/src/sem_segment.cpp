@@ -266,7 +266,7 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
   const int gap = by_intensity ? 1 : std::max(static_cast<int>(4 * opt.smooth_sigma) + 2, static_cast<int>(opt.edge_gap * H));
   {
     std::vector<float> allowed;
-    for (int x = 0; x < W; ++x) {
+    for (int x = 0; x < W; x += std::max(1, W / 512)) {  // a sample of columns is enough for percentiles
       const float* e = edge_t.ptr<float>(x);
       for (int y = std::min(H - 1, s.tgo_top[x] + gap); y < H; ++y) allowed.push_back(e[y]);
     }
