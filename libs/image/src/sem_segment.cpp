@@ -107,16 +107,18 @@ std::vector<float> misfit_lut(double level, double t) {
 
 /// Minimum-cost path through `cost` (W rows = columns of the image, H entries = rows), one row per
 /// column, moving at most `max_step` between neighbours at `penalty` per pixel of jump.
-std::vector<int> best_path(const cv::Mat& cost, int max_step, float penalty) {
+/// `back` is a workspace (W x H bytes), reused between calls to spare the allocation.
+std::vector<int> best_path(const cv::Mat& cost, int max_step, float penalty, cv::Mat& back) {
   const int W = cost.rows, H = cost.cols;
   std::vector<float> acc(cost.ptr<float>(0), cost.ptr<float>(0) + H), next(H);
-  cv::Mat back(W, H, CV_8SC1, cv::Scalar(0));
+  back.create(W, H, CV_8SC1);
   for (int x = 1; x < W; ++x) {
     const float* c = cost.ptr<float>(x);
     auto* b = back.ptr<std::int8_t>(x);
     for (int y = 0; y < H; ++y) {
       if (c[y] == kInf) {
         next[y] = kInf;
+        b[y] = 0;
         continue;
       }
       float best = kInf;
@@ -144,7 +146,8 @@ std::vector<int> best_path(const cv::Mat& cost, int max_step, float penalty) {
 /// TGO/TC path: minimises the misfit to the top-coat level above it and, below it, to `below`
 /// (or, without it, one minus the top-coat misfit). With `around`, only rows within `window` of it.
 std::vector<int> top_coat_path(const cv::Mat& smooth_t, double level_tc, std::optional<double> below, double t,
-                               const std::vector<int>& around, int window, const SegmentOptions& opt) {
+                               const std::vector<int>& around, int window, const SegmentOptions& opt, cv::Mat& cost,
+                               cv::Mat& back) {
   const int W = smooth_t.rows, H = smooth_t.cols;
   std::vector<float> ctc = misfit_lut(level_tc, t), crest(256);
   if (below) {
@@ -160,7 +163,7 @@ std::vector<int> top_coat_path(const cv::Mat& smooth_t, double level_tc, std::op
       ctc[v] *= 0.3f;
     }
   }
-  cv::Mat cost(W, H, CV_32FC1, cv::Scalar(kInf));
+  cost.create(W, H, CV_32FC1);
   std::vector<float> pa(H + 1), pb(H + 1);
   for (int x = 0; x < W; ++x) {
     const auto* p = smooth_t.ptr<std::uint8_t>(x);
@@ -169,10 +172,11 @@ std::vector<int> top_coat_path(const cv::Mat& smooth_t, double level_tc, std::op
       pb[y + 1] = pb[y] + crest[p[y]];
     }
     float* c = cost.ptr<float>(x);
+    std::fill(c, c + H, kInf);
     const int lo = around.empty() ? 1 : std::max(1, around[x] - window), hi = around.empty() ? H - 2 : std::min(H - 2, around[x] + window);
     for (int y = lo; y <= hi; ++y) c[y] = pa[y] + (pb[H] - pb[y]);
   }
-  return best_path(cost, opt.max_step, static_cast<float>(opt.step_penalty));
+  return best_path(cost, opt.max_step, static_cast<float>(opt.step_penalty), back);
 }
 
 /// Most frequent grey level (histogram smoothed over 7 levels): robust to pores and inclusions.
@@ -206,12 +210,13 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
   };
   s.level_tc = band_median(0, band);
   s.level_bc = band_median(H - band, H);
+  cv::Mat cost, back;  // path workspaces, reused by the three paths
   cv::Mat smooth_t;  // columns as contiguous rows
   cv::transpose(smooth, smooth_t);
 
   // Stage 1: TGO/TC, the top-coat level against everything that is not top-coat-like.
   s.tgo_top = top_coat_path(smooth_t, s.level_tc, std::nullopt, std::clamp(0.5 * std::abs(s.level_tc - s.level_bc), 8.0, 40.0),
-                            {}, 0, opt);
+                            {}, 0, opt, cost, back);
 
   // Oxide level: the most frequent grey in a strip below the TGO/TC path (from 3 px, clear of the
   // blurred edge, to 4 % of the height), pores and cracks left out.
@@ -239,7 +244,7 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
   // the midpoint grey level (the first, one-sided fit places it nearer the top coat).
   if (std::abs(s.level_tc - s.level_tgo) >= 20)
     s.tgo_top = top_coat_path(smooth_t, s.level_tc, s.level_tgo, std::max(8.0, std::abs(s.level_tc - s.level_tgo)),
-                              s.tgo_top, std::max(40, H / 20), opt);
+                              s.tgo_top, std::max(40, H / 20), opt, cost, back);
 
   // Stage 2: BC/TGO below the TGO/TC path.
   const double contrast = std::abs(s.level_tgo - s.level_bc);
@@ -282,12 +287,13 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
     auto cox = misfit_lut(s.level_tgo, t), cbc = misfit_lut(s.level_bc, t);
     for (int v = 0; v < 256; ++v)  // pores and cracks weigh the same in oxide and bond coat
       if (std::min(std::abs(v - s.level_tgo), std::abs(v - s.level_bc)) > 0.5 * t) cox[v] = cbc[v] = 1.0f;
-    cv::Mat cost(W, H, CV_32FC1, cv::Scalar(kInf));
+    cost.create(W, H, CV_32FC1);
     std::vector<float> pa(H + 1), pb(H + 1);
     for (int x = 0; x < W; ++x) {
       const auto* p = smooth_t.ptr<std::uint8_t>(x);
       const float* e = edge_t.ptr<float>(x);
       float* c = cost.ptr<float>(x);
+      std::fill(c, c + H, kInf);
       for (int y = 0; y < H; ++y) {
         pa[y + 1] = pa[y] + cox[p[y]];
         pb[y + 1] = pb[y] + cbc[p[y]];
@@ -298,7 +304,7 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
         c[y] = by_intensity ? (pa[y] - pa[s.tgo_top[x]]) + (pb[H] - pb[y]) - reward : -reward;
       }
     }
-    s.bc_top = best_path(cost, opt.max_step, static_cast<float>(by_intensity ? opt.step_penalty : 0.25 * opt.edge_weight * opt.step_penalty));
+    s.bc_top = best_path(cost, opt.max_step, static_cast<float>(by_intensity ? opt.step_penalty : 0.25 * opt.edge_weight * opt.step_penalty), back);
     double on_path = 0;
     for (int x = 0; x < W; ++x) on_path += std::min(1.0f, edge_t.ptr<float>(x)[s.bc_top[x]] * scale);
     on_path /= W;
