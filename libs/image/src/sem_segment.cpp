@@ -96,6 +96,10 @@ SemImage read_sem_image(const fs::path& path, std::optional<cv::Rect> crop, Orie
 namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
+constexpr float kEdgeFloor = 1.0f;  // Sobel units: least median edge response used in the contrast
+// Edge-only BC/TGO needs this contrast: two-layer test images without oxide reach at most 3.2 (noise
+// 2-20 grey, 64-1024 px), the NASA EBC oxide lines 5.1-11.6.
+constexpr double kMinEdgeContrast = 4.0;
 constexpr double kClip = 10;  // grey levels kept either side of the oxide and bond-coat levels in the edge map
 
 /// Truncated quadratic misfit of each grey level to `level`, in [0, 1] (1 beyond `t` grey levels).
@@ -308,15 +312,17 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
     double on_path = 0;
     for (int x = 0; x < W; ++x) on_path += std::min(1.0f, edge_t.ptr<float>(x)[s.bc_top[x]] * scale);
     on_path /= W;
-    s.bc_tgo_edge_contrast = median_edge > 0 ? on_path / median_edge : (on_path > 0 ? 1e3 : 0);
+    // Against the median edge, floored at one Sobel unit (1/8 grey level per pixel) so that a
+    // noise-free flat layer (median 0) does not make a quantisation step look like a boundary.
+    s.bc_tgo_edge_contrast = on_path / std::max(median_edge, static_cast<double>(kEdgeFloor * scale));
     double thick = 0;
     for (int x = 0; x < W; ++x) thick += s.bc_top[x] - s.tgo_top[x];
     thick /= W;
-    if ((!by_intensity && s.bc_tgo_edge_contrast < 5.0) || thick < 1.0)
+    if ((!by_intensity && s.bc_tgo_edge_contrast < kMinEdgeContrast) || thick < 1.0)
       throw InputError(source + ": no TGO found: below the top coat (grey " + std::to_string(int(s.level_tc)) +
                        ") the layer has one grey level (" + std::to_string(int(s.level_tgo)) + " vs bond coat " +
                        std::to_string(int(s.level_bc)) + ") and no bond-coat/oxide boundary line (edge contrast " +
-                       std::to_string(s.bc_tgo_edge_contrast) + ", need 5)");
+                       std::to_string(s.bc_tgo_edge_contrast) + ", need 4)");
   }
 
   // Labels from the two paths, then pores: dark components (opened 3x3, area >= min) in each layer.

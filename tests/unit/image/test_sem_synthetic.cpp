@@ -61,3 +61,28 @@ TEST(SyntheticSem, DeterministicBySeed) {
 }
 
 }  // namespace
+
+namespace {
+
+// Two layers and no oxide (top coat 200 over bond coat 150, Gaussian noise): "no TGO found".
+TEST(SyntheticSem, TwoLayersWithoutOxideAreRefused) {
+  for (int n : {64, 256, 512})
+    for (double sigma : {2.0, 8.0, 20.0}) {
+      cv::Mat m(n, n, CV_32FC1, cv::Scalar(150));
+      m(cv::Rect(0, 0, n, n * 45 / 100)).setTo(200);
+      cv::Mat noise(n, n, CV_32FC1);
+      cv::RNG rng(n + int(sigma));
+      rng.fill(noise, cv::RNG::NORMAL, 0, sigma);
+      m += noise;
+      cv::Mat g;
+      m.convertTo(g, CV_8U);
+      try {
+        tbc::segment_sem(g, {}, "two_layers");
+        ADD_FAILURE() << "no error for n = " << n << ", sigma = " << sigma;
+      } catch (const tbc::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("two_layers: no TGO found"), std::string::npos) << e.what();
+      }
+    }
+}
+
+}  // namespace
