@@ -1,0 +1,184 @@
+// post: results after a run; for now the finite-element reference of the analytic TBC cell.
+//
+// Description:
+//   Subcommands (more join as issue 6 lands):
+//     fem-deck         writes the CalculiX deck of the reference cell (conventions.md, case 3):
+//                      mapped structured mesh, temperature-dependent materials from a TOML table,
+//                      the thermal cycle, Norton creep above 700 degC (or none), no TGO growth.
+//     fem-probes       reads CalculiX's .dat and writes the stress histories at the probes P1..P6
+//                      and their values at the cycle points A..D (docs/formats.md, fem probe JSON).
+//     fem-convergence  compares fem_probes files of a mesh refinement (relative changes).
+//
+// Usage:
+//   post fem-deck --reference-cell --materials M.toml --element-size H [--no-creep] [--plane stress|strain]
+//                 [--element quad8r|quad8|quad4] [--probes reference|NAME:X:Y,...] -o cell.inp
+//   post fem-probes cell.dat [--deck cell.inp] [--probes reference|NAME:X:Y,...] -o fem_probes.json
+//   post fem-convergence a.json b.json c.json... -o convergence.json
+//
+// Sample runs:
+//   post fem-deck --reference-cell --materials data/materials/tbc_paper.toml --element-size 0.5e-6 -o cell.inp
+//   ccx cell        # CalculiX 2.20 writes cell.dat
+//   post fem-probes cell.dat -o fem_probes.json
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tbc/core/atomic_file.hpp"
+#include "tbc/core/errors.hpp"
+#include "tbc/core/log.hpp"
+#include "tbc/core/summary.hpp"
+#include "tbc/core/version.hpp"
+#include "tbc/fem/deck_writer.hpp"
+#include "tbc/materials/material_file.hpp"
+
+namespace {
+
+struct DeckArgs {
+  bool reference_cell = false;
+  std::string materials = tbc::kDefaultMaterialsFile;
+  double element_size = 0.5e-6;
+  bool no_creep = false;
+  std::string plane = "stress", element = "quad8r", probes = "reference", output;
+  double cetol = 1e-5, ramp_increment = 2.0, dwell_increment = 1800.0, dwell = 36000.0;
+};
+
+struct ProbeArgs {
+  std::string dat, deck, probes = "reference", output;
+};
+
+struct ConvergenceArgs {
+  std::vector<std::string> inputs;
+  std::string output;
+};
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw tbc::IoError(path + ": cannot open");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int run_fem_deck(const DeckArgs& a) {
+  if (!a.reference_cell) throw tbc::InputError("fem-deck: give --reference-cell (the only geometry so far)");
+  if (!(a.element_size > 0)) throw tbc::InputError("--element-size: expected a positive length in metres");
+  if (!(a.dwell >= 0)) throw tbc::InputError("--dwell: expected a time >= 0 (s)");
+  if (!(a.cetol > 0) || !(a.ramp_increment > 0) || !(a.dwell_increment > 0))
+    throw tbc::InputError("--cetol, --ramp-increment and --dwell-increment must be > 0");
+  tbc::check_output_path(a.output, "-o");
+  const tbc::MaterialSet materials = tbc::read_material_set(a.materials);
+  const tbc::fem::CellGeometry g = tbc::fem::reference_cell_geometry();
+  const auto kind = a.element == "quad8" ? tbc::fem::ElementKind::kQuad8
+                    : a.element == "quad4" ? tbc::fem::ElementKind::kQuad4
+                                           : tbc::fem::ElementKind::kQuad8Reduced;
+  const tbc::fem::CellMesh mesh = tbc::fem::build_cell_mesh(g, a.element_size, kind);
+  tbc::fem::DeckOptions opt;
+  opt.plane_strain = a.plane == "strain";
+  opt.element = kind;
+  opt.creep = !a.no_creep;
+  opt.cycle.dwell_time = a.dwell;
+  opt.cetol = a.cetol;
+  opt.ramp_increment = a.ramp_increment;
+  opt.dwell_increment = a.dwell_increment;
+  opt.probes = tbc::fem::parse_probes(a.probes, "--probes");
+  opt.element_size = a.element_size;
+  opt.description = "reference cell (conventions.md case 3), element size " + std::to_string(a.element_size * 1e6) +
+                    " um, written by post " + tbc::version();
+  tbc::write_text_atomic(a.output, tbc::fem::write_calculix_deck(g, mesh, materials, opt));
+  tbc::log_info("deck: " + std::to_string(mesh.elements.size()) + " " + tbc::fem::element_type_name(kind, opt.plane_strain) +
+                " elements, " + std::to_string(mesh.nodes.size()) + " nodes, " + (opt.creep ? "creep" : "no creep") + " -> " + a.output);
+  return tbc::kExitOk;
+}
+
+int run_fem_probes(const ProbeArgs& a) {
+  tbc::check_output_path(a.output, "-o");
+  const auto probes = tbc::fem::parse_probes(a.probes, "--probes");
+  std::string deck = a.deck;
+  if (deck.empty()) deck = std::filesystem::path(a.dat).replace_extension(".inp").string();
+  nlohmann::json model = nullptr;
+  if (std::filesystem::exists(deck)) model = tbc::fem::read_deck_model(read_text(deck));
+  else if (!a.deck.empty()) throw tbc::InputError("--deck " + a.deck + ": file does not exist");
+  tbc::fem::ThermalCycle cycle;
+  if (model.is_object() && model.contains("cycle")) {
+    const auto& c = model["cycle"];
+    cycle = {c["T_ref"], c["T_hot"], c["heat_time"], c["dwell_time"], c["cool_time"]};
+  }
+  const tbc::fem::CcxDat dat = tbc::fem::read_ccx_dat(a.dat);
+  double lu = tbc::fem::kDeckLengthUnit, su = tbc::fem::kDeckStressUnit;
+  if (model.is_object() && model.contains("length_unit")) lu = model["length_unit"], su = model["stress_unit"];
+  const auto hist = tbc::fem::probe_histories(dat, probes, lu, su);
+  nlohmann::json cp = nlohmann::json::object();
+  for (const auto& p : cycle.points()) cp[p.name] = p.time;
+  nlohmann::json out = {{"format", "tbc-fem-probes"}, {"version", 1}, {"source", a.dat}, {"model", model},
+                        {"cycle_points", cp}, {"interpolation", "per element: polynomial through its in-plane integration points (bilinear 2x2, biquadratic 3x3) evaluated at the probe; mean over the probe layer's elements holding the point"},
+                        {"probes", tbc::fem::probes_to_json(hist, cycle.points())},
+                        {"checks", tbc::fem::stress_checks(hist, cycle.points())}, {"post_version", tbc::version()}};
+  tbc::write_summary(a.output, out);
+  tbc::log_info(std::to_string(hist.size()) + " probes, " + std::to_string(hist.empty() ? 0 : hist[0].time.size()) + " output times -> " + a.output);
+  return tbc::kExitOk;
+}
+
+int run_fem_convergence(const ConvergenceArgs& a) {
+  tbc::check_output_path(a.output, "-o");
+  std::vector<nlohmann::json> runs;
+  for (const auto& f : a.inputs) {
+    auto j = nlohmann::json::parse(read_text(f), nullptr, false);
+    if (j.is_discarded()) throw tbc::InputError(f + ": not valid JSON");
+    runs.push_back(std::move(j));
+  }
+  auto out = tbc::fem::convergence_json(runs);
+  out["inputs"] = a.inputs;
+  tbc::write_summary(a.output, out);
+  tbc::log_info("mesh convergence of " + std::to_string(runs.size()) + " runs -> " + a.output);
+  return tbc::kExitOk;
+}
+
+int post_main(int argc, char** argv) {
+  CLI::App app{"post: results after a run (the finite-element reference of the TBC cell, for now)"};
+  app.require_subcommand(1);
+  bool quiet = false;
+  app.add_flag("-q,--quiet", quiet, "no progress messages");
+
+  DeckArgs d;
+  auto* deck = app.add_subcommand("fem-deck", "write the CalculiX deck of the reference cell");
+  deck->add_flag("--reference-cell", d.reference_cell, "the analytic reference cell (12 x 36 um, conventions.md case 3)");
+  deck->add_option("--materials", d.materials, "materials TOML (docs/formats.md)")->check(CLI::ExistingFile)->capture_default_str();
+  deck->add_option("--element-size", d.element_size, "element size [m]")->capture_default_str();
+  deck->add_flag("--no-creep", d.no_creep, "elastic + thermal expansion only (*STATIC steps)");
+  deck->add_option("--plane", d.plane, "2D model")->check(CLI::IsMember({"stress", "strain"}))->capture_default_str();
+  deck->add_option("--element", d.element, "quad8r (CPS8R/CPE8R), quad8, quad4")->check(CLI::IsMember({"quad8r", "quad8", "quad4"}))->capture_default_str();
+  deck->add_option("--probes", d.probes, "reference (P1..P6) or NAME:X:Y,... [m]")->capture_default_str();
+  deck->add_option("--cetol", d.cetol, "creep strain tolerance per increment (*VISCO CETOL)")->capture_default_str();
+  deck->add_option("--ramp-increment", d.ramp_increment, "largest increment while heating/cooling [s]")->capture_default_str();
+  deck->add_option("--dwell-increment", d.dwell_increment, "largest increment in the dwell [s]")->capture_default_str();
+  deck->add_option("--dwell", d.dwell, "dwell time [s]")->capture_default_str();
+  deck->add_option("-o,--output", d.output, "deck (.inp)")->required();
+
+  ProbeArgs p;
+  auto* probes = app.add_subcommand("fem-probes", "probe histories from CalculiX's .dat");
+  probes->add_option("dat", p.dat, "CalculiX .dat")->required()->check(CLI::ExistingFile);
+  probes->add_option("--deck", p.deck, "the deck (default: the .dat's name with .inp), for the model description");
+  probes->add_option("--probes", p.probes, "reference (P1..P6) or NAME:X:Y,... [m]")->capture_default_str();
+  probes->add_option("-o,--output", p.output, "probe JSON")->required();
+
+  ConvergenceArgs c;
+  auto* conv = app.add_subcommand("fem-convergence", "relative changes of probe values over a mesh refinement");
+  conv->add_option("inputs", c.inputs, "fem_probes JSON files (any order)")->required()->check(CLI::ExistingFile);
+  conv->add_option("-o,--output", c.output, "convergence JSON")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : tbc::kExitInput;
+  }
+  tbc::set_log_prefix("post");
+  tbc::set_quiet(quiet);
+  if (*deck) return run_fem_deck(d);
+  if (*probes) return run_fem_probes(p);
+  return run_fem_convergence(c);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return tbc::run_tool("post", post_main, argc, argv); }
