@@ -45,3 +45,9 @@ foreach(case_file ${case_files})
     set_tests_properties(cli.${tool}.${name} PROPERTIES LABELS cli)
   endforeach()
 endforeach()
+
+# pack warns when the oxide is thinner than three particle diameters (and still writes the packing).
+add_test(NAME cli.pack.warns_thin_oxide
+         COMMAND $<TARGET_FILE:pack> --reference-cell --particles 150 -o ${CMAKE_CURRENT_BINARY_DIR}/thin_oxide.h5)
+set_tests_properties(cli.pack.warns_thin_oxide PROPERTIES LABELS cli
+                     PASS_REGULAR_EXPRESSION "warning: the TGO is .* less than three particle diameters")

@@ -80,7 +80,7 @@ std::unique_ptr<tbc::Domain> make_domain(const Args& a, const CLI::App& app) {
   return tbc::make_rectangle_domain(a.width, a.height, std::uint8_t(a.label));
 }
 
-nlohmann::json summary_of(const tbc::Packing& p, double seconds) {
+nlohmann::json summary_of(const tbc::Packing& p, double seconds, double tgo_thickness) {
   const auto& q = p.quality;
   nlohmann::json layers = nlohmann::json::object();
   for (std::uint8_t l = 1; l <= tbc::kMaxLabel; ++l) {
@@ -112,6 +112,8 @@ nlohmann::json summary_of(const tbc::Packing& p, double seconds) {
           {"domain", p.domain.description},
           {"layers", layers},
           {"boundary_sets", sets},
+          {"tgo_thickness_mean", tgo_thickness},
+          {"tgo_thickness_in_diameters", tgo_thickness / (2 * p.generator.mean_radius)},
           {"seconds", seconds},
           {"peak_rss_mb", tbc::peak_rss_mb()},
           {"version", tbc::version()}};
@@ -172,6 +174,14 @@ int pack_main(int argc, char** argv) {
   opt.bonds.target_coordination = a.coordination;
   tbc::log_info("packing " + domain->info().description);
   tbc::Packing p = tbc::make_packing(*domain, opt);
+  const double tgo = tbc::mean_layer_thickness(*domain, tbc::kOxide);
+  const double diameter = 2 * p.generator.mean_radius;
+  if (tgo > 0 && tgo < 3 * diameter) {
+    std::ostringstream w;
+    w << "the TGO is " << tgo << " m thick on average, less than three particle diameters (" << 3 * diameter
+      << " m): its stresses will rest on too few discs; use more particles (--particles)";
+    tbc::log_warning(w.str());
+  }
   tbc::write_packing(a.output, p);
   if (!a.vtp.empty()) tbc::write_packing_vtp(a.vtp, p);
   const double seconds = clock.seconds();
@@ -180,7 +190,7 @@ int pack_main(int argc, char** argv) {
     << ", coordination " << p.quality.coordination << ", anisotropy " << p.quality.fabric_anisotropy
     << ", max overlap " << p.quality.max_overlap_ratio << " (" << seconds << " s) -> " << a.output;
   tbc::log_info(m.str());
-  if (!a.summary.empty()) tbc::write_summary(a.summary, summary_of(p, seconds));
+  if (!a.summary.empty()) tbc::write_summary(a.summary, summary_of(p, seconds, tgo));
   return tbc::kExitOk;
 }
 

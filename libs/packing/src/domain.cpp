@@ -116,6 +116,22 @@ class MaskDomain final : public Domain {
 
 }  // namespace
 
+double mean_layer_thickness(const Domain& domain, std::uint8_t label) {
+  constexpr int kColumns = 96, kRows = 2048;
+  const double dy = domain.height() / kRows;
+  double sum = 0;
+  int columns = 0;
+  for (int c = 0; c < kColumns; ++c) {
+    const double x = (c + 0.5) * domain.width() / kColumns;
+    int hits = 0;
+    for (int r = 0; r < kRows; ++r) hits += domain.label_at(x, (r + 0.5) * dy) == label;
+    if (hits == 0) continue;
+    sum += hits * dy;
+    ++columns;
+  }
+  return columns ? sum / columns : 0.0;
+}
+
 double InterfaceCurve::y_at(double x) const {
   return y0 + amplitude * std::cos(2 * std::numbers::pi * x / wavelength + phase);
 }

@@ -219,3 +219,12 @@ TEST(Pack, RefusesADomainTooSmallForADisc) {
   o.rcp.mean_radius = 1e-6;
   EXPECT_THROW(tbc::make_packing(*tbc::make_rectangle_domain(1e-6, 1e-6), o), tbc::InputError);
 }
+
+TEST(Domain, MeanLayerThicknessOfTheReferenceCell) {
+  // Both interfaces are the same cosine 5 um apart vertically: the TGO is 5 um thick in every
+  // column; the sampling (2048 rows over 36 um) resolves it to 0.02 um, i.e. 0.4 %.
+  auto cell = tbc::make_reference_cell_domain();
+  EXPECT_NEAR(tbc::mean_layer_thickness(*cell, tbc::kOxide), 5e-6, 0.02e-6);
+  EXPECT_NEAR(tbc::mean_layer_thickness(*cell, tbc::kBondCoat), 16e-6, 0.02e-6);  // mean of 16 + 5 cos
+  EXPECT_EQ(tbc::mean_layer_thickness(*tbc::make_rectangle_domain(1e-5, 1e-5), tbc::kOxide), 0.0);
+}

@@ -27,6 +27,10 @@ class Domain {
   virtual DomainInfo info() const = 0;
 };
 
+/// Mean thickness [m] of the layer `label` over the columns that hold it, sampled through label_at
+/// (96 columns, 2048 rows); 0 if the domain has no such layer.
+double mean_layer_thickness(const Domain& domain, std::uint8_t label);
+
 /// A rectangle [0, width] x [0, height] of one material.
 std::unique_ptr<Domain> make_rectangle_domain(double width, double height, std::uint8_t label = kBondCoat);
 
