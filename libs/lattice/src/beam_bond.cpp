@@ -45,7 +45,7 @@ BondForces beam_forces_linear(const BeamBond& b, const double* ui, const double*
   const double c = std::cos(b.angle0), s = std::sin(b.angle0);
   const double dx = uj[0] - ui[0], dy = uj[1] - ui[1];
   const double du = c * dx + s * dy - (b.rest_length + b.eigen_axial - b.length0);
-  const double dv = -s * dx + c * dy;  // transverse relative displacement
+  const double dv = -s * dx + c * dy - b.eigen_transverse;  // elastic transverse relative displacement
   const double chord = dv / b.length0;
   return local_to_global(b, du, ui[2] - chord, uj[2] - chord, c, s, b.length0);
 }
@@ -55,7 +55,7 @@ BondForces beam_forces_corotational(const BeamBond& b, double xi, double yi, dou
   const double dx = xj - xi, dy = yj - yi;
   const double L = std::sqrt(dx * dx + dy * dy);
   const double c = dx / L, s = dy / L;
-  const double rot = wrap_angle(std::atan2(dy, dx) - b.angle0);
+  const double rot = wrap_angle(std::atan2(dy, dx) - b.angle0 - b.eigen_transverse / b.length0);
   const double du = L - b.rest_length - b.eigen_axial;
   return local_to_global(b, du, wrap_angle(ti - rot), wrap_angle(tj - rot), c, s, L);
 }
@@ -64,7 +64,7 @@ double beam_energy_corotational(const BeamBond& b, double xi, double yi, double 
                                 double yj, double tj) {
   const double dx = xj - xi, dy = yj - yi;
   const double L = std::sqrt(dx * dx + dy * dy);
-  const double rot = wrap_angle(std::atan2(dy, dx) - b.angle0);
+  const double rot = wrap_angle(std::atan2(dy, dx) - b.angle0 - b.eigen_transverse / b.length0);
   const double du = L - b.rest_length - b.eigen_axial;
   const double t1 = wrap_angle(ti - rot), t2 = wrap_angle(tj - rot);
   const double ka = b.section.E * b.section.A / b.length0, kb = b.section.E * b.section.I / b.length0;
@@ -77,6 +77,7 @@ std::array<double, 36> beam_stiffness(const BeamBond& b) {
   BeamBond z = b;
   z.rest_length = z.length0;
   z.eigen_axial = 0;
+  z.eigen_transverse = 0;
   for (int k = 0; k < 6; ++k) {
     double u[6] = {0, 0, 0, 0, 0, 0};
     u[k] = 1.0;

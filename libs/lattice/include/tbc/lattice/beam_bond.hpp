@@ -25,14 +25,18 @@ BeamSection beam_section(double E_mu, double r_mu, double r_i, double r_j, doubl
 /// mean E_eff = 2 E_i E_j / (E_i + E_j) (exact for axial force and for a constant moment).
 double series_modulus(double E_i, double E_j);
 
-/// Reference geometry and state of one bond. rest_length and eigen_axial may be set by effects
-/// (thermal expansion, creep, growth): the axial strain measure is (L - rest_length - eigen_axial).
+/// Reference geometry and state of one bond. rest_length, eigen_axial and eigen_transverse may be
+/// set by effects (thermal expansion, creep, growth): the axial strain measure is
+/// (L - rest_length - eigen_axial), and the chord rotation is measured from the stress-free chord,
+/// which is turned by eigen_transverse / length0 from the reference direction.
 struct BeamBond {
   int i = 0, j = 0;          ///< end particles
   double length0 = 0;        ///< reference centre distance at assembly [m]
   double angle0 = 0;         ///< reference direction atan2(yj - yi, xj - xi) [rad]
   double rest_length = 0;    ///< stress-free length [m] (= length0 unless an effect changes it)
   double eigen_axial = 0;    ///< extra stress-free elongation set by effects [m]
+  double eigen_transverse = 0;  ///< stress-free transverse displacement of j relative to i, along
+                                ///< the reference normal (angle0 + 90 deg), set by effects [m]
   BeamSection section;
 };
 
