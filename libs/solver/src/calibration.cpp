@@ -79,20 +79,33 @@ std::vector<double> fit_poly(const std::vector<double>& x, const std::vector<dou
 }
 }  // namespace
 
-Calibration calibrate(const Packing& packing, const std::vector<double>& r_mu_samples) {
+Calibration calibrate(const std::vector<Packing>& packings, const std::vector<double>& r_mu_samples) {
   if (r_mu_samples.size() < 5) throw InputError("calibration needs at least 5 r_mu samples");
+  if (packings.empty()) throw InputError("calibration needs at least one packing");
   Calibration cal;
   const double E_mu = 1e9;
   for (double r : r_mu_samples) {
-    const Lattice lat = build_lattice(packing, {{std::uint8_t(packing.layer.empty() ? std::uint8_t(kBondCoat) : packing.layer[0]), {E_mu, r, 1.0}}});
-    const TensileResult t = tensile_test(lat);
+    double nu = 0, ratio = 0;
+    for (const Packing& packing : packings) {
+      const std::uint8_t layer = packing.layer.empty() ? std::uint8_t(kBondCoat) : packing.layer[0];
+      const Lattice lat = build_lattice(packing, {{layer, {E_mu, r, 1.0}}});
+      const TensileResult t = tensile_test(lat);
+      nu += t.nu / double(packings.size());
+      ratio += E_mu / t.E / double(packings.size());
+    }
     cal.samples_r_mu.push_back(r);
-    cal.samples_nu.push_back(t.nu);
-    cal.samples_ratio.push_back(E_mu / t.E);
+    cal.samples_nu.push_back(nu);
+    cal.samples_ratio.push_back(ratio);
   }
+  const Packing& packing = packings.front();
   const int deg = 3;
   cal.P = fit_poly(cal.samples_nu, cal.samples_r_mu, deg);
-  cal.Q = fit_poly(cal.samples_r_mu, cal.samples_ratio, deg);
+  std::vector<double> lr, lq;
+  for (std::size_t k = 0; k < r_mu_samples.size(); ++k) {
+    lr.push_back(std::log(cal.samples_r_mu[k]));
+    lq.push_back(std::log(cal.samples_ratio[k]));
+  }
+  cal.Q = fit_poly(lr, lq, deg);  // E_mu / E_M is close to a power of r_mu: fit in log-log
   cal.nu_min = *std::min_element(cal.samples_nu.begin(), cal.samples_nu.end());
   cal.nu_max = *std::max_element(cal.samples_nu.begin(), cal.samples_nu.end());
   cal.r_mu_min = *std::min_element(r_mu_samples.begin(), r_mu_samples.end());
@@ -102,8 +115,11 @@ Calibration calibrate(const Packing& packing, const std::vector<double>& r_mu_sa
   cal.radius_spread = packing.generator.radius_spread;
   cal.particles = std::int64_t(packing.particles());
   cal.seed = packing.generator.seed;
+  cal.packings = std::int64_t(packings.size());
   return cal;
 }
+
+double q_ratio(const Calibration& cal, double r_mu) { return std::exp(polynomial(cal.Q, std::log(r_mu))); }
 
 MicroMaterial micro_from_macro(const Calibration& cal, double E, double nu, double density) {
   if (!(E > 0)) throw InputError("E = " + std::to_string(E) + ": must be > 0 (Pa)");
@@ -116,22 +132,22 @@ MicroMaterial micro_from_macro(const Calibration& cal, double E, double nu, doub
   }
   MicroMaterial m;
   m.r_mu = polynomial(cal.P, nu);
-  m.E_mu = E * polynomial(cal.Q, m.r_mu);
+  m.E_mu = E * q_ratio(cal, m.r_mu);
   m.density = density;
   return m;
 }
 
 void write_calibration(const std::filesystem::path& path, const Calibration& c) {
   nlohmann::json j;
-  j["description"] = "beam-lattice calibration: r_mu = P(nu), E_mu/E_M = Q(r_mu), polynomial coefficients "
-                     "lowest order first (docs/beam_model.md)";
+  j["description"] = "beam-lattice calibration: r_mu = P(nu) and ln(E_mu/E_M) = Q(ln r_mu), polynomial "
+                     "coefficients lowest order first (docs/beam_model.md)";
   j["P"] = c.P;
   j["Q"] = c.Q;
   j["nu_range"] = {c.nu_min, c.nu_max};
   j["r_mu_range"] = {c.r_mu_min, c.r_mu_max};
   j["samples"] = {{"r_mu", c.samples_r_mu}, {"nu", c.samples_nu}, {"E_mu_over_E", c.samples_ratio}};
   j["packing"] = {{"packing_fraction", c.packing_fraction}, {"coordination", c.coordination},
-                  {"radius_spread", c.radius_spread}, {"particles", c.particles}, {"seed", c.seed},
+                  {"radius_spread", c.radius_spread}, {"particles", c.particles}, {"seed", c.seed}, {"packings", c.packings},
                   {"edges", c.edges}};
   write_text_atomic(path, j.dump(2) + "\n");
 }
@@ -158,6 +174,7 @@ Calibration read_calibration(const std::filesystem::path& path) {
     c.radius_spread = p.at("radius_spread");
     c.particles = p.at("particles");
     c.seed = p.at("seed");
+    c.packings = p.at("packings");
     c.edges = p.at("edges");
     return c;
   } catch (const nlohmann::json::exception& e) {

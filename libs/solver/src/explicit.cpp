@@ -18,7 +18,8 @@ ExplicitSolver::ExplicitSolver(const Lattice& lattice, DofMap map, ExplicitOptio
   const std::size_t nr = std::size_t(map_.reduced);
   mass_.assign(nr, 0.0);
   rot_weight_.assign(nr, 1.0);
-  std::vector<double> row(nr, 0.0);
+  row_.assign(nr, 0.0);
+  std::vector<double>& row = row_;
   for (std::size_t d = 0; d < map_.index.size(); ++d) {
     const auto k = map_.index[d];
     if (k < 0) continue;
@@ -74,6 +75,10 @@ RelaxResult ExplicitSolver::relax(const std::vector<double>& f_ext, double facto
   restrict_to(map_, r_full, r_red);
   RelaxResult res;
   double c = 0;
+  // fictitious DR masses and unit step (the trajectory is not physical, the equilibrium is)
+  const double dt = 2.0 * opt_.safety;
+  std::vector<double> m_dr(nr), inv_m_dr(nr);
+  for (std::size_t k = 0; k < nr; ++k) m_dr[k] = row_[k], inv_m_dr[k] = 1.0 / row_[k];
   auto rel = [&](const std::vector<double>& r) {
     double s = 0;
     for (std::size_t k = 0; k < nr; ++k) s += (rot_weight_[k] * r[k]) * (rot_weight_[k] * r[k]);
@@ -86,11 +91,11 @@ RelaxResult ExplicitSolver::relax(const std::vector<double>& f_ext, double facto
       res.converged = true;
       break;
     }
-    const double a = opt_.damping ? (2.0 - c * dt_) / (2.0 + c * dt_) : 1.0;
-    const double b = opt_.damping ? 2.0 * dt_ / (2.0 + c * dt_) : dt_;
+    const double a = opt_.damping ? (2.0 - c * dt) / (2.0 + c * dt) : 1.0;
+    const double b = opt_.damping ? 2.0 * dt / (2.0 + c * dt) : dt;
     for (std::size_t k = 0; k < nr; ++k) {
-      v_red_[k] = a * v_red_[k] + b * r_red[k] * inv_mass_[k];
-      du[k] = dt_ * v_red_[k];
+      v_red_[k] = a * v_red_[k] + b * r_red[k] * inv_m_dr[k];
+      du[k] = dt * v_red_[k];
       u_red_[k] += du[k];
     }
     r_prev = r_red;
@@ -102,14 +107,14 @@ RelaxResult ExplicitSolver::relax(const std::vector<double>& f_ext, double facto
     double num = 0, den = 0;
     for (std::size_t k = 0; k < nr; ++k) {
       num += -du[k] * (r_red[k] - r_prev[k]);
-      den += du[k] * mass_[k] * du[k];
+      den += du[k] * m_dr[k] * du[k];
     }
-    if (den > 0 && num > 0) c = std::min(2.0 * std::sqrt(num / den), 1.9 / dt_);
+    if (den > 0 && num > 0) c = std::min(2.0 * std::sqrt(num / den), 1.9 / dt);
     res.residual = rel(r_red);
     res.steps = n + 1;
     if (!std::isfinite(res.residual)) {
       std::ostringstream os;
-      os << "explicit solver diverged at step " << n + 1 << " (dt = " << dt_ << " s)";
+      os << "dynamic relaxation diverged at step " << n + 1;
       throw NumericalError(os.str());
     }
     if (progress && (n + 1) % 5000 == 0) progress(n + 1, res.residual);

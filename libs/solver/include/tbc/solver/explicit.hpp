@@ -2,7 +2,9 @@
 // mass m = rho pi r^2 t, rotational inertia m r^2 / 2; coupled DOFs sum their masses).
 // Critical step: dt_c = 2 / omega_max with omega_max^2 bounded by the largest Gershgorin row sum of
 // M^-1 K over all bonds (stiffest bond on the lightest particle); dt = safety * dt_c.
-// Dynamic relaxation: mass-proportional viscous damping c = 2 omega_0 with omega_0 the current
+// Dynamic relaxation (relax) uses fictitious masses m_k = Gershgorin row sum of K (Underwood's
+// mass scaling: every DOF then has omega_max <= 1 at unit step, so rotations no longer set the step)
+// and mass-proportional viscous damping c = 2 omega_0 with omega_0 the current
 // Rayleigh estimate of the lowest active frequency (Underwood's adaptive DR), until the relative
 // residual |f_int + f_ext| / |f_ref| (moments divided by the mean radius) is below a tolerance.
 #pragma once
@@ -52,7 +54,8 @@ class ExplicitSolver {
   const Lattice& lat_;
   DofMap map_;
   ExplicitOptions opt_;
-  std::vector<double> mass_, inv_mass_;  // reduced
+  std::vector<double> mass_, inv_mass_;  // reduced, physical
+  std::vector<double> row_;              // reduced Gershgorin row sums of |K|
   std::vector<double> rot_weight_;       // 1 for translations, 1 / r_mean for rotations (reduced)
   std::vector<double> u_, u_red_, v_red_;
   double dt_ = 0;

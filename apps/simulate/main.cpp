@@ -1,0 +1,99 @@
+// simulate: the beam-lattice mechanics of a packing, quasi-static, implicit or explicit.
+//
+// Description:
+//   Reads a TOML scene (packing, materials per layer, boundary conditions and loads on the named
+//   sets, solver, output times, probes; docs/formats.md "Scene file"), solves each output time and
+//   writes HDF5 frames (displacement, rotation, Zhou stress, von Mises) and probe series
+//   (docs/formats.md "Results file"). `--calibrate` instead runs the tensile tests that map
+//   (E_mu, r_mu) to (E, nu) on a fresh packing and writes the fit (docs/beam_model.md).
+//
+// Usage:
+//   simulate SCENE.toml -o results.h5 [--summary s.json] [-q]
+//   simulate --calibrate [--particles N] [--seed S] [--packings K] -o calibration.json
+//
+// Sample runs:
+//   simulate data/scenes/sim_tension.toml -o tension.h5 --summary tension.json
+//   simulate --calibrate --particles 4000 --seed 1 -o data/calibration/rcp_s0.3.json
+#include <CLI/CLI.hpp>
+#include <sstream>
+
+#include "tbc/core/atomic_file.hpp"
+#include "tbc/core/errors.hpp"
+#include "tbc/core/log.hpp"
+#include "tbc/core/summary.hpp"
+#include "tbc/packing/pack.hpp"
+#include "tbc/scene/run.hpp"
+#include "tbc/solver/calibration.hpp"
+
+namespace {
+
+struct Args {
+  std::string scene, output, summary;
+  bool calibrate = false, quiet = false;
+  std::int64_t particles = 4000;
+  std::uint64_t seed = 1;
+  int packings = 3;
+};
+
+int calibrate(const Args& a) {
+  tbc::PackOptions opt;
+  opt.rcp.particles = a.particles;
+  opt.rcp.seed = a.seed;
+  tbc::log_info("packing " + std::to_string(a.particles) + " discs (10 x 10 um, cut edges), seeds " + std::to_string(a.seed) + ".." + std::to_string(a.seed + a.packings - 1));
+  std::vector<tbc::Packing> pks;
+  for (int k = 0; k < a.packings; ++k) {
+    opt.rcp.seed = a.seed + std::uint64_t(k);
+    pks.push_back(tbc::make_packing(*tbc::make_rectangle_domain(1e-5, 1e-5), opt));
+  }
+  std::vector<double> r_mu;
+  for (int k = 0; k < 12; ++k) r_mu.push_back(0.1 + 0.08 * k);  // 0.1 .. 0.98
+  tbc::Calibration cal = tbc::calibrate(pks, r_mu);
+  cal.edges = "cut";
+  std::ostringstream os;
+  os << "reachable nu: [" << cal.nu_min << ", " << cal.nu_max << "] for r_mu in [" << cal.r_mu_min << ", "
+     << cal.r_mu_max << "]";
+  tbc::log_info(os.str());
+  tbc::write_calibration(a.output, cal);
+  return tbc::kExitOk;
+}
+
+int simulate_main(int argc, char** argv) {
+  CLI::App app{"simulate: beam-lattice mechanics of a packing (SI units)"};
+  Args a;
+  app.add_option("scene", a.scene, "scene file (TOML)");
+  app.add_option("-o,--output", a.output, "results file (HDF5), or the calibration JSON with --calibrate")->required();
+  app.add_option("--summary", a.summary, "summary JSON for scripts");
+  app.add_flag("--calibrate", a.calibrate, "fit the (E, nu) calibration on a fresh packing instead of running a scene");
+  app.add_option("--particles", a.particles, "--calibrate: discs of the calibration packing")->capture_default_str();
+  app.add_option("--seed", a.seed, "--calibrate: random seed of the calibration packing")->capture_default_str();
+  app.add_option("--packings", a.packings, "--calibrate: packings (seeds seed, seed+1, ...) averaged")->capture_default_str();
+  app.add_flag("-q,--quiet", a.quiet, "no progress messages");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : tbc::kExitInput;
+  }
+  tbc::set_log_prefix("simulate");
+  tbc::set_quiet(a.quiet);
+  tbc::check_output_path(a.output, "-o");
+  if (!a.summary.empty()) tbc::check_output_path(a.summary, "--summary");
+  if (a.calibrate) {
+    if (!a.scene.empty()) throw tbc::InputError("--calibrate takes no scene file");
+    if (a.packings < 1) throw tbc::InputError("--packings: expected at least 1");
+    if (a.particles < 100) throw tbc::InputError("--particles " + std::to_string(a.particles) + ": expected at least 100");
+    return calibrate(a);
+  }
+  if (a.scene.empty()) throw tbc::InputError("give a scene file: simulate SCENE.toml -o results.h5");
+  const tbc::Scene scene = tbc::read_scene(a.scene);
+  nlohmann::json summary = tbc::run_scene(scene, a.output);
+  summary["scene"] = a.scene;
+  summary["results"] = a.output;
+  summary["peak_rss_mb"] = tbc::peak_rss_mb();
+  if (!a.summary.empty()) tbc::write_summary(a.summary, summary);
+  tbc::log_info("wrote " + a.output);
+  return tbc::kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return tbc::run_tool("simulate", simulate_main, argc, argv); }

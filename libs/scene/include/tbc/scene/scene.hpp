@@ -1,0 +1,62 @@
+// The scene: what `simulate` runs. Read from TOML (docs/formats.md, "Scene file"); every key is
+// checked, and an unknown key is an InputError "file:line: [table] key: unknown key; did you
+// mean ...?" naming the closest valid key. Paths in the file are relative to the scene file.
+// SI units throughout.
+#pragma once
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tbc/lattice/lattice.hpp"
+#include "tbc/solver/boundary.hpp"
+
+namespace tbc {
+
+/// Macroscopic (E, nu, through the calibration) or microscopic (E_mu, r_mu) material of a layer.
+struct SceneMaterial {
+  std::optional<double> E, nu, E_mu, r_mu;
+  double density = 1000;  ///< [kg/m^3]
+};
+
+/// Load factor over time: constant 1, linear ramp t / end_time, amplitude sin(2 pi t / period),
+/// or a piecewise-linear table (times, values), constant beyond its ends.
+struct TimeFunction {
+  std::string kind = "constant";  ///< constant | ramp | sine | table
+  double period = 1.0;
+  std::vector<double> times, values;
+  double operator()(double t, double end_time) const;
+};
+
+struct Probe {
+  std::string name;
+  double x = 0, y = 0;
+};
+
+struct Scene {
+  std::filesystem::path file;        ///< the scene file itself
+  std::filesystem::path packing;     ///< resolved against the scene's folder
+  std::filesystem::path calibration; ///< empty when every material gives E_mu and r_mu
+  double thickness = 1.0;
+  std::map<std::uint8_t, SceneMaterial> materials;  ///< by layer label
+  std::vector<BoundaryCondition> bcs;
+  std::vector<Load> loads;
+  TimeFunction load_function;
+  std::string solver = "implicit";   ///< implicit | explicit
+  Kinematics kinematics = Kinematics::kLinear;
+  double tolerance = 1e-8;           ///< explicit: relative residual of each relaxed increment
+  double safety = 0.8;               ///< explicit: fraction of the critical time step
+  std::int64_t max_steps = 10'000'000;
+  double end_time = 1.0;             ///< [s]
+  std::vector<double> output_times;  ///< default {end_time}
+  std::vector<Probe> probes;
+};
+
+/// Reads and checks a scene file; InputError (file:line: key: reason) or IoError.
+Scene read_scene(const std::filesystem::path& path);
+
+/// Levenshtein distance; the closest of `valid` to `key` (empty if none is within 3 edits).
+std::string closest_key(const std::string& key, const std::vector<std::string>& valid);
+
+}  // namespace tbc

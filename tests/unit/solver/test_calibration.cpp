@@ -1,0 +1,45 @@
+// Calibration check (issue 3): the stored fit data/calibration/rcp_s0.3.json, averaged over packings of
+// seeds 1-3, gives on a fresh packing of another seed the target E within 2 % and nu within 0.02;
+// a nu outside the reachable range is an InputError.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "tbc/core/errors.hpp"
+#include "tbc/packing/pack.hpp"
+#include "tbc/solver/calibration.hpp"
+
+namespace {
+
+const char* kFile = TBC_SOURCE_DIR "/data/calibration/rcp_s0.3.json";
+
+TEST(Calibration, FreshPackingHitsTargets) {
+  const tbc::Calibration cal = tbc::read_calibration(kFile);
+  tbc::PackOptions opt;
+  opt.rcp.particles = cal.particles;
+  opt.rcp.seed = cal.seed + std::uint64_t(cal.packings) + 10;  // none of the calibration's seeds
+  const tbc::Packing pk = tbc::make_packing(*tbc::make_rectangle_domain(1e-5, 1e-5), opt);
+  for (double nu : {0.15, 0.2, 0.25}) {
+    if (nu < cal.nu_min || nu > cal.nu_max) continue;
+    const double E = 183e9;
+    const tbc::MicroMaterial m = tbc::micro_from_macro(cal, E, nu, 1.0);
+    const tbc::TensileResult t = tbc::tensile_test(tbc::build_lattice(pk, {{tbc::kBondCoat, m}}));
+    std::printf("calibration check, seed %llu: nu target %.2f -> E rel error %.4f, nu %.4f\n",
+                (unsigned long long)opt.rcp.seed, nu, t.E / E - 1, t.nu);
+    EXPECT_NEAR(t.E, E, 0.02 * E) << "nu target " << nu;  // issue 3: within 2 %
+    EXPECT_NEAR(t.nu, nu, 0.02);                           // issue 3: within 0.02
+  }
+}
+
+TEST(Calibration, NuOutsideRangeIsAnError) {
+  const tbc::Calibration cal = tbc::read_calibration(kFile);
+  EXPECT_THROW(tbc::micro_from_macro(cal, 1e9, cal.nu_max + 0.01, 1.0), tbc::InputError);
+  EXPECT_THROW(tbc::micro_from_macro(cal, 1e9, cal.nu_min - 0.01, 1.0), tbc::InputError);
+  // The fit reproduces its own samples (cubic through ~10 smooth points): 1 % on E_mu/E, 0.01 on r_mu.
+  for (std::size_t k = 0; k < cal.samples_nu.size(); ++k) {
+    EXPECT_NEAR(tbc::q_ratio(cal, cal.samples_r_mu[k]), cal.samples_ratio[k], 0.01 * cal.samples_ratio[k]);
+    EXPECT_NEAR(tbc::polynomial(cal.P, cal.samples_nu[k]), cal.samples_r_mu[k], 0.01);
+  }
+}
+
+}  // namespace

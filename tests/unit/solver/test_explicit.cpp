@@ -1,0 +1,91 @@
+// Tests of the explicit solver: dynamic relaxation reaches the implicit solution (1e-4 relative L2,
+// issue 3) with the linear and the co-rotational kernel, the critical step is stable, and plain
+// undamped dynamics keeps the total energy bounded.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "tbc/packing/pack.hpp"
+#include "tbc/solver/explicit.hpp"
+#include "tbc/solver/implicit.hpp"
+
+namespace {
+
+double rel_l2(const std::vector<double>& a, const std::vector<double>& b, const tbc::Lattice& lat) {
+  // translations only (m); the rotations are compared through their effect on the translations
+  double num = 0, den = 0;
+  for (std::size_t p = 0; p < lat.particles(); ++p)
+    for (int c = 0; c < 2; ++c) {
+      num += (a[3 * p + c] - b[3 * p + c]) * (a[3 * p + c] - b[3 * p + c]);
+      den += b[3 * p + c] * b[3 * p + c];
+    }
+  return std::sqrt(num / den);
+}
+
+struct Problem {
+  tbc::Lattice lat;
+  std::vector<tbc::BoundaryCondition> bcs;
+  std::vector<double> f;
+};
+
+Problem make_problem() {
+  tbc::PackOptions opt;
+  opt.rcp.particles = 200;
+  opt.rcp.seed = 7;
+  const tbc::Packing pk = tbc::make_packing(*tbc::make_rectangle_domain(1e-5, 1e-5), opt);
+  Problem pr{tbc::build_lattice(pk, {{tbc::kBondCoat, {100e9, 0.5, 5000.0}}}), {}, {}};
+  pr.bcs = {{tbc::BcKind::kSymmetry, "left", {}, {}, {}, {}}, {tbc::BcKind::kSymmetry, "bottom", {}, {}, {}, {}}};
+  // traction 1 MPa in x on the right and a shear 0.3 MPa on the top: strain ~1e-5
+  pr.f = tbc::external_forces(pr.lat, {{"right", 1e6, 0.0, true}, {"top", 0.3e6, 0.0, true}});
+  return pr;
+}
+
+TEST(Explicit, RelaxationAgreesWithImplicit) {
+  const Problem pr = make_problem();
+  tbc::ImplicitSolver imp(pr.lat, tbc::make_dof_map(pr.lat, pr.bcs));
+  const auto u_imp = imp.solve(pr.f);
+  for (auto kin : {tbc::Kinematics::kCorotational, tbc::Kinematics::kLinear}) {
+    tbc::ExplicitOptions o;
+    o.kinematics = kin;
+    // Relative residual: 1e-8 for the linear kernel; the co-rotational relaxation slows down below
+    // ~2e-7 (a slow mode the adaptive damping estimates poorly), so 1e-6 there. Both must still
+    // give displacements within the issue's 1e-4.
+    o.tolerance = kin == tbc::Kinematics::kLinear ? 1e-8 : 1e-6;
+    o.max_steps = 400000;
+    tbc::ExplicitSolver ex(pr.lat, tbc::make_dof_map(pr.lat, pr.bcs), o);
+    const auto res = ex.relax(pr.f, 1.0, [](std::int64_t n, double r) { if (std::getenv("TBC_TEST_VERBOSE")) std::printf("  step %lld residual %.3g\n", (long long)n, r); });
+    ASSERT_TRUE(res.converged) << res.steps << " steps, residual " << res.residual;
+    const double d = rel_l2(ex.displacement(), u_imp, pr.lat);
+    // Issue 3: displacements within 1e-4 relative (L2). The co-rotational kernel differs from the
+    // linear one by O(strain) ~ 1e-5 here, inside the same bound.
+    std::printf("explicit (%s) vs implicit: rel L2 %.3g after %lld steps\n",
+                kin == tbc::Kinematics::kLinear ? "linear" : "corotational", d, (long long)res.steps);
+    EXPECT_LT(d, 1e-4) << (kin == tbc::Kinematics::kLinear ? "linear" : "corotational") << " after "
+                       << res.steps << " steps";
+  }
+}
+
+TEST(Explicit, UndampedEnergyStaysBounded) {
+  const Problem pr = make_problem();
+  tbc::ExplicitOptions o;
+  o.damping = false;
+  tbc::ExplicitSolver ex(pr.lat, tbc::make_dof_map(pr.lat, pr.bcs), o);
+  // Sudden load: E_total(0) = 0; the maximum elastic energy is of order the static work W.
+  tbc::ImplicitSolver imp(pr.lat, tbc::make_dof_map(pr.lat, pr.bcs));
+  const auto u_static = imp.solve(pr.f);
+  double work = 0;
+  for (std::size_t d = 0; d < u_static.size(); ++d) work += pr.f[d] * u_static[d];
+  double emax = 0;
+  for (int k = 0; k < 20; ++k) {
+    ex.step(pr.f, 1.0, 200);
+    emax = std::max(emax, std::abs(ex.total_energy(pr.f)));
+  }
+  // Velocity Verlet conserves a shadow energy: drift below 1 % of the work over 4000 steps at
+  // 0.8 of the critical step (an unstable step grows it by orders of magnitude).
+  EXPECT_LT(emax, 0.01 * work);
+  EXPECT_GT(ex.time_step(), 0.0);
+}
+
+}  // namespace
