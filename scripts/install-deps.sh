@@ -15,6 +15,7 @@ packages=(
   nlohmann-json3-dev     # summary JSON files
   libgtest-dev libgmock-dev  # tests
   libbenchmark-dev       # benchmarks
+  calculix-ccx           # finite-element reference of the TBC cell (pipelines/fem, tests/unit/fem)
 )
 missing=()
 for p in "${packages[@]}"; do

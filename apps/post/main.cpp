@@ -44,7 +44,7 @@ struct DeckArgs {
 };
 
 struct ProbeArgs {
-  std::string dat, deck, probes = "reference", output;
+  std::string dat, deck, probes = "reference", output, seconds_file, materials;
 };
 
 struct ConvergenceArgs {
@@ -114,6 +114,18 @@ int run_fem_probes(const ProbeArgs& a) {
                         {"cycle_points", cp}, {"interpolation", "per element: polynomial through its in-plane integration points (bilinear 2x2, biquadratic 3x3) evaluated at the probe; mean over the probe layer's elements holding the point"},
                         {"probes", tbc::fem::probes_to_json(hist, cycle.points())},
                         {"checks", tbc::fem::stress_checks(hist, cycle.points())}, {"post_version", tbc::version()}};
+  if (!a.seconds_file.empty()) {
+    std::istringstream in(read_text(a.seconds_file));
+    double seconds = 0;
+    if (!(in >> seconds)) throw tbc::InputError("--seconds-file " + a.seconds_file + ": expected a number of seconds");
+    out["ccx_seconds"] = seconds;
+  }
+  // The flat-trilayer estimate (mean layer thicknesses) at each cycle point, beside the far probes.
+  std::string mat = a.materials;
+  if (mat.empty() && model.is_object() && model.contains("materials")) mat = model["materials"].get<std::string>();
+  if (!mat.empty() && std::filesystem::exists(mat))
+    out["flat_trilayer_estimate"] = tbc::fem::flat_trilayer_json(tbc::fem::reference_cell_geometry(), tbc::read_material_set(mat), cycle,
+                                                                 model.is_object() && model.value("plane", "stress") == "strain");
   tbc::write_summary(a.output, out);
   tbc::log_info(std::to_string(hist.size()) + " probes, " + std::to_string(hist.empty() ? 0 : hist[0].time.size()) + " output times -> " + a.output);
   return tbc::kExitOk;
@@ -160,6 +172,8 @@ int post_main(int argc, char** argv) {
   probes->add_option("dat", p.dat, "CalculiX .dat")->required()->check(CLI::ExistingFile);
   probes->add_option("--deck", p.deck, "the deck (default: the .dat's name with .inp), for the model description");
   probes->add_option("--probes", p.probes, "reference (P1..P6) or NAME:X:Y,... [m]")->capture_default_str();
+  probes->add_option("--seconds-file", p.seconds_file, "file holding the ccx run time [s], copied into the JSON");
+  probes->add_option("--materials", p.materials, "materials TOML for the flat-trilayer estimate (default: the deck's)");
   probes->add_option("-o,--output", p.output, "probe JSON")->required();
 
   ConvergenceArgs c;

@@ -73,20 +73,49 @@ std::vector<CyclePoint> ThermalCycle::points() const {
 }
 
 // ---
-std::vector<double> output_times(const ThermalCycle& c) {
+std::vector<double> output_times(const ThermalCycle& c, bool creep) {
   std::vector<double> t;
-  for (int i = 1; i <= 20; ++i) t.push_back(c.heat_time * i / 20.0);
+  for (int i = 1; i <= 10; ++i) t.push_back(c.heat_time * i / 10.0);
   const double t1 = c.heat_time;
   if (c.dwell_time > 0) {
     for (double d : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0, 2000.0, 5000.0, 10000.0})
-      if (d < c.dwell_time / 2) t.push_back(t1 + d);
+      if (creep && d < c.dwell_time / 2) t.push_back(t1 + d);
     t.push_back(t1 + c.dwell_time / 2);
-    for (double f : {0.6, 0.7, 0.8, 0.9}) t.push_back(t1 + f * c.dwell_time);
+    if (creep)
+      for (double f : {0.6, 0.7, 0.8, 0.9}) t.push_back(t1 + f * c.dwell_time);
     t.push_back(t1 + c.dwell_time);
   }
   const double t2 = t1 + c.dwell_time;
-  for (int i = 1; i <= 20; ++i) t.push_back(t2 + c.cool_time * i / 20.0);
+  for (int i = 1; i <= 10; ++i) t.push_back(t2 + c.cool_time * i / 10.0);
   return t;
+}
+
+// ---
+nlohmann::json flat_trilayer_json(const CellGeometry& g, const MaterialSet& materials, const ThermalCycle& cycle,
+                                  bool plane_strain) {
+  std::vector<const MaterialTable*> layers;
+  std::vector<double> t;
+  nlohmann::json out = {{"model", "flat layers of the mean thicknesses, uniform strain, elastic (no creep)"}};
+  for (std::size_t k = 0; k < g.labels.size(); ++k) {
+    layers.push_back(&materials.by_label(g.labels[k]));
+    double mean = 0;  // trapezoidal rule on 200 intervals
+    for (int i = 0; i <= 200; ++i) {
+      const double x = g.width * i / 200.0;
+      mean += (i == 0 || i == 200 ? 0.5 : 1.0) * (g.y_hi(k, x) - g.y_lo(k, x));
+    }
+    t.push_back(mean / 200.0);
+    out["thickness"][layers.back()->name()] = t.back();
+  }
+  const double t1 = cycle.heat_time, t2 = t1 + cycle.dwell_time;
+  for (const auto& cp : cycle.points()) {
+    const double T = cp.time <= t1 ? cycle.T_ref + (cycle.T_hot - cycle.T_ref) * cp.time / t1
+                     : cp.time <= t2 ? cycle.T_hot
+                                     : cycle.T_hot + (cycle.T_ref - cycle.T_hot) * (cp.time - t2) / cycle.cool_time;
+    const auto s = flat_multilayer_stress(layers, t, T, plane_strain);
+    out[cp.name]["T"] = T;
+    for (std::size_t k = 0; k < layers.size(); ++k) out[cp.name]["sigma_xx"][layers[k]->name()] = s[k];
+  }
+  return out;
 }
 
 // ---
@@ -105,7 +134,7 @@ nlohmann::json deck_model_json(const CellMesh& mesh, const MaterialSet& material
   return {{"element_size", opt.element_size},
           {"length_unit", kDeckLengthUnit},
           {"stress_unit", kDeckStressUnit},
-          {"thickness", opt.thickness > 0 ? opt.thickness : opt.element_size / 100},
+          {"thickness", opt.thickness > 0 ? opt.thickness : opt.element_size / 1000},
           {"element", element_type_name(mesh.kind, opt.plane_strain)},
           {"plane", opt.plane_strain ? "strain" : "stress"},
           {"creep", opt.creep},
@@ -135,7 +164,7 @@ std::string write_calculix_deck(const CellGeometry& g, const CellMesh& mesh, con
   const ThermalCycle& c = opt.cycle;
   if (!(c.heat_time > 0 && c.cool_time > 0 && c.dwell_time >= 0))
     throw InputError("thermal cycle: heating and cooling times must be > 0 and the dwell >= 0 (s)");
-  const double thickness = opt.thickness > 0 ? opt.thickness : opt.element_size / 100;
+  const double thickness = opt.thickness > 0 ? opt.thickness : opt.element_size / 1000;
   if (!(thickness > 0)) throw InputError("deck: give a thickness or an element size > 0 (m)");
   const double L = kDeckLengthUnit;
   std::vector<const MaterialTable*> layer_mat;
@@ -196,7 +225,7 @@ std::string write_calculix_deck(const CellGeometry& g, const CellMesh& mesh, con
   o << "*AMPLITUDE, NAME=CYCLE, TIME=TOTAL TIME\n"
     << "0., " << num(c.T_ref) << ", " << num(t1) << ", " << num(c.T_hot) << ", " << num(t2) << ", " << num(c.T_hot)
     << ", " << num(t3) << ", " << num(c.T_ref) << "\n";
-  const auto times = output_times(c);
+  const auto times = output_times(c, opt.creep);
   if (opt.creep) {
     o << "*TIME POINTS, NAME=OUTPUT, TIME=TOTAL TIME\n";
     for (std::size_t i = 0; i < times.size(); ++i) o << num(times[i]) << (i + 1 == times.size() || i % 4 == 3 ? "\n" : ", ");
@@ -222,7 +251,9 @@ std::string write_calculix_deck(const CellGeometry& g, const CellMesh& mesh, con
   for (const auto& s : steps) {
     o << "** Step: " << s.name << "\n*STEP, INC=1000000\n";
     if (opt.creep) {
-      const double first = std::min(1.0, s.max_inc);
+      // Heating starts below the creep onset (elastic): a long first increment; the dwell and the
+      // cooling start with fast relaxation: 1 s.
+      const double first = std::min(s.name == "heating" ? s.max_inc : 1.0, s.max_inc);
       o << "*VISCO, CETOL=" << num(opt.cetol) << "\n"
         << num(first) << ", " << num(s.length) << ", " << num(first * 1e-4) << ", " << num(s.max_inc) << "\n";
     } else {

@@ -82,11 +82,18 @@ std::vector<Probe> reference_probes() {
 
 // ---
 std::vector<Probe> parse_probes(const std::string& text, const std::string& flag) {
-  if (text == "reference") return reference_probes();
   std::vector<Probe> out;
   std::istringstream in(text);
   std::string item;
   while (std::getline(in, item, ',')) {
+    if (item == "reference") {
+      for (const auto& r : reference_probes()) {
+        for (const auto& p : out)
+          if (p.name == r.name) throw InputError(flag + ": probe name '" + r.name + "' given twice");
+        out.push_back(r);
+      }
+      continue;
+    }
     std::istringstream is(item);
     std::string name, xs, ys;
     std::getline(is, name, ':');
@@ -236,6 +243,24 @@ nlohmann::json probes_to_json(const std::vector<ProbeHistory>& hs, const std::ve
     probes[h.probe.name] = std::move(j);
   }
   return probes;
+}
+
+// ---
+std::vector<double> flat_multilayer_stress(const std::vector<const MaterialTable*>& layers, const std::vector<double>& t,
+                                           double T, bool plane_strain) {
+  double num = 0, den = 0;
+  std::vector<double> E, a;
+  for (std::size_t k = 0; k < layers.size(); ++k) {
+    const double nu = layers[k]->nu(T);
+    E.push_back(plane_strain ? layers[k]->E(T) / (1 - nu * nu) : layers[k]->E(T));
+    a.push_back((plane_strain ? 1 + nu : 1.0) * layers[k]->thermal_strain(T));
+    num += E[k] * a[k] * t[k];
+    den += E[k] * t[k];
+  }
+  const double eps0 = num / den;
+  std::vector<double> s;
+  for (std::size_t k = 0; k < layers.size(); ++k) s.push_back(E[k] * (eps0 - a[k]));
+  return s;
 }
 
 // ---

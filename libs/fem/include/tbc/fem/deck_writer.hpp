@@ -2,7 +2,7 @@
 // Boundaries: bottom uy = 0, left ux = 0, right edge one common ux (*EQUATION to the bottom-right
 // node), top free; stress-free at 25 degC. Uniform temperature from *AMPLITUDE (total time).
 // Materials from a tbc::MaterialSet: temperature-dependent *ELASTIC, secant *EXPANSION (ZERO=25),
-// and, with creep, *CREEP LAW=NORTON with A = 0 below the onset (SI: s^-1 Pa^-n). No TGO growth:
+// and, with creep, *CREEP LAW=NORTON with A ~ 0 below the onset (deck units, see kDeckStressUnit). No TGO growth:
 // the finite-element reference is the no-growth variant.
 #pragma once
 #include <string>
@@ -29,9 +29,10 @@ struct DeckOptions {
   bool plane_strain = false;   ///< CPE* elements instead of CPS* (plane stress, the default)
   ElementKind element = ElementKind::kQuad8Reduced;
   bool creep = true;           ///< *VISCO steps with Norton creep; false: *STATIC (elastic + thermal)
-  /// Out-of-plane thickness of CalculiX's expanded 3D slab [m]; 0: element_size / 100. Plane stress
-  /// holds only in a slab thin against the elements (a slab as thick as an element gives sigma_zz
-  /// of the order of sigma_xx at its integration points).
+  /// Out-of-plane thickness of CalculiX's expanded 3D slab [m]; 0: element_size / 1000. Plane stress
+  /// holds only in a slab thin against the elements: a slab as thick as an element gives sigma_zz
+  /// of the order of sigma_xx at its integration points; element_size / 100 still leaves 1e-4
+  /// relative error in a flat trilayer, element_size / 1000 under 1e-5 (test_fem_ccx.cpp).
   double thickness = 0;
   ThermalCycle cycle;
   double ramp_increment = 2.0;     ///< largest time increment while heating and cooling [s]
@@ -42,9 +43,14 @@ struct DeckOptions {
   double element_size = 0;         ///< the requested element size [m], recorded in the deck's model line
 };
 
-/// The output times [s] of the cycle: every heat_time / 20 while heating and cooling, and
-/// roughly logarithmically spaced in the dwell, including A, B, C and D.
-std::vector<double> output_times(const ThermalCycle& c);
+/// The output times [s] of the cycle: every tenth of the heating and cooling times, and (with
+/// creep) roughly logarithmically spaced in the dwell; always A, B, C and D.
+std::vector<double> output_times(const ThermalCycle& c, bool creep = true);
+
+/// flat_multilayer_stress of the cell's layers with their mean thicknesses, at the temperature of each
+/// cycle point (an elastic estimate: {"thickness": {...}, "A": {"T": .., "BC": sigma_xx, ...}, ...}).
+nlohmann::json flat_trilayer_json(const CellGeometry& g, const MaterialSet& materials, const ThermalCycle& cycle,
+                                  bool plane_strain);
 
 /// The CalculiX element type name ("CPS8R", "CPE8", "CPS4", ...).
 std::string element_type_name(ElementKind kind, bool plane_strain);

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tbc/fem/ccx_dat.hpp"
+#include "tbc/materials/material_table.hpp"
 
 namespace tbc::fem {
 
@@ -24,7 +25,7 @@ struct Probe {
 /// and at the valley (x = 6 um).
 std::vector<Probe> reference_probes();
 
-/// Parses "NAME:X:Y[,NAME:X:Y...]" (metres), or "reference" for P1..P6. `flag` names the option in
+/// Parses "NAME:X:Y[,NAME:X:Y...]" (metres); the item "reference" stands for P1..P6. `flag` names the option in
 /// messages. Throws InputError.
 std::vector<Probe> parse_probes(const std::string& text, const std::string& flag);
 
@@ -54,6 +55,14 @@ std::vector<ProbeHistory> probe_histories(const CcxDat& dat, const std::vector<P
 /// JSON of docs/formats.md ("FEM probe JSON"): per probe the full history and the values at the
 /// cycle points (each must be an output time within 1e-6 s; throws InputError otherwise).
 nlohmann::json probes_to_json(const std::vector<ProbeHistory>& h, const std::vector<CyclePoint>& points);
+
+/// sigma_xx [Pa] in each layer of a flat multilayer (interfaces straight, thicknesses t [m]) under
+/// the cell's boundaries at uniform temperature T [degC], stress-free at 25 degC, plane stress:
+/// one common strain eps0 = sum(E_k a_k t_k) / sum(E_k t_k) with a_k = alpha_k(T) (T - 25), and
+/// sigma_xx,k = E_k (eps0 - a_k), sigma_yy = sigma_xy = 0 (exact: the uniform state meets every
+/// boundary condition). Plane strain: E -> E / (1 - nu^2), a -> (1 + nu) a.
+std::vector<double> flat_multilayer_stress(const std::vector<const MaterialTable*>& layers, const std::vector<double>& t,
+                                           double T, bool plane_strain);
 
 /// Self-checks: peak |stress component| over all probes and times [Pa], the largest |component| at
 /// each cycle point [Pa], and residual_ratio_D = the one at D over the peak (zero with creep off).

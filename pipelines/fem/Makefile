@@ -1,0 +1,77 @@
+# The finite-element reference of the analytic TBC cell (conventions.md, reference case 3; issue 7).
+# post fem-deck writes a CalculiX deck, ccx runs it, post fem-probes extracts the probe histories;
+# a mesh refinement (post fem-convergence) shows that the probe values are converged. No TGO growth:
+# the finite-element reference is the no-growth variant. Method and results: docs/fem_reference.md.
+#
+#   make                  creep + elastic probes at SIZE, and both refinement studies
+#   make creep            out/creep/fem_probes.json          (thermal expansion + Norton creep)
+#   make elastic          out/elastic/fem_probes.json        (creep off: every stress back to 0 at D)
+#   make convergence      out/{creep,elastic}/convergence.json
+#   make PLANE=strain     the same in plane strain (out/creep-strain, out/elastic-strain)
+#
+# Variables: BIN (tools), CCX (CalculiX), THREADS (ccx threads), MATERIALS, SIZE (element size of the
+# main result, m), SIZES / CREEP_SIZES (refinement meshes, m), CETOL and RAMP (creep time control),
+# ELEMENT (quad8r, quad8, quad4), OUT (output folder).
+BIN         ?= ../../build/bin
+CCX         ?= ccx
+THREADS     ?= 2
+MATERIALS   ?= ../../data/materials/tbc_paper.toml
+PLANE       ?= stress
+ELEMENT     ?= quad8r
+SIZE        ?= 5e-7
+SIZES       ?= 1e-6 5e-7 2.5e-7
+CREEP_SIZES ?= 1e-6 5e-7 2.5e-7
+CETOL       ?= 1e-4
+RAMP        ?= 10
+OUT         ?= out
+# Probes P1..P6, and two far from the interfaces (valley column, deep in the BC and high in the TC)
+# for the flat-trilayer estimate.
+PROBES      ?= reference,FBC:6e-6:2e-6,FTC:6e-6:34e-6
+SUFFIX      := $(if $(filter strain,$(PLANE)),-strain,)
+CREEP_DIR   := $(OUT)/creep$(SUFFIX)
+ELASTIC_DIR := $(OUT)/elastic$(SUFFIX)
+DECK_FLAGS  := --reference-cell --materials $(MATERIALS) --plane $(PLANE) --element $(ELEMENT) --probes $(PROBES)
+
+# Run a command with its stderr kept in a log, shown on failure.
+run = $(1) 2> $(2) || (cat $(2); exit 1); cat $(2)
+
+.PHONY: all creep elastic convergence clean
+all: creep elastic convergence
+creep: $(CREEP_DIR)/fem_probes.json
+elastic: $(ELASTIC_DIR)/fem_probes.json
+convergence: $(CREEP_DIR)/convergence.json $(ELASTIC_DIR)/convergence.json
+
+$(ELASTIC_DIR)/h%/cell.inp: $(MATERIALS) $(BIN)/post
+	@mkdir -p $(@D)
+	@$(call run,$(BIN)/post fem-deck $(DECK_FLAGS) --element-size $* --no-creep -o $@,$(@D)/log.post-deck)
+
+$(CREEP_DIR)/h%/cell.inp: $(MATERIALS) $(BIN)/post
+	@mkdir -p $(@D)
+	@$(call run,$(BIN)/post fem-deck $(DECK_FLAGS) --element-size $* --cetol $(CETOL) --ramp-increment $(RAMP) -o $@,$(@D)/log.post-deck)
+
+# ccx writes cell.dat (and .frd, .sta, .cvg) beside the deck; the run time goes to ccx_seconds.
+%/cell.dat: %/cell.inp
+	@echo "ccx: $< ($(THREADS) threads)"
+	@cd $(@D) && start=$$(date +%s%N) && OMP_NUM_THREADS=$(THREADS) $(CCX) cell > log.ccx 2>&1 \
+	  && grep -q "Job finished" log.ccx && ! grep -q "ERROR" log.ccx \
+	  && awk -v a=$$start -v b=$$(date +%s%N) 'BEGIN { print (b - a) / 1e9 }' > ccx_seconds \
+	  || (tail -30 log.ccx; rm -f cell.dat; exit 1)
+
+%/fem_probes.json: %/cell.dat $(BIN)/post
+	@$(call run,$(BIN)/post fem-probes $< --probes $(PROBES) --seconds-file $(@D)/ccx_seconds -o $@,$(@D)/log.post-probes)
+
+$(CREEP_DIR)/fem_probes.json: $(CREEP_DIR)/h$(SIZE)/fem_probes.json
+	cp $< $@
+$(ELASTIC_DIR)/fem_probes.json: $(ELASTIC_DIR)/h$(SIZE)/fem_probes.json
+	cp $< $@
+
+$(CREEP_DIR)/convergence.json: $(foreach s,$(CREEP_SIZES),$(CREEP_DIR)/h$(s)/fem_probes.json)
+	@$(call run,$(BIN)/post fem-convergence $^ -o $@,$(@D)/log.post-convergence)
+$(ELASTIC_DIR)/convergence.json: $(foreach s,$(SIZES),$(ELASTIC_DIR)/h$(s)/fem_probes.json)
+	@$(call run,$(BIN)/post fem-convergence $^ -o $@,$(@D)/log.post-convergence)
+
+# Keep the decks and .dat files (intermediate files of pattern chains would be deleted).
+.SECONDARY:
+
+clean:
+	rm -rf $(OUT)
