@@ -67,6 +67,7 @@ int run_fem_deck(const DeckArgs& a) {
   if (!(a.cetol > 0) || !(a.ramp_increment > 0) || !(a.dwell_increment > 0))
     throw tbc::InputError("--cetol, --ramp-increment and --dwell-increment must be > 0");
   tbc::check_output_path(a.output, "-o");
+  const auto probes = tbc::fem::parse_probes(a.probes, "--probes");  // flags first, then files
   const tbc::MaterialSet materials = tbc::read_material_set(a.materials);
   const tbc::fem::CellGeometry g = tbc::fem::reference_cell_geometry();
   const auto kind = a.element == "quad8" ? tbc::fem::ElementKind::kQuad8
@@ -81,7 +82,7 @@ int run_fem_deck(const DeckArgs& a) {
   opt.cetol = a.cetol;
   opt.ramp_increment = a.ramp_increment;
   opt.dwell_increment = a.dwell_increment;
-  opt.probes = tbc::fem::parse_probes(a.probes, "--probes");
+  opt.probes = probes;
   opt.element_size = a.element_size;
   opt.description = "reference cell (conventions.md case 3), element size " + std::to_string(a.element_size * 1e6) +
                     " um, written by post " + tbc::version();
