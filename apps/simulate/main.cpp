@@ -9,6 +9,7 @@
 //
 // Usage:
 //   simulate SCENE.toml -o results.h5 [--summary s.json] [-q]
+//   simulate --elastic-check packing.h5 --calibration cal.json [--E E --nu NU] -o elastic.json
 //   simulate --calibrate [--particles N] [--seed S] [--packings K] -o calibration.json
 //
 // Sample runs:
@@ -23,12 +24,15 @@
 #include "tbc/core/summary.hpp"
 #include "tbc/packing/pack.hpp"
 #include "tbc/scene/run.hpp"
+#include "tbc/io/packing_io.hpp"
 #include "tbc/solver/calibration.hpp"
+#include "tbc/solver/verification.hpp"
 
 namespace {
 
 struct Args {
-  std::string scene, output, summary;
+  std::string scene, output, summary, elastic_check, calibration;
+  double E = 183e9, nu = 0.25;
   bool calibrate = false, quiet = false;
   std::int64_t particles = 4000;
   std::uint64_t seed = 1;
@@ -67,6 +71,10 @@ int simulate_main(int argc, char** argv) {
   app.add_option("--particles", a.particles, "--calibrate: discs of the calibration packing")->capture_default_str();
   app.add_option("--seed", a.seed, "--calibrate: random seed of the calibration packing")->capture_default_str();
   app.add_option("--packings", a.packings, "--calibrate: packings (seeds seed, seed+1, ...) averaged")->capture_default_str();
+  app.add_option("--elastic-check", a.elastic_check, "run the elastic verification on this packing (HDF5), write JSON to -o");
+  app.add_option("--calibration", a.calibration, "--elastic-check: calibration JSON");
+  app.add_option("--E", a.E, "--elastic-check: target E [Pa]")->capture_default_str();
+  app.add_option("--nu", a.nu, "--elastic-check: target nu")->capture_default_str();
   app.add_flag("-q,--quiet", a.quiet, "no progress messages");
   try {
     app.parse(argc, argv);
@@ -82,6 +90,16 @@ int simulate_main(int argc, char** argv) {
     if (a.packings < 1) throw tbc::InputError("--packings: expected at least 1");
     if (a.particles < 100) throw tbc::InputError("--particles " + std::to_string(a.particles) + ": expected at least 100");
     return calibrate(a);
+  }
+  if (!a.elastic_check.empty()) {
+    if (a.calibration.empty()) throw tbc::InputError("--elastic-check needs --calibration FILE.json");
+    tbc::ElasticCheckOptions o;
+    o.E = a.E;
+    o.nu = a.nu;
+    const nlohmann::json j = tbc::elastic_check(tbc::read_packing(a.elastic_check), tbc::read_calibration(a.calibration), o);
+    tbc::write_summary(a.output, j);
+    tbc::log_info(j.dump(2));
+    return tbc::kExitOk;
   }
   if (a.scene.empty()) throw tbc::InputError("give a scene file: simulate SCENE.toml -o results.h5");
   const tbc::Scene scene = tbc::read_scene(a.scene);

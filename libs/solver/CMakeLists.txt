@@ -2,7 +2,7 @@
 # sparse stiffness, CHOLMOD supernodal Cholesky when found, Eigen SimplicialLDLT otherwise) and the
 # explicit velocity-Verlet solver (critical step, dynamic relaxation). May depend on tbc_lattice,
 # tbc_core, Eigen, SuiteSparse/CHOLMOD (optional).
-add_library(tbc_solver src/boundary.cpp src/implicit.cpp src/explicit.cpp src/calibration.cpp)
+add_library(tbc_solver src/boundary.cpp src/implicit.cpp src/explicit.cpp src/calibration.cpp src/verification.cpp)
 target_include_directories(tbc_solver PUBLIC include)
 target_link_libraries(tbc_solver PUBLIC tbc_lattice tbc_core PRIVATE Eigen3::Eigen)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
