@@ -23,6 +23,10 @@ Lattice build_lattice(const Packing& packing, const std::map<std::uint8_t, Micro
   lat.sets = packing.boundary;
   lat.thickness = thickness;
   lat.packing_fraction = packing.quality.packing_fraction > 0 ? packing.quality.packing_fraction : 0.85;
+  lat.x_min = packing.domain.x_min;
+  lat.x_max = packing.domain.x_max;
+  lat.y_min = packing.domain.y_min;
+  lat.y_max = packing.domain.y_max;
   lat.mass.resize(n);
   lat.inertia.resize(n);
   double rsum = 0;
@@ -68,8 +72,10 @@ BondForces bond_force(const Lattice& lat, const BeamBond& b, const std::vector<d
   const double* ui = &u[3 * b.i];
   const double* uj = &u[3 * b.j];
   if (kin == Kinematics::kLinear) return beam_forces_linear(b, ui, uj);
-  return beam_forces_corotational(b, lat.x0[b.i] + ui[0], lat.y0[b.i] + ui[1], ui[2],
-                                  lat.x0[b.j] + uj[0], lat.y0[b.j] + uj[1], uj[2]);
+  // relative coordinates: the kernel is translation invariant, and this keeps the round-off of
+  // L - rest_length at the size of the bond, not of the domain
+  return beam_forces_corotational(b, 0.0, 0.0, ui[2], (lat.x0[b.j] - lat.x0[b.i]) + (uj[0] - ui[0]),
+                                  (lat.y0[b.j] - lat.y0[b.i]) + (uj[1] - ui[1]), uj[2]);
 }
 [[noreturn]] void throw_bad_bond(const Lattice& lat, std::size_t k) {
   std::ostringstream os;

@@ -34,6 +34,7 @@ struct Lattice {
   double thickness = 1.0;              ///< out-of-plane thickness [m]
   double packing_fraction = 0.85;      ///< phi for Zhou's Omega_i = pi r_i^2 / phi
   double mean_radius = 0;              ///< [m]
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;  ///< domain box of the packing [m]
 
   std::size_t particles() const { return x0.size(); }
   std::size_t dofs() const { return 3 * x0.size(); }
