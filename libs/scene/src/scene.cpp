@@ -60,7 +60,7 @@ struct Ctx {
       if (!near.empty()) msg += "; did you mean \"" + near + "\"?";
       std::string list;
       for (const auto& s : valid) list += (list.empty() ? "" : ", ") + s;
-      throw InputError(where(v) + ": " + (path.empty() ? "" : path + " ") + key + ": " + msg + " (valid: " + list + ")");
+      throw InputError(where(v) + ": " + path + key + ": " + msg + " (valid: " + list + ")");
     }
   }
   double number(const toml::table& t, const std::string& path, const char* key, bool positive) const {

@@ -127,7 +127,7 @@ MicroMaterial micro_from_macro(const Calibration& cal, double E, double nu, doub
     std::ostringstream os;
     os << "nu = " << nu << " is outside the range the beam lattice reaches with this calibration, ["
        << cal.nu_min << ", " << cal.nu_max << "] (r_mu in [" << cal.r_mu_min << ", " << cal.r_mu_max
-       << "]); a 2D beam lattice cannot reach larger nu (docs/beam_model.md)";
+       << "]): choose a nu inside it, or calibrate a wider r_mu range (docs/beam_model.md)";
     throw InputError(os.str());
   }
   MicroMaterial m;

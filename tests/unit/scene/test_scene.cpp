@@ -1,0 +1,67 @@
+// Tests of the scene file and the run loop: a good scene parses and runs (HDF5 frames with the
+// documented datasets, summary keys), unknown keys suggest the closest valid key, and the implicit
+// and explicit solvers give the same frame through the whole tool chain.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "tbc/core/errors.hpp"
+#include "tbc/io/h5.hpp"
+#include "tbc/scene/run.hpp"
+
+namespace {
+
+const std::filesystem::path kInputs = TBC_SOURCE_DIR "/tests/cli/inputs";
+
+TEST(Scene, ClosestKey) {
+  EXPECT_EQ(tbc::closest_key("tolerence", {"type", "tolerance", "safety"}), "tolerance");
+  EXPECT_EQ(tbc::closest_key("zzzzzzzz", {"type", "tolerance"}), "");
+}
+
+TEST(Scene, UnknownKeyNamesClosest) {
+  try {
+    tbc::read_scene(kInputs / "sim_typo.toml");
+    FAIL() << "no error";
+  } catch (const tbc::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean \"nu\""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("sim_typo.toml:5"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Scene, ImplicitAndExplicitRunsAgree) {
+  const auto dir = std::filesystem::temp_directory_path() / "tbc_test_scene";
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(kInputs / "sim_packing.h5", dir / "sim_packing.h5",
+                             std::filesystem::copy_options::overwrite_existing);
+  std::filesystem::copy_file(kInputs / "sim_calibration.json", dir / "sim_calibration.json",
+                             std::filesystem::copy_options::overwrite_existing);
+  std::ifstream in(kInputs / "sim_good.toml");
+  const std::string base((std::istreambuf_iterator<char>(in)), {});
+  {
+    std::ofstream(dir / "imp.toml") << base << "[output]\ntimes = [0.5, 1.0]\n[time]\nfunction = \"ramp\"\n"
+                                    << "[[probe]]\nname = \"P1\"\nx = 2.5e-6\ny = 2.5e-6\n";
+    std::ofstream(dir / "exp.toml") << base << "[output]\ntimes = [0.5, 1.0]\n[time]\nfunction = \"ramp\"\n"
+                                    << "[solver]\ntype = \"explicit\"\ntolerance = 1e-9\n";
+  }
+  const auto js = tbc::run_scene(tbc::read_scene(dir / "imp.toml"), dir / "imp.h5");
+  const auto je = tbc::run_scene(tbc::read_scene(dir / "exp.toml"), dir / "exp.h5");
+  for (const char* k : {"particles", "bonds", "solver", "steps", "seconds"}) EXPECT_TRUE(js.contains(k)) << k;
+  auto hi = tbc::h5::File::open_read(dir / "imp.h5");
+  auto he = tbc::h5::File::open_read(dir / "exp.h5");
+  EXPECT_NEAR(hi.read_double("/frames/0", "load_factor"), 0.5, 1e-15);  // ramp at t = 0.5 of 1
+  for (const char* d : {"ux", "uy", "theta", "sxx", "syy", "sxy", "von_mises"})
+    EXPECT_TRUE(hi.has(std::string("/frames/1/") + d)) << d;
+  EXPECT_EQ(hi.read<double>("/probes/P1/ux").size(), 2u);
+  const auto ui = hi.read<double>("/frames/1/ux"), ue = he.read<double>("/frames/1/ux");
+  double num = 0, den = 0;
+  for (std::size_t p = 0; p < ui.size(); ++p) num += (ui[p] - ue[p]) * (ui[p] - ue[p]), den += ui[p] * ui[p];
+  EXPECT_LT(std::sqrt(num / den), 1e-4);  // issue 3: explicit and implicit within 1e-4 (L2)
+  // half the load gives half the displacement (linear, ramp)
+  const auto uh = hi.read<double>("/frames/0/ux");
+  EXPECT_NEAR(uh[7], 0.5 * ui[7], 1e-9 * std::abs(ui[7]) + 1e-30);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
