@@ -13,7 +13,7 @@
 //   post fem-deck --reference-cell --materials M.toml --element-size H [--no-creep] [--plane stress|strain]
 //                 [--element quad8r|quad8|quad4] [--probes reference|NAME:X:Y,...] -o cell.inp
 //   post fem-probes cell.dat [--deck cell.inp] [--probes reference|NAME:X:Y,...] -o fem_probes.json
-//   post fem-convergence a.json b.json c.json... -o convergence.json
+//   post fem-convergence a.json b.json c.json... [--by element_size|cetol] -o convergence.json
 //
 // Sample runs:
 //   post fem-deck --reference-cell --materials data/materials/tbc_paper.toml --element-size 0.5e-6 -o cell.inp
@@ -49,7 +49,7 @@ struct ProbeArgs {
 
 struct ConvergenceArgs {
   std::vector<std::string> inputs;
-  std::string output;
+  std::string output, by = "element_size";
 };
 
 std::string read_text(const std::string& path) {
@@ -140,7 +140,7 @@ int run_fem_convergence(const ConvergenceArgs& a) {
     if (j.is_discarded()) throw tbc::InputError(f + ": not valid JSON");
     runs.push_back(std::move(j));
   }
-  auto out = tbc::fem::convergence_json(runs);
+  auto out = tbc::fem::convergence_json(runs, a.by);
   out["inputs"] = a.inputs;
   tbc::write_summary(a.output, out);
   tbc::log_info("mesh convergence of " + std::to_string(runs.size()) + " runs -> " + a.output);
@@ -180,6 +180,7 @@ int post_main(int argc, char** argv) {
   ConvergenceArgs c;
   auto* conv = app.add_subcommand("fem-convergence", "relative changes of probe values over a mesh refinement");
   conv->add_option("inputs", c.inputs, "fem_probes JSON files (any order)")->required()->check(CLI::ExistingFile);
+  conv->add_option("--by", c.by, "the refined model parameter")->check(CLI::IsMember({"element_size", "cetol"}))->capture_default_str();
   conv->add_option("-o,--output", c.output, "convergence JSON")->required();
 
   try {

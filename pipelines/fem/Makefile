@@ -7,6 +7,7 @@
 #   make creep            out/creep/fem_probes.json          (thermal expansion + Norton creep)
 #   make elastic          out/elastic/fem_probes.json        (creep off: every stress back to 0 at D)
 #   make convergence      out/{creep,elastic}/convergence.json
+#   make timestep         out/creep/timestep.json: CETOL/RAMP against CETOL_FINE/RAMP_FINE at TSIZE
 #   make PLANE=strain     the same in plane strain (out/creep-strain, out/elastic-strain)
 #
 # Variables: BIN (tools), CCX (CalculiX), THREADS (ccx threads), MATERIALS, SIZE (element size of the
@@ -23,6 +24,9 @@ SIZES       ?= 1e-6 5e-7 2.5e-7
 CREEP_SIZES ?= 1e-6 5e-7 2.5e-7
 CETOL       ?= 1e-4
 RAMP        ?= 10
+CETOL_FINE  ?= 1e-5
+RAMP_FINE   ?= 2
+TSIZE       ?= 1e-6
 OUT         ?= out
 # Probes P1..P6, and two far from the interfaces (valley column, deep in the BC and high in the TC)
 # for the flat-trilayer estimate.
@@ -35,11 +39,12 @@ DECK_FLAGS  := --reference-cell --materials $(MATERIALS) --plane $(PLANE) --elem
 # Run a command with its stderr kept in a log, shown on failure.
 run = $(1) 2> $(2) || (cat $(2); exit 1); cat $(2)
 
-.PHONY: all creep elastic convergence clean
-all: creep elastic convergence
+.PHONY: all creep elastic convergence timestep clean
+all: creep elastic convergence timestep
 creep: $(CREEP_DIR)/fem_probes.json
 elastic: $(ELASTIC_DIR)/fem_probes.json
 convergence: $(CREEP_DIR)/convergence.json $(ELASTIC_DIR)/convergence.json
+timestep: $(CREEP_DIR)/timestep.json
 
 $(ELASTIC_DIR)/h%/cell.inp: $(MATERIALS) $(BIN)/post
 	@mkdir -p $(@D)
@@ -48,6 +53,10 @@ $(ELASTIC_DIR)/h%/cell.inp: $(MATERIALS) $(BIN)/post
 $(CREEP_DIR)/h%/cell.inp: $(MATERIALS) $(BIN)/post
 	@mkdir -p $(@D)
 	@$(call run,$(BIN)/post fem-deck $(DECK_FLAGS) --element-size $* --cetol $(CETOL) --ramp-increment $(RAMP) -o $@,$(@D)/log.post-deck)
+
+$(CREEP_DIR)-timestep/h%/cell.inp: $(MATERIALS) $(BIN)/post
+	@mkdir -p $(@D)
+	@$(call run,$(BIN)/post fem-deck $(DECK_FLAGS) --element-size $* --cetol $(CETOL_FINE) --ramp-increment $(RAMP_FINE) -o $@,$(@D)/log.post-deck)
 
 # ccx writes cell.dat (and .frd, .sta, .cvg) beside the deck; the run time goes to ccx_seconds.
 %/cell.dat: %/cell.inp
@@ -69,6 +78,9 @@ $(CREEP_DIR)/convergence.json: $(foreach s,$(CREEP_SIZES),$(CREEP_DIR)/h$(s)/fem
 	@$(call run,$(BIN)/post fem-convergence $^ -o $@,$(@D)/log.post-convergence)
 $(ELASTIC_DIR)/convergence.json: $(foreach s,$(SIZES),$(ELASTIC_DIR)/h$(s)/fem_probes.json)
 	@$(call run,$(BIN)/post fem-convergence $^ -o $@,$(@D)/log.post-convergence)
+
+$(CREEP_DIR)/timestep.json: $(CREEP_DIR)/h$(TSIZE)/fem_probes.json $(CREEP_DIR)-timestep/h$(TSIZE)/fem_probes.json
+	@$(call run,$(BIN)/post fem-convergence --by cetol $^ -o $@,$(@D)/log.post-timestep)
 
 # Keep the decks and .dat files (intermediate files of pattern chains would be deleted).
 .SECONDARY:

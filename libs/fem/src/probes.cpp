@@ -284,22 +284,26 @@ nlohmann::json stress_checks(const std::vector<ProbeHistory>& hs, const std::vec
 }
 
 // ---
-nlohmann::json convergence_json(const std::vector<nlohmann::json>& runs_in) {
+nlohmann::json convergence_json(const std::vector<nlohmann::json>& runs_in, const std::string& key) {
   if (runs_in.size() < 2) throw InputError("mesh convergence needs at least two runs");
   std::vector<nlohmann::json> runs = runs_in;
   for (const auto& r : runs)
-    if (!r.contains("model") || !r["model"].contains("element_size"))
-      throw InputError("mesh convergence: a fem_probes file lacks model.element_size");
-  std::sort(runs.begin(), runs.end(), [](const auto& a, const auto& b) {
-    return a["model"]["element_size"].template get<double>() > b["model"]["element_size"].template get<double>();
+    if (!r.contains("model") || !r["model"].is_object() || !r["model"].contains(key) || !r["model"][key].is_number())
+      throw InputError("convergence: a fem_probes file lacks a number model." + key);
+  std::stable_sort(runs.begin(), runs.end(), [&](const auto& a, const auto& b) {
+    return a["model"][key].template get<double>() > b["model"][key].template get<double>();
   });
   const std::vector<std::string> comps = {"sigma_xx", "sigma_yy", "sigma_xy", "von_mises"};
-  nlohmann::json out = {{"element_sizes", nlohmann::json::array()}, {"pairs", nlohmann::json::array()}};
-  for (const auto& r : runs) out["element_sizes"].push_back(r["model"]["element_size"]);
+  nlohmann::json out = {{"by", key}, {"values", nlohmann::json::array()}, {"element_sizes", nlohmann::json::array()},
+                        {"pairs", nlohmann::json::array()}};
+  for (const auto& r : runs) {
+    out["values"].push_back(r["model"][key]);
+    out["element_sizes"].push_back(r["model"]["element_size"]);
+  }
   for (std::size_t i = 0; i + 1 < runs.size(); ++i) {
     const auto& a = runs[i]["probes"];
     const auto& b = runs[i + 1]["probes"];
-    nlohmann::json pair = {{"coarse", runs[i]["model"]["element_size"]}, {"fine", runs[i + 1]["model"]["element_size"]},
+    nlohmann::json pair = {{"coarse", runs[i]["model"][key]}, {"fine", runs[i + 1]["model"][key]},
                            {"max_rel_change", nlohmann::json::object()}, {"probes", nlohmann::json::object()}};
     for (const auto& [name, pb] : b.items()) {
       if (!a.contains(name)) throw InputError("mesh convergence: probe " + name + " missing in a coarser run");

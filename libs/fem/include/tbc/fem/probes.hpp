@@ -68,9 +68,9 @@ std::vector<double> flat_multilayer_stress(const std::vector<const MaterialTable
 /// each cycle point [Pa], and residual_ratio_D = the one at D over the peak (zero with creep off).
 nlohmann::json stress_checks(const std::vector<ProbeHistory>& h, const std::vector<CyclePoint>& points);
 
-/// Mesh convergence: from fem_probes JSON objects (each with "element_size"), sorted coarse to
-/// fine, the relative change of each probe component between consecutive meshes at each cycle
+/// Convergence of a refinement: from fem_probes JSON objects sorted by model.<key> from the largest
+/// to the smallest ("element_size" for a mesh study, "cetol" for a time-step one), the relative change of each probe component between consecutive meshes at each cycle
 /// point, relative to max(|value|, floor) with floor = 1e-3 of the largest |value| at that point.
-nlohmann::json convergence_json(const std::vector<nlohmann::json>& runs);
+nlohmann::json convergence_json(const std::vector<nlohmann::json>& runs, const std::string& key = "element_size");
 
 }  // namespace tbc::fem
