@@ -57,6 +57,21 @@ TEST(Implicit, CantileverMatchesBeamTheory) {
   EXPECT_NEAR(ua[3 * (n - 1)], F * L / EA, 1e-9 * F * L / EA);
 }
 
+TEST(Implicit, TwoLayerBarIsSeriesStiffness) {
+  // Chain of 21 discs: 0..10 BC (E1), 11..20 TGO (E2); bond 10-11 crosses the interface and is
+  // two half-beams in series. Tip elongation F 2r / A (10.5 / E1 + 9.5 / E2), exact for the
+  // linear lattice: 1e-9 relative.
+  tbc::Packing pk = chain(21, 1e-6);
+  for (int k = 11; k < 21; ++k) pk.layer[k] = tbc::kOxide;
+  pk.bond_interface[10] = 1;
+  const double E1 = 183e9, E2 = 380e9, r_mu = 0.5, F = 1e-3;
+  const tbc::Lattice lat = tbc::build_lattice(pk, {{tbc::kBondCoat, {E1, r_mu, 1.0}}, {tbc::kOxide, {E2, r_mu, 1.0}}});
+  tbc::ImplicitSolver solver(lat, tbc::make_dof_map(lat, {{tbc::BcKind::kFixed, "left", {}, {}, {}, {}}}));
+  const auto u = solver.solve(tbc::external_forces(lat, {{"right", F, 0.0, false}}));
+  const double A = lat.bonds[0].section.A, expected = F * 2e-6 / A * (10.5 / E1 + 9.5 / E2);
+  EXPECT_NEAR(u[3 * 20], expected, 1e-9 * expected);
+}
+
 tbc::Packing square_packing(int particles, std::uint64_t seed) {
   tbc::PackOptions opt;
   opt.rcp.particles = particles;
