@@ -8,6 +8,7 @@
 #include "tbc/core/errors.hpp"
 #include "tbc/packing/pack.hpp"
 #include "tbc/solver/calibration.hpp"
+#include "tbc/solver/verification.hpp"
 
 namespace {
 
@@ -40,6 +41,28 @@ TEST(Calibration, NuOutsideRangeIsAnError) {
     EXPECT_NEAR(tbc::q_ratio(cal, cal.samples_r_mu[k]), cal.samples_ratio[k], 0.01 * cal.samples_ratio[k]);
     EXPECT_NEAR(tbc::polynomial(cal.P, cal.samples_nu[k]), cal.samples_r_mu[k], 0.01);
   }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Calibration, TensionAndPureShearOfCalibratedPacking) {
+  const tbc::Calibration cal = tbc::read_calibration(kFile);
+  tbc::PackOptions opt;
+  opt.rcp.particles = 4000;
+  opt.rcp.seed = 21;  // not a calibration seed
+  const tbc::Packing pk = tbc::make_packing(*tbc::make_rectangle_domain(1e-5, 1e-5), opt);
+  tbc::ElasticCheckOptions o;
+  o.E = 183e9;
+  o.nu = 0.25;
+  o.run_explicit = false;  // the explicit comparison is in test_explicit and the validation pipeline
+  const nlohmann::json j = tbc::elastic_check(pk, cal, o);
+  std::printf("elastic check seed 21: %s\n", j.dump().c_str());
+  EXPECT_LT(j["E_rel_error"].get<double>(), 0.02);                     // issue 3: 2 %
+  EXPECT_LT(j["nu_abs_error"].get<double>(), 0.02);                    // issue 3: 0.02
+  EXPECT_LT(j["shear_modulus_rel_error"].get<double>(), 0.02);         // G = E / (2 (1 + nu)), 2 %
+  EXPECT_LT(j["tension_strip_stress_rel_error"].get<double>(), 0.01);  // issue 3: traction within 1 %
 }
 
 }  // namespace
