@@ -1,0 +1,122 @@
+// The Effect interface: an optional physics module (thermal expansion, creep, oxide growth, ...)
+// that a scene switches on by giving its table, [effects.<name>] (docs/effects.md). An effect
+// changes the lattice only through the bonds' stress-free geometry (rest_length, eigen_axial,
+// eigen_transverse), their sections, and the particles' layer labels; the time loop
+// (time_loop.hpp) calls only the hooks an effect declares in hooks(), like LAMMPS' setmask().
+// Registration: a line TBC_EFFECT("name", Class) at the top of libs/effects/<name>/<name>.cpp,
+// gathered by CMake into effects_list.inc (registry.hpp). Units: SI, temperatures in degC.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "tbc/lattice/lattice.hpp"
+#include "tbc/lattice/stress.hpp"
+#include "tbc/materials/material_table.hpp"
+
+/// Registration marker read by CMake (file(STRINGS ... REGEX)); expands to nothing in the effect.
+#define TBC_EFFECT(name, cls)
+
+namespace tbc {
+
+/// Hook bits: which calls of the time loop an effect takes part in.
+enum EffectHook : unsigned {
+  kHookTemperature = 1u << 0,  ///< on_temperature(): stress-free lengths / sections follow T
+  kHookIncrement = 1u << 1,    ///< end_increment(): discrete changes over an accepted increment
+  kHookRate = 1u << 2,         ///< rate-type internal state integrated in time (state/rate/apply)
+  kHookUpdate = 1u << 3,       ///< update_state(): after an accepted equilibrium
+};
+
+/// Type of a scene parameter.
+enum class ParamType { kNumber, kString, kBool };
+
+/// One entry of an effect's parameter schema.
+struct ParamSpec {
+  std::string key;                 ///< scene key (snake_case, no unit in it)
+  ParamType type = ParamType::kNumber;
+  std::string unit;                ///< SI unit ("-" if none), for messages and docs
+  double min = -std::numeric_limits<double>::infinity();  ///< allowed range (numbers)
+  double max = std::numeric_limits<double>::infinity();
+  bool min_exclusive = false;      ///< value must be > min (else >= min)
+  double default_number = 0;
+  std::string default_string;      ///< default (strings); one of choices if choices is not empty
+  std::vector<std::string> choices;
+  bool default_bool = false;
+  std::string doc;                 ///< one line
+};
+
+/// Resolved parameters of one effect (validated against its schema, defaults filled in).
+struct EffectParams {
+  std::map<std::string, double> numbers;
+  std::map<std::string, std::string> strings;
+  std::map<std::string, bool> bools;
+  std::string source;  ///< "scene.toml:12" of the table, or "defaults"
+  double number(const std::string& k) const { return numbers.at(k); }
+  const std::string& string(const std::string& k) const { return strings.at(k); }
+  bool flag(const std::string& k) const { return bools.at(k); }
+};
+
+/// The shared state the effects act on and read, owned by the time loop. Arrays that only some
+/// effects need are allocated only when an effect lists them in required_fields().
+struct EffectContext {
+  Lattice* lattice = nullptr;                          ///< bonds are changed in place
+  const MaterialSet* materials = nullptr;              ///< temperature-dependent tables per layer
+  std::map<std::uint8_t, MicroMaterial> micro;         ///< beam parameters per layer at 25 degC
+  double time = 0;                                     ///< current time [s]
+  double temperature = kReferenceTemperature;          ///< current uniform temperature [degC]
+  const std::vector<double>* u = nullptr;              ///< last equilibrium displacements [m, rad]
+  const ParticleStress* stress = nullptr;              ///< last equilibrium Zhou stress [Pa]
+  /// "bond_half_reference": per bond, the two halves' stress-free lengths at 25 degC [m]
+  /// (length0 / 2 each at start; tgo_growth rescales a converted particle's half).
+  std::vector<std::array<double, 2>> half_reference;
+  bool thermal_expansion = false;                      ///< set by thermal_expansion at init
+  bool sections_changed = false;                       ///< set by an effect that changed sections
+  bool geometry_changed = false;                       ///< set by an effect that changed rest lengths
+  /// Largest relative change of a bond's modulus since the last factorisation for which the old
+  /// factor is reused with iterative refinement (temperature_dependent_elasticity sets it).
+  double refactor_threshold = 0.0;
+  /// Material of a particle's layer.
+  const MaterialTable& material_of(std::size_t particle) const {
+    return materials->by_label(int(lattice->layer[particle]));
+  }
+};
+
+/// Base of every effect. All hooks are empty by default; hooks() says which ones are used.
+class Effect {
+ public:
+  virtual ~Effect() = default;
+  /// Registered name ("norton_creep").
+  virtual std::string name() const = 0;
+  /// Bitmask of EffectHook values.
+  virtual unsigned hooks() const = 0;
+  /// Shared fields this effect needs ("bond_half_reference", "creep_strain", "temperature").
+  virtual std::vector<std::string> required_fields() const { return {}; }
+  /// Called once before the first solve (context arrays allocated).
+  virtual void init(EffectContext&) {}
+  /// kHookTemperature: the uniform temperature is now T [degC].
+  virtual void on_temperature(EffectContext&, double /*T*/) {}
+  /// kHookIncrement: the increment from t0 to t1 [s] was accepted (context at t1); discrete
+  /// changes (oxide growth) happen here, and the loop re-equilibrates at t1 afterwards.
+  virtual void end_increment(EffectContext&, double /*t0*/, double /*t1*/) {}
+  /// kHookRate: size of the internal state vector.
+  virtual std::size_t state_size() const { return 0; }
+  /// kHookRate: copies the internal state out.
+  virtual void get_state(std::vector<double>& /*s*/) const {}
+  /// kHookRate: sets the internal state and applies it to the bonds.
+  virtual void set_state(EffectContext&, const std::vector<double>& /*s*/) {}
+  /// kHookRate: time derivative of the state at the context's stress and temperature [1/s].
+  virtual void rate(const EffectContext&, std::vector<double>& /*r*/) const {}
+  /// kHookRate: the largest stable explicit step at the context's state [s] (inf if none).
+  virtual double stable_step(const EffectContext&) const { return std::numeric_limits<double>::infinity(); }
+  /// kHookRate: a scale of the state for the error control (same unit as the state).
+  virtual double state_scale(const EffectContext&) const { return 1.0; }
+  /// kHookUpdate: an equilibrium at time t was accepted.
+  virtual void update_state(EffectContext&) {}
+  /// Resolved parameters with units, one "key = value unit" per entry (for the log/provenance).
+  virtual std::vector<std::string> describe() const { return {}; }
+};
+
+}  // namespace tbc

@@ -1,0 +1,75 @@
+// The quasi-static time loop over the effects a scene lists. It knows no effect by name: it walks
+// the effects present per hook (effect.hpp), brings every increment to equilibrium with the
+// implicit solver (one back-substitution per solve while the stiffness does not change), and
+// integrates the rate-type states (creep) with Heun's method, its embedded Euler error estimate
+// and the effects' stable-step bounds: any requested output interval is split automatically and
+// the split is reported. Integration point for `simulate`: run_time_loop() (docs/effects.md).
+#pragma once
+#include <functional>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tbc/effects/effect.hpp"
+#include "tbc/effects/temperature_history.hpp"
+#include "tbc/solver/boundary.hpp"
+
+namespace tbc {
+
+/// External loading f_ext(t) = factor(t) f_unit; the prescribed displacements of the DofMap are
+/// scaled by the same factor.
+struct MechanicalLoad {
+  std::vector<double> f_unit;                                      ///< full DOF vector [N, N m]
+  std::function<double(double)> factor = [](double) { return 1.0; };  ///< of time [s]
+};
+
+/// What the loop hands out at each output time.
+struct TimeLoopFrame {
+  double time = 0;          ///< [s]
+  double temperature = 0;   ///< [degC]
+  const std::vector<double>* u = nullptr;               ///< displacements [m, rad]
+  const ParticleStress* stress = nullptr;               ///< Zhou stress [Pa]
+  const std::vector<BondForces>* bond_forces = nullptr; ///< [N, N m]
+  const std::vector<std::unique_ptr<Effect>>* effects = nullptr;
+};
+
+struct TimeLoopOptions {
+  std::vector<double> output_times;  ///< strictly increasing, >= 0 [s]; 0 gives the initial state
+  double tolerance = 1e-3;           ///< error per step of the rate states / their scale (Heun vs Euler)
+  double first_step = 0;             ///< first trial step [s]; 0: the stable-step bound
+  double min_step = 1e-9;            ///< NumericalError below this step [s]
+  std::size_t max_steps = 10000000;  ///< NumericalError beyond this number of steps
+  /// Largest increment without rate states [s] (increments end at the temperature table points
+  /// and output times anyway); also caps rate steps.
+  double max_increment = std::numeric_limits<double>::infinity();
+  double refinement_tolerance = 1e-11;  ///< |du|_inf / |u|_inf of iterative refinement
+  std::function<void(const TimeLoopFrame&)> on_output;  ///< called at every output time
+};
+
+/// What ran and how: for the summary JSON (effects, creep_steps, the step history).
+struct TimeLoopReport {
+  std::vector<std::string> effects;             ///< names, in scene order
+  std::size_t steps = 0;                        ///< accepted increments
+  std::size_t rejected = 0;                     ///< rejected rate steps (error too large)
+  std::vector<double> step_end, step_size;      ///< history of accepted increments [s]
+  /// Per output interval: number of increments it was split into.
+  std::vector<std::size_t> interval_steps;
+  std::size_t solves = 0, factorisations = 0, refinement_iterations = 0;
+  double smallest_step = std::numeric_limits<double>::infinity(), largest_step = 0;  ///< [s]
+  double wall_seconds = 0;
+  /// Human-readable lines ("output interval [0, 36000] s split into 874 steps (0.12 .. 61 s)").
+  std::vector<std::string> notes;
+};
+
+/// Runs the effects over the temperature history and the load to the last output time.
+/// `lattice` is changed in place (rest lengths, eigen-displacements, sections, layers); `micro`
+/// are the beam parameters per layer the lattice was built with (at 25 degC). Throws
+/// NumericalError (step too small, too many steps, no convergence) and InputError (effects).
+TimeLoopReport run_time_loop(Lattice& lattice, const DofMap& map, const MaterialSet& materials,
+                             const std::map<std::uint8_t, MicroMaterial>& micro,
+                             const MechanicalLoad& load, const TemperatureHistory& history,
+                             std::vector<std::unique_ptr<Effect>>& effects,
+                             const TimeLoopOptions& options);
+
+}  // namespace tbc

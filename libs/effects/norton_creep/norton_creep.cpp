@@ -1,0 +1,153 @@
+// norton_creep: rates from Zhou's stress, creep displacements on the beams, the stable-step bound.
+// Relaxation time of a particle: tau = 1 / (n (2f/3) B sigma_e^(n-1) E'), E' = E / (1 - nu) the
+// plane-stress biaxial modulus (larger than the uniaxial E and 2G, so the bound is conservative);
+// the time loop keeps every step below safety * min tau and its error below the tolerance.
+// References: paper eq. 6-8; conventions.md ("Norton creep").
+#include "norton_creep/norton_creep.hpp"
+
+TBC_EFFECT("norton_creep", NortonCreep)
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "tbc/core/errors.hpp"
+#include "tbc/effects/registry.hpp"
+
+namespace tbc {
+
+NortonCreep::NortonCreep(const EffectParams& p) : params_(p) {
+  factor_ = p.string("norton_form") == "paper" ? 2.0 : 1.5;
+  safety_ = p.number("safety");
+  tolerance_ = p.number("tolerance");
+  if (p.string("plane") == "strain")
+    throw InputError(p.source + ": [effects.norton_creep] plane = 'strain': plane-strain creep (sigma_zz tracked) "
+                     "is not implemented yet; use plane = 'stress'");
+}
+
+std::vector<ParamSpec> NortonCreep::schema() {
+  std::vector<ParamSpec> s(4);
+  s[0].key = "tolerance";
+  s[0].unit = "-";
+  s[0].min = 0;
+  s[0].min_exclusive = true;
+  s[0].max = 0.5;
+  s[0].default_number = 1e-3;
+  s[0].doc = "error per step of the creep strain (Heun vs Euler) relative to the strain scale";
+  s[1].key = "safety";
+  s[1].unit = "-";
+  s[1].min = 0;
+  s[1].min_exclusive = true;
+  s[1].max = 1.5;
+  s[1].default_number = 0.5;
+  s[1].doc = "step <= safety * smallest relaxation time 1 / (n B sigma_e^(n-1) E')";
+  s[2].key = "norton_form";
+  s[2].type = ParamType::kString;
+  s[2].unit = "-";
+  s[2].choices = {"von_mises", "paper"};
+  s[2].default_string = "von_mises";
+  s[2].doc = "von_mises: (3/2) B sigma_e^(n-1) dev(sigma); paper: eq. 7 literally (factor 2)";
+  s[3].key = "plane";
+  s[3].type = ParamType::kString;
+  s[3].unit = "-";
+  s[3].choices = {"stress", "strain"};
+  s[3].default_string = "stress";
+  s[3].doc = "2D model (plane stress; plane strain not implemented yet)";
+  return s;
+}
+
+std::vector<std::string> NortonCreep::describe() const { return describe_params(schema(), params_); }
+
+void NortonCreep::init(EffectContext& ctx) {
+  strain_.assign(3 * ctx.lattice->particles(), 0.0);
+  for (std::size_t p = 0; p < ctx.lattice->particles(); ++p) {
+    const MaterialTable& m = ctx.material_of(p);
+    if (m.has_creep() && m.norton_n(ctx.temperature) < 1.0)
+      throw InputError("norton_creep: layer " + m.name() + " has norton_n < 1 (must be >= 1)");
+  }
+}
+
+void NortonCreep::set_state(EffectContext& ctx, const std::vector<double>& s) {
+  strain_ = s;
+  Lattice& lat = *ctx.lattice;
+  for (BeamBond& b : lat.bonds) {
+    const double exx = 0.5 * (s[3 * b.i] + s[3 * b.j]);
+    const double eyy = 0.5 * (s[3 * b.i + 1] + s[3 * b.j + 1]);
+    const double exy = 0.5 * (s[3 * b.i + 2] + s[3 * b.j + 2]);
+    const double dx = lat.x0[b.j] - lat.x0[b.i], dy = lat.y0[b.j] - lat.y0[b.i];
+    const double Ux = exx * dx + exy * dy, Uy = exy * dx + eyy * dy;  // U^c = eps_c . d (eq. 8)
+    const double c = std::cos(b.angle0), sn = std::sin(b.angle0);
+    b.eigen_axial = c * Ux + sn * Uy;
+    b.eigen_transverse = -sn * Ux + c * Uy;
+  }
+  ctx.geometry_changed = true;
+}
+
+void NortonCreep::rate(const EffectContext& ctx, std::vector<double>& r) const {
+  const ParticleStress& st = *ctx.stress;
+  const std::size_t n = ctx.lattice->particles();
+  r.assign(3 * n, 0.0);
+  const double T = ctx.temperature;
+  for (std::size_t p = 0; p < n; ++p) {
+    const MaterialTable& m = ctx.material_of(p);
+    if (!m.creep_active(T)) continue;
+    const double sxx = st.xx[p], syy = st.yy[p], sxy = st.xy[p];
+    const double se = von_mises(sxx, syy, sxy);
+    if (!(se > 0)) continue;  // zero stress: zero rate (and no 0^(n-1) with n < 1)
+    const double c = factor_ * m.norton_B(T) * std::pow(se, m.norton_n(T) - 1.0);
+    const double mean = (sxx + syy) / 3.0;  // plane stress: sigma_zz = 0
+    r[3 * p] = c * (sxx - mean);
+    r[3 * p + 1] = c * (syy - mean);
+    r[3 * p + 2] = c * sxy;
+  }
+}
+
+double NortonCreep::stable_step(const EffectContext& ctx) const {
+  const ParticleStress& st = *ctx.stress;
+  const double T = ctx.temperature;
+  double rate_max = 0;  // largest 1 / tau
+  for (std::size_t p = 0; p < ctx.lattice->particles(); ++p) {
+    const MaterialTable& m = ctx.material_of(p);
+    if (!m.creep_active(T)) continue;
+    const double n = m.norton_n(T);
+    const double se = von_mises(st.xx[p], st.yy[p], st.xy[p]);
+    const double sn1 = n == 1.0 ? 1.0 : std::pow(se, n - 1.0);
+    const double Ep = m.E(T) / (1.0 - m.nu(T));
+    rate_max = std::max(rate_max, n * (2.0 * factor_ / 3.0) * m.norton_B(T) * sn1 * Ep);
+  }
+  return rate_max > 0 ? safety_ / rate_max : std::numeric_limits<double>::infinity();
+}
+
+double NortonCreep::state_scale(const EffectContext& ctx) const {
+  // The larger of the creep strain reached and the elastic strain of the stress: a step's error
+  // is measured against what the creep strain is, or is about to become.
+  const ParticleStress& st = *ctx.stress;
+  double s = 0;
+  for (std::size_t p = 0; p < ctx.lattice->particles(); ++p) {
+    s = std::max({s, std::abs(strain_[3 * p]), std::abs(strain_[3 * p + 1]), std::abs(strain_[3 * p + 2])});
+    const MaterialTable& m = ctx.material_of(p);
+    if (m.creep_active(ctx.temperature))
+      s = std::max(s, von_mises(st.xx[p], st.yy[p], st.xy[p]) / m.E(ctx.temperature));
+  }
+  return s;
+}
+
+std::array<double, 3> NortonCreep::mean_strain(const Lattice& lat, const std::vector<std::int32_t>& ids) const {
+  std::array<double, 3> m{0, 0, 0};
+  double area = 0;
+  auto add = [&](std::size_t p) {
+    const double w = lat.radius[p] * lat.radius[p];  // Omega_i = pi r^2 / phi: same weights
+    for (int c = 0; c < 3; ++c) m[std::size_t(c)] += w * strain_[3 * p + std::size_t(c)];
+    area += w;
+  };
+  if (ids.empty())
+    for (std::size_t p = 0; p < lat.particles(); ++p) add(p);
+  else
+    for (auto p : ids) add(std::size_t(p));
+  if (area > 0)
+    for (auto& v : m) v /= area;
+  return m;
+}
+
+}  // namespace tbc

@@ -1,0 +1,50 @@
+// norton_creep: per-particle Norton creep from Zhou's stress (paper eq. 6-8, conventions.md):
+//   eps_dot_c = f B(T) sigma_e^(n-1) dev(sigma),  f = 3/2 (von Mises form: uniaxial rate B sigma^n)
+//   or f = 2 (the paper's eq. 7 literally: uniaxial rate (4/3) B sigma^n), plane stress,
+// active only at T >= the layer's creep onset; zero where sigma_e = 0 (no NaN). A bond's creep
+// strain is the mean of its two particles'; it enters the beam as the creep displacement
+// U^c = eps_c . (x_j - x_i) (eq. 8): axial part n.U^c -> eigen_axial, transverse part t.U^c ->
+// eigen_transverse, so a uniform creep strain is stress-free. Units: B in s^-1 Pa^-n, strain [-].
+// Usage (scene):
+//   [effects.norton_creep]
+//   tolerance = 1e-3   # error per step / strain scale (Heun vs Euler)
+#pragma once
+#include <array>
+
+#include "tbc/effects/effect.hpp"
+
+namespace tbc {
+
+/// Norton creep of the particles, applied to the beams as creep displacements.
+class NortonCreep : public Effect {
+ public:
+  explicit NortonCreep(const EffectParams& params);
+  static std::vector<ParamSpec> schema();
+  std::string name() const override { return "norton_creep"; }
+  unsigned hooks() const override { return kHookRate; }
+  std::vector<std::string> required_fields() const override { return {"creep_strain", "temperature"}; }
+  void init(EffectContext& ctx) override;
+  std::size_t state_size() const override { return strain_.size(); }
+  void get_state(std::vector<double>& s) const override { s = strain_; }
+  void set_state(EffectContext& ctx, const std::vector<double>& s) override;
+  void rate(const EffectContext& ctx, std::vector<double>& r) const override;
+  double stable_step(const EffectContext& ctx) const override;
+  double state_scale(const EffectContext& ctx) const override;
+  std::vector<std::string> describe() const override;
+
+  /// Creep strain of particle p: (xx, yy, xy) tensor components [-].
+  std::array<double, 3> strain(std::size_t p) const { return {strain_[3 * p], strain_[3 * p + 1], strain_[3 * p + 2]}; }
+  /// Omega-weighted mean creep strain (xx, yy, xy) over `ids` (all particles if empty).
+  std::array<double, 3> mean_strain(const Lattice& lat, const std::vector<std::int32_t>& ids = {}) const;
+  /// Tolerance of the time integration (scene key `tolerance`).
+  double tolerance() const { return tolerance_; }
+
+ private:
+  EffectParams params_;
+  double factor_ = 1.5;     ///< f of the rate law
+  double safety_ = 0.5;     ///< step <= safety * smallest relaxation time
+  double tolerance_ = 1e-3;
+  std::vector<double> strain_;  ///< 3 per particle
+};
+
+}  // namespace tbc

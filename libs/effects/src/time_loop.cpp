@@ -1,0 +1,288 @@
+// The quasi-static time loop: hook lists built once, equilibrium by the implicit solver, Heun's
+// method with an embedded Euler error estimate for the rate states (creep), automatic splitting
+// of every output interval under the effects' stable-step bounds. Section changes below the
+// refactorisation threshold reuse the old factor with iterative refinement
+// (u <- u + K_old^-1 r, r = f_ext + f_int(u) with the new sections).
+#include "tbc/effects/time_loop.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "tbc/core/errors.hpp"
+#include "tbc/core/log.hpp"
+#include "tbc/solver/implicit.hpp"
+
+namespace tbc {
+namespace {
+
+/// Equilibrium solves with factor reuse and counters.
+class Equilibrium {
+ public:
+  Equilibrium(Lattice& lat, const DofMap& map, const MechanicalLoad& load, EffectContext& ctx,
+              const TimeLoopOptions& opt, TimeLoopReport& rep)
+      : lat_(lat), map_(map), load_(load), ctx_(ctx), opt_(opt), rep_(rep),
+        solver_(std::make_unique<ImplicitSolver>(lat, map)) {
+    remember_moduli();
+    ++rep_.factorisations;
+  }
+
+  /// Solves at time t; fills u, bond forces and stress.
+  void solve(double t) {
+    if (ctx_.sections_changed) {
+      ctx_.sections_changed = false;
+      double change = 0;
+      for (std::size_t k = 0; k < lat_.bonds.size(); ++k)
+        change = std::max(change, std::abs(lat_.bonds[k].section.E - E_factored_[k]) / E_factored_[k]);
+      if (change > ctx_.refactor_threshold) {
+        solver_->refactorise();
+        remember_moduli();
+        ++rep_.factorisations;
+        stale_ = false;
+      } else {
+        stale_ = change > 0 || stale_;
+      }
+    }
+    const double a = load_.factor(t);
+    std::vector<double> f(load_.f_unit.size());
+    for (std::size_t d = 0; d < f.size(); ++d) f[d] = a * load_.f_unit[d];
+    u_ = solver_->solve(f, a);
+    ++rep_.solves;
+    if (stale_) refine(f);
+    internal_forces(lat_, u_, Kinematics::kLinear, fint_, &bond_forces_);
+    stress_ = zhou_stress(lat_, u_, bond_forces_);
+    ctx_.u = &u_;
+    ctx_.stress = &stress_;
+  }
+
+  const std::vector<double>& u() const { return u_; }
+  const ParticleStress& stress() const { return stress_; }
+  const std::vector<BondForces>& bond_forces() const { return bond_forces_; }
+
+ private:
+  void remember_moduli() {
+    E_factored_.resize(lat_.bonds.size());
+    for (std::size_t k = 0; k < lat_.bonds.size(); ++k) E_factored_[k] = lat_.bonds[k].section.E;
+  }
+  void refine(const std::vector<double>& f) {
+    // solve(x, 0) returns K_old^-1 (x + f_eig) on the free DOFs, f_eig = f_int(0): pass r - f_eig.
+    std::vector<double> zero(lat_.dofs(), 0.0), f_eig, res;
+    internal_forces(lat_, zero, Kinematics::kLinear, f_eig);
+    for (int it = 0; it < 100; ++it) {
+      internal_forces(lat_, u_, Kinematics::kLinear, res);
+      for (std::size_t d = 0; d < res.size(); ++d) res[d] += f[d] - f_eig[d];
+      const std::vector<double> du = solver_->solve(res, 0.0);
+      ++rep_.solves;
+      ++rep_.refinement_iterations;
+      double dmax = 0, umax = 0;
+      for (std::size_t d = 0; d < du.size(); ++d) {
+        u_[d] += du[d];
+        dmax = std::max(dmax, std::abs(du[d]));
+        umax = std::max(umax, std::abs(u_[d]));
+      }
+      if (dmax <= opt_.refinement_tolerance * umax) return;
+    }
+    throw NumericalError("iterative refinement with the reused factor did not converge in 100 iterations; "
+                         "lower refactor_threshold");
+  }
+
+  Lattice& lat_;
+  const DofMap& map_;
+  const MechanicalLoad& load_;
+  EffectContext& ctx_;
+  const TimeLoopOptions& opt_;
+  TimeLoopReport& rep_;
+  std::unique_ptr<ImplicitSolver> solver_;
+  std::vector<double> E_factored_;
+  bool stale_ = false;
+  std::vector<double> u_, fint_;
+  std::vector<BondForces> bond_forces_;
+  ParticleStress stress_;
+};
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s.precision(4);
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet& materials,
+                             const std::map<std::uint8_t, MicroMaterial>& micro,
+                             const MechanicalLoad& load, const TemperatureHistory& history,
+                             std::vector<std::unique_ptr<Effect>>& effects,
+                             const TimeLoopOptions& opt) {
+  Stopwatch clock;
+  TimeLoopReport rep;
+  if (load.f_unit.size() != lat.dofs()) throw InputError("time loop: the load vector does not match the lattice");
+  for (std::size_t k = 0; k < opt.output_times.size(); ++k)
+    if (opt.output_times[k] < 0 || (k && !(opt.output_times[k] > opt.output_times[k - 1])))
+      throw InputError("time loop: output times must be >= 0 and strictly increasing");
+
+  // Context and the fields the present effects ask for.
+  EffectContext ctx;
+  ctx.lattice = &lat;
+  ctx.materials = &materials;
+  ctx.micro = micro;
+  std::set<std::string> fields;
+  for (const auto& e : effects) {
+    rep.effects.push_back(e->name());
+    for (const auto& f : e->required_fields()) fields.insert(f);
+  }
+  if (fields.count("bond_half_reference")) {
+    ctx.half_reference.resize(lat.bonds.size());
+    for (std::size_t k = 0; k < lat.bonds.size(); ++k)
+      ctx.half_reference[k] = {0.5 * lat.bonds[k].length0, 0.5 * lat.bonds[k].length0};
+  }
+  // One list per hook: the loop walks only these.
+  std::vector<Effect*> on_T, on_incr, on_rate, on_update;
+  for (auto& e : effects) {
+    const unsigned h = e->hooks();
+    if (h & kHookTemperature) on_T.push_back(e.get());
+    if (h & kHookIncrement) on_incr.push_back(e.get());
+    if (h & kHookRate) on_rate.push_back(e.get());
+    if (h & kHookUpdate) on_update.push_back(e.get());
+  }
+  for (auto& e : effects) e->init(ctx);
+
+  auto set_temperature = [&](double t) {
+    ctx.time = t;
+    ctx.temperature = history(t);
+    for (Effect* e : on_T) e->on_temperature(ctx, ctx.temperature);
+  };
+  set_temperature(0.0);
+  ctx.sections_changed = false;  // the first factorisation sees the sections at t = 0
+  Equilibrium eq(lat, map, load, ctx, opt, rep);
+
+  // Rate state: the states of all rate effects, concatenated.
+  std::vector<std::size_t> offset;
+  std::size_t n_state = 0;
+  for (Effect* e : on_rate) {
+    offset.push_back(n_state);
+    n_state += e->state_size();
+  }
+  std::vector<double> y(n_state), k1(n_state), k2(n_state), y_try(n_state), part;
+  auto get_state = [&](std::vector<double>& out) {
+    for (std::size_t r = 0; r < on_rate.size(); ++r) {
+      on_rate[r]->get_state(part);
+      std::copy(part.begin(), part.end(), out.begin() + std::ptrdiff_t(offset[r]));
+    }
+  };
+  auto set_state = [&](const std::vector<double>& in) {
+    for (std::size_t r = 0; r < on_rate.size(); ++r) {
+      part.assign(in.begin() + std::ptrdiff_t(offset[r]), in.begin() + std::ptrdiff_t(offset[r] + on_rate[r]->state_size()));
+      on_rate[r]->set_state(ctx, part);
+    }
+  };
+  auto rates = [&](std::vector<double>& out) {
+    for (std::size_t r = 0; r < on_rate.size(); ++r) {
+      on_rate[r]->rate(ctx, part);
+      std::copy(part.begin(), part.end(), out.begin() + std::ptrdiff_t(offset[r]));
+    }
+  };
+  auto stable_step = [&]() {
+    double dt = opt.max_increment;
+    for (Effect* e : on_rate) dt = std::min(dt, e->stable_step(ctx));
+    return dt;
+  };
+  auto scale = [&]() {
+    double s = 0;
+    for (Effect* e : on_rate) s = std::max(s, e->state_scale(ctx));
+    return s > 0 ? s : 1.0;
+  };
+  get_state(y);
+
+  double t = 0;
+  eq.solve(t);
+  auto output = [&](double time) {
+    if (!opt.on_output) return;
+    TimeLoopFrame fr{time, ctx.temperature, &eq.u(), &eq.stress(), &eq.bond_forces(), &effects};
+    opt.on_output(fr);
+  };
+  const auto& breaks = history.times();
+  double dt_try = opt.first_step;
+  for (double t_out : opt.output_times) {
+    if (t_out <= t) {
+      if (t_out == t) output(t);
+      continue;
+    }
+    std::size_t steps_here = 0;
+    double h_min = std::numeric_limits<double>::infinity(), h_max = 0;
+    while (t < t_out) {
+      // End the increment at the next output time or temperature table point.
+      double t_end = t_out;
+      auto b = std::upper_bound(breaks.begin(), breaks.end(), t * (1 + 1e-14) + 1e-12);
+      if (b != breaks.end()) t_end = std::min(t_end, *b);
+      double dt = std::min(t_end - t, opt.max_increment);
+      double err = 0;
+      if (!on_rate.empty()) {
+        const double dt_stable = stable_step();
+        if (!(dt_try > 0)) dt_try = dt_stable;
+        dt = std::min({dt, dt_try, dt_stable});
+        if (t + dt > t_end - 1e-9 * dt) dt = t_end - t;  // no sliver before a break point
+        rates(k1);
+        const std::vector<double> y0 = y;
+        for (;;) {
+          if (dt < opt.min_step)
+            throw NumericalError("time loop: step " + fmt(dt) + " s at t = " + fmt(t) +
+                                 " s is below min_step (error control cannot meet the tolerance)");
+          const double t1 = t + dt;
+          set_temperature(t1);
+          for (std::size_t q = 0; q < n_state; ++q) y_try[q] = y0[q] + dt * k1[q];
+          set_state(y_try);
+          eq.solve(t1);
+          rates(k2);
+          double emax = 0;
+          for (std::size_t q = 0; q < n_state; ++q) {
+            y[q] = y0[q] + 0.5 * dt * (k1[q] + k2[q]);
+            emax = std::max(emax, std::abs(0.5 * dt * (k2[q] - k1[q])));
+          }
+          err = emax / (opt.tolerance * scale());
+          if (std::isfinite(err) && err <= 1.0) break;
+          ++rep.rejected;
+          dt *= std::max(0.2, 0.9 / std::sqrt(err));
+          if (!std::isfinite(err)) dt *= 0.2;
+          set_temperature(t);
+          set_state(y0);
+          eq.solve(t);  // stress at t again (k1 stays valid)
+        }
+        set_state(y);
+        dt_try = dt * std::min(2.0, 0.9 / std::sqrt(std::max(err, 1e-4)));
+      } else {
+        set_temperature(t + dt);
+      }
+      const double t0 = t;
+      t = (t_end - (t + dt) < 1e-12 * std::max(1.0, t_end)) ? t_end : t + dt;
+      ctx.time = t;
+      eq.solve(t);
+      if (!on_incr.empty()) {
+        ctx.geometry_changed = false;
+        for (Effect* e : on_incr) e->end_increment(ctx, t0, t);
+        if (ctx.sections_changed || ctx.geometry_changed) eq.solve(t);  // re-equilibrate after discrete changes
+        if (!on_rate.empty()) get_state(y);
+      }
+      for (Effect* e : on_update) e->update_state(ctx);
+      ++rep.steps;
+      if (rep.steps > opt.max_steps) throw NumericalError("time loop: more than max_steps increments");
+      ++steps_here;
+      rep.step_end.push_back(t);
+      rep.step_size.push_back(t - t0);
+      h_min = std::min(h_min, t - t0);
+      h_max = std::max(h_max, t - t0);
+    }
+    rep.interval_steps.push_back(steps_here);
+    rep.smallest_step = std::min(rep.smallest_step, h_min);
+    rep.largest_step = std::max(rep.largest_step, h_max);
+    if (steps_here > 1)
+      rep.notes.push_back("output interval to " + fmt(t_out) + " s split into " + std::to_string(steps_here) +
+                          " steps (" + fmt(h_min) + " .. " + fmt(h_max) + " s)");
+    output(t);
+  }
+  rep.wall_seconds = clock.seconds();
+  return rep;
+}
+
+}  // namespace tbc
