@@ -20,3 +20,6 @@ $(OUT)/elastic.json: $(OUT)/packing.h5 $(CAL)
 
 clean:
 	rm -rf $(OUT)
+
+# Thermal expansion and creep checks (issue 4): targets `thermal` and `creep`, in effects.mk.
+-include effects.mk
