@@ -1,0 +1,148 @@
+// Reading and writing results files (HDF5, `simulate -o results.h5`). The schema is documented in
+// docs/formats.md ("Results file") and lives here only: ResultsWriter writes it, ResultsFile reads
+// and validates it. Frames are read lazily, one field at a time, so that memory stays flat over
+// hundreds of frames. Optional fields (creep strain, sigma_zz, per-frame layer, temperature) are
+// read when present; asking for one that is absent is an IoError naming the file, frame and field.
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tbc {
+
+/// Root attribute `format` of a results file, and its schema version.
+inline constexpr const char* kResultsFormat = "tbc-results";
+inline constexpr std::int64_t kResultsFormatVersion = 1;
+
+/// One per-particle frame field of the schema (float64 [N] under /frames/<k>/).
+struct ResultsFieldSpec {
+  const char* name;         ///< dataset name, e.g. "sxx"
+  const char* unit;         ///< "m", "rad", "Pa", "1"
+  bool required;            ///< every frame holds it
+  const char* description;  ///< in words
+};
+/// The known frame fields: ux, uy, theta, sxx, syy, sxy, von_mises (required); szz, creep_exx,
+/// creep_eyy, creep_exy, creep_ezz, creep_eq (optional). Other float64 datasets are read too.
+const std::vector<ResultsFieldSpec>& results_field_specs();
+
+/// Reference particle data of a results file (index = particle id of the packing).
+struct ResultsParticles {
+  std::vector<double> x, y, radius;  ///< reference centres and radii [m]
+  std::vector<std::uint8_t> layer;   ///< layer label at the start (1 BC, 2 TGO, 3 TC)
+  std::size_t size() const { return x.size(); }
+};
+
+/// What is known of a frame without reading its arrays.
+struct FrameInfo {
+  double time = 0;                     ///< [s]
+  double load_factor = 0;              ///< load function value at `time`
+  std::optional<double> temperature;   ///< uniform temperature [degC], when the run has one
+};
+
+/// One frame's arrays, as read.
+struct Frame {
+  std::size_t index = 0;
+  FrameInfo info;
+  std::map<std::string, std::vector<double>> fields;  ///< per-particle float64 fields read
+  std::vector<std::uint8_t> layer;  ///< per-frame layer labels (after TGO growth); else the initial ones
+  /// The field `name`; IoError naming the frame and the field (and those present) if not read.
+  const std::vector<double>& field(const std::string& name) const;
+  bool has(const std::string& name) const { return fields.count(name) > 0; }
+};
+
+/// A probe's time series (one value per frame).
+struct ProbeSeries {
+  std::string name;
+  std::int64_t particle = -1;  ///< nearest particle id
+  double x = 0, y = 0;         ///< requested point [m]
+  std::map<std::string, std::vector<double>> series;  ///< "time" [s], "ux", ..., "von_mises"
+};
+
+/// An open, validated results file. Cheap to construct (reads the particles and frame
+/// attributes only); frame arrays are read on demand.
+class ResultsFile {
+ public:
+  /// Opens and validates `path`: an HDF5 file with root `format` = tbc-results (or `tool` =
+  /// simulate), /particles of equal lengths and frames 0..frames-1 each with time and load_factor.
+  /// Throws IoError naming the file and what is wrong.
+  explicit ResultsFile(const std::filesystem::path& path);
+  ~ResultsFile();
+  ResultsFile(ResultsFile&&) noexcept;
+  ResultsFile& operator=(ResultsFile&&) noexcept;
+
+  const std::filesystem::path& path() const { return path_; }
+  const ResultsParticles& particles() const { return particles_; }
+  std::size_t frames() const { return info_.size(); }
+  const FrameInfo& frame_info(std::size_t k) const;
+  /// Root attribute (string) such as tool, version, solver; empty when absent.
+  std::string attribute(const std::string& name) const;
+  /// Out-of-plane thickness [m] (root attribute), 1 when absent.
+  double thickness() const;
+  /// True when every frame carries a temperature.
+  bool has_temperature() const;
+
+  /// Names of the float64 per-particle fields of frame k, sorted.
+  std::vector<std::string> fields(std::size_t k) const;
+  bool has_field(std::size_t k, const std::string& name) const;
+  /// Reads one field of frame k. IoError "FILE: frame K has no field 'NAME' (fields: ...)".
+  std::vector<double> read_field(std::size_t k, const std::string& name) const;
+  /// Reads the fields named (all of the frame's when `names` is empty) and the frame's layers.
+  Frame read_frame(std::size_t k, const std::vector<std::string>& names = {}) const;
+  /// Layer labels at frame k (the frame's own `layer` dataset when present, else the initial).
+  std::vector<std::uint8_t> layer(std::size_t k) const;
+
+  /// Frame selector: "last", "first", an index "K", or "time=T" (the nearest frame to T seconds).
+  /// IoError/InputError naming the file and the selector if no such frame.
+  std::size_t select_frame(const std::string& selector) const;
+  /// Index of the frame nearest to time t [s].
+  std::size_t nearest_frame(double t) const;
+
+  std::vector<std::string> probe_names() const;
+  /// IoError naming the probe (and those present) if absent.
+  ProbeSeries read_probe(const std::string& name) const;
+
+ private:
+  void check_frame(std::size_t k) const;
+  std::filesystem::path path_;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  ResultsParticles particles_;
+  std::vector<FrameInfo> info_;
+};
+
+/// Opens and validates a results file (same as the constructor).
+ResultsFile read_results(const std::filesystem::path& path);
+
+/// Writes a results file in the schema above, frame by frame (nothing is kept in memory but the
+/// open file), atomically: the data go to a temporary file that commit() fsyncs and renames. If
+/// the writer is destroyed without commit() the temporary file is removed and no output is left.
+class ResultsWriter {
+ public:
+  /// Root attributes such as solver, kinematics, version: written as strings. `thickness` [m].
+  ResultsWriter(const std::filesystem::path& target, const ResultsParticles& particles, double thickness,
+                const std::map<std::string, std::string>& attributes = {});
+  ~ResultsWriter();
+  ResultsWriter(const ResultsWriter&) = delete;
+  ResultsWriter& operator=(const ResultsWriter&) = delete;
+
+  /// Appends frame `frames()`; `fields` must hold every required field, each of N values;
+  /// `layer` (N labels) only when layers changed (TGO growth). InputError naming what is wrong.
+  void write_frame(const FrameInfo& info, const std::map<std::string, std::vector<double>>& fields,
+                   const std::vector<std::uint8_t>& layer = {});
+  /// Writes a probe's series (each of `frames()` values, "time" among them).
+  void write_probe(const ProbeSeries& probe);
+  std::size_t frames() const { return frames_; }
+  /// Writes the frame count, closes, fsyncs and renames the file onto the target.
+  void commit();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::size_t particles_ = 0, frames_ = 0;
+};
+
+}  // namespace tbc

@@ -1,0 +1,366 @@
+// Results file (HDF5) reader and writer: the one place that knows the schema of docs/formats.md,
+// "Results file". The reader validates the header and frame attributes on open and reads arrays
+// lazily; group listings use the HDF5 C API directly (H5Literate), the rest goes through tbc::h5.
+#include "tbc/io/results_io.hpp"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "tbc/core/atomic_file.hpp"
+#include "tbc/core/errors.hpp"
+#include "tbc/io/h5.hpp"
+
+namespace tbc {
+namespace {
+
+std::string frame_group(std::size_t k) { return "/frames/" + std::to_string(k); }
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s.empty() ? "none" : s;
+}
+
+const ResultsFieldSpec* find_spec(const std::string& name) {
+  for (const auto& s : results_field_specs())
+    if (name == s.name) return &s;
+  return nullptr;
+}
+
+/// Names of the members of a group that are 1-D datasets of class `cls` (H5T_FLOAT / H5T_INTEGER).
+std::vector<std::string> list_datasets(hid_t file, const std::string& group, H5T_class_t cls) {
+  std::vector<std::string> names;
+  hid_t g = H5Gopen2(file, group.c_str(), H5P_DEFAULT);
+  if (g < 0) return names;
+  struct Ctx {
+    std::vector<std::string>* names;
+    H5T_class_t cls;
+  } ctx{&names, cls};
+  auto cb = [](hid_t gid, const char* name, const H5L_info_t*, void* data) -> herr_t {
+    auto* c = static_cast<Ctx*>(data);
+    hid_t ds = H5Dopen2(gid, name, H5P_DEFAULT);
+    if (ds < 0) return 0;  // a subgroup: skip
+    hid_t t = H5Dget_type(ds);
+    if (H5Tget_class(t) == c->cls) c->names->push_back(name);
+    H5Tclose(t);
+    H5Dclose(ds);
+    return 0;
+  };
+  H5Literate(g, H5_INDEX_NAME, H5_ITER_INC, nullptr, cb, &ctx);
+  H5Gclose(g);
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::vector<std::string> list_groups(hid_t file, const std::string& group) {
+  std::vector<std::string> names;
+  hid_t g = H5Gopen2(file, group.c_str(), H5P_DEFAULT);
+  if (g < 0) return names;
+  auto cb = [](hid_t gid, const char* name, const H5L_info_t*, void* data) -> herr_t {
+    hid_t o = H5Oopen(gid, name, H5P_DEFAULT);
+    if (o < 0) return 0;
+    if (H5Iget_type(o) == H5I_GROUP) static_cast<std::vector<std::string>*>(data)->push_back(name);
+    H5Oclose(o);
+    return 0;
+  };
+  H5Literate(g, H5_INDEX_NAME, H5_ITER_INC, nullptr, cb, &names);
+  H5Gclose(g);
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+}  // namespace
+
+// ---
+const std::vector<ResultsFieldSpec>& results_field_specs() {
+  static const std::vector<ResultsFieldSpec> specs = {
+      {"ux", "m", true, "displacement along x"},
+      {"uy", "m", true, "displacement along y"},
+      {"theta", "rad", true, "rotation"},
+      {"sxx", "Pa", true, "Zhou stress xx"},
+      {"syy", "Pa", true, "Zhou stress yy"},
+      {"sxy", "Pa", true, "Zhou stress xy"},
+      {"von_mises", "Pa", true, "von Mises stress"},
+      {"szz", "Pa", false, "out-of-plane stress (plane strain)"},
+      {"creep_exx", "1", false, "creep strain xx"},
+      {"creep_eyy", "1", false, "creep strain yy"},
+      {"creep_exy", "1", false, "creep strain xy (tensor component)"},
+      {"creep_ezz", "1", false, "creep strain zz"},
+      {"creep_eq", "1", false, "equivalent (von Mises) creep strain"},
+  };
+  return specs;
+}
+
+// ---
+const std::vector<double>& Frame::field(const std::string& name) const {
+  auto it = fields.find(name);
+  if (it != fields.end()) return it->second;
+  std::vector<std::string> have;
+  for (const auto& [n, v] : fields) have.push_back(n);
+  throw IoError("frame " + std::to_string(index) + " has no field '" + name + "' (fields read: " + join(have) + ")");
+}
+
+struct ResultsFile::Impl {
+  h5::File file;
+  hid_t raw = -1;  // a second read-only handle for group listings
+  explicit Impl(h5::File f) : file(std::move(f)) {}
+  ~Impl() {
+    if (raw >= 0) H5Fclose(raw);
+  }
+};
+
+ResultsFile::ResultsFile(const std::filesystem::path& path) : path_(path) {
+  const std::string f = path.string();
+  if (!std::filesystem::exists(path)) throw IoError(f + ": file does not exist");
+  if (H5Fis_hdf5(path.c_str()) <= 0) throw IoError(f + ": not a results file (not HDF5; expected the output of simulate)");
+  impl_ = std::make_unique<Impl>(h5::File::open_read(path));
+  impl_->raw = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  h5::File& h = impl_->file;
+  // Format: the tag of ResultsWriter, or the `tool` attribute of the first simulate versions.
+  std::string fmt = h.has_attribute("/", "format") ? h.read_string("/", "format") : "";
+  const std::string tool = h.has_attribute("/", "tool") ? h.read_string("/", "tool") : "";
+  if (fmt != kResultsFormat && !(fmt.empty() && tool == "simulate"))
+    throw IoError(f + ": not a results file (root attribute format = '" + fmt + "'" +
+                  (fmt == "tbc-packing" ? ", a packing file" : "") + "; expected '" + kResultsFormat + "', written by simulate)");
+  if (!fmt.empty() && h.has_attribute("/", "format_version") && h.read_int("/", "format_version") > kResultsFormatVersion)
+    throw IoError(f + ": results format_version " + std::to_string(h.read_int("/", "format_version")) +
+                  " is newer than this reader (" + std::to_string(kResultsFormatVersion) + ")");
+  for (const char* d : {"/particles/x", "/particles/y", "/particles/radius", "/particles/layer"})
+    if (!h.has(d)) throw IoError(f + ": not a results file (missing dataset " + std::string(d) + ")");
+  particles_.x = h.read<double>("/particles/x");
+  particles_.y = h.read<double>("/particles/y");
+  particles_.radius = h.read<double>("/particles/radius");
+  particles_.layer = h.read<std::uint8_t>("/particles/layer");
+  const std::size_t n = particles_.x.size();
+  if (particles_.y.size() != n || particles_.radius.size() != n || particles_.layer.size() != n)
+    throw IoError(f + ": /particles/x, y, radius and layer differ in length");
+  // Frames 0..frames-1: the count from the root attribute, else the groups present.
+  std::size_t nf = 0;
+  if (h.has_attribute("/", "frames")) {
+    const auto v = h.read_int("/", "frames");
+    if (v < 0) throw IoError(f + ": root attribute frames = " + std::to_string(v) + ": must be >= 0");
+    nf = std::size_t(v);
+  } else {
+    while (h.has(frame_group(nf))) ++nf;
+  }
+  info_.resize(nf);
+  for (std::size_t k = 0; k < nf; ++k) {
+    const std::string g = frame_group(k);
+    if (!h.has(g)) throw IoError(f + ": missing frame " + std::to_string(k) + " (" + g + "; the file says frames = " + std::to_string(nf) + ")");
+    info_[k].time = h.read_double(g, "time");
+    info_[k].load_factor = h.has_attribute(g, "load_factor") ? h.read_double(g, "load_factor") : 0.0;
+    if (h.has_attribute(g, "temperature")) info_[k].temperature = h.read_double(g, "temperature");
+  }
+}
+
+ResultsFile::~ResultsFile() = default;
+ResultsFile::ResultsFile(ResultsFile&&) noexcept = default;
+ResultsFile& ResultsFile::operator=(ResultsFile&&) noexcept = default;
+
+ResultsFile read_results(const std::filesystem::path& path) { return ResultsFile(path); }
+
+void ResultsFile::check_frame(std::size_t k) const {
+  if (k >= frames())
+    throw IoError(path_.string() + ": no frame " + std::to_string(k) +
+                  (frames() ? " (frames 0.." + std::to_string(frames() - 1) + ")" : " (the file holds no frames)"));
+}
+
+const FrameInfo& ResultsFile::frame_info(std::size_t k) const {
+  check_frame(k);
+  return info_[k];
+}
+
+std::string ResultsFile::attribute(const std::string& name) const {
+  const h5::File& h = impl_->file;
+  if (!h.has_attribute("/", name)) return "";
+  try {
+    return h.read_string("/", name);
+  } catch (const IoError&) {
+    return "";
+  }
+}
+
+double ResultsFile::thickness() const {
+  return impl_->file.has_attribute("/", "thickness") ? impl_->file.read_double("/", "thickness") : 1.0;
+}
+
+bool ResultsFile::has_temperature() const {
+  if (info_.empty()) return false;
+  return std::all_of(info_.begin(), info_.end(), [](const FrameInfo& i) { return i.temperature.has_value(); });
+}
+
+std::vector<std::string> ResultsFile::fields(std::size_t k) const {
+  check_frame(k);
+  return list_datasets(impl_->raw, frame_group(k), H5T_FLOAT);
+}
+
+bool ResultsFile::has_field(std::size_t k, const std::string& name) const {
+  check_frame(k);
+  return impl_->file.has(frame_group(k) + "/" + name);
+}
+
+std::vector<double> ResultsFile::read_field(std::size_t k, const std::string& name) const {
+  check_frame(k);
+  const std::string d = frame_group(k) + "/" + name;
+  if (!impl_->file.has(d)) {
+    const ResultsFieldSpec* s = find_spec(name);
+    throw IoError(path_.string() + ": frame " + std::to_string(k) + " has no field '" + name + "'" +
+                  (s && !s->required ? " (optional: " + std::string(s->description) + "; the run did not write it)" : "") +
+                  "; fields: " + join(fields(k)));
+  }
+  auto v = impl_->file.read<double>(d);
+  if (v.size() != particles_.size())
+    throw IoError(path_.string() + ": " + d + " has " + std::to_string(v.size()) + " values, expected " +
+                  std::to_string(particles_.size()) + " (one per particle)");
+  return v;
+}
+
+std::vector<std::uint8_t> ResultsFile::layer(std::size_t k) const {
+  check_frame(k);
+  const std::string d = frame_group(k) + "/layer";
+  if (!impl_->file.has(d)) return particles_.layer;
+  auto v = impl_->file.read<std::uint8_t>(d);
+  if (v.size() != particles_.size()) throw IoError(path_.string() + ": " + d + ": expected one label per particle");
+  return v;
+}
+
+Frame ResultsFile::read_frame(std::size_t k, const std::vector<std::string>& names) const {
+  Frame fr;
+  fr.index = k;
+  fr.info = frame_info(k);
+  for (const auto& n : names.empty() ? fields(k) : names) fr.fields[n] = read_field(k, n);
+  fr.layer = layer(k);
+  return fr;
+}
+
+std::size_t ResultsFile::nearest_frame(double t) const {
+  if (info_.empty()) throw IoError(path_.string() + ": the file holds no frames");
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < info_.size(); ++k)
+    if (std::abs(info_[k].time - t) < std::abs(info_[best].time - t)) best = k;
+  return best;
+}
+
+std::size_t ResultsFile::select_frame(const std::string& sel) const {
+  if (info_.empty()) throw IoError(path_.string() + ": the file holds no frames");
+  if (sel == "last") return frames() - 1;
+  if (sel == "first") return 0;
+  if (sel.rfind("time=", 0) == 0) {
+    std::istringstream in(sel.substr(5));
+    double t = 0;
+    if (!(in >> t) || !in.eof()) throw InputError("--frame '" + sel + "': expected time=T with T in seconds");
+    return nearest_frame(t);
+  }
+  std::size_t pos = 0;
+  long long k = -1;
+  try {
+    k = std::stoll(sel, &pos);
+  } catch (const std::exception&) {
+    pos = 0;
+  }
+  if (pos != sel.size() || sel.empty() || k < 0)
+    throw InputError("--frame '" + sel + "': expected last, first, a frame index K or time=T [s]");
+  check_frame(std::size_t(k));
+  return std::size_t(k);
+}
+
+std::vector<std::string> ResultsFile::probe_names() const { return list_groups(impl_->raw, "/probes"); }
+
+ProbeSeries ResultsFile::read_probe(const std::string& name) const {
+  const std::string g = "/probes/" + name;
+  const h5::File& h = impl_->file;
+  if (!h.has(g)) throw IoError(path_.string() + ": no probe '" + name + "' (probes: " + join(probe_names()) + ")");
+  ProbeSeries p;
+  p.name = name;
+  if (h.has_attribute(g, "particle")) p.particle = h.read_int(g, "particle");
+  if (h.has_attribute(g, "x")) p.x = h.read_double(g, "x");
+  if (h.has_attribute(g, "y")) p.y = h.read_double(g, "y");
+  for (const auto& s : list_datasets(impl_->raw, g, H5T_FLOAT)) {
+    p.series[s] = h.read<double>(g + "/" + s);
+    if (p.series[s].size() != frames())
+      throw IoError(path_.string() + ": " + g + "/" + s + " has " + std::to_string(p.series[s].size()) +
+                    " values, expected one per frame (" + std::to_string(frames()) + ")");
+  }
+  if (!p.series.count("time")) throw IoError(path_.string() + ": probe '" + name + "' has no time series (" + g + "/time)");
+  return p;
+}
+
+// ---
+struct ResultsWriter::Impl {
+  AtomicOutput out;  // declared first: destroyed after the file is closed
+  h5::File file;
+  std::filesystem::path target;
+  bool committed = false;
+  Impl(const std::filesystem::path& t) : out(t), file(h5::File::create(out.temp_path())), target(t) {}
+};
+
+ResultsWriter::ResultsWriter(const std::filesystem::path& target, const ResultsParticles& p, double thickness,
+                             const std::map<std::string, std::string>& attributes) {
+  const std::size_t n = p.x.size();
+  if (p.y.size() != n || p.radius.size() != n || p.layer.size() != n)
+    throw InputError(target.string() + ": particle arrays x, y, radius, layer differ in length");
+  impl_ = std::make_unique<Impl>(target);
+  particles_ = n;
+  h5::File& h = impl_->file;
+  h.write_attribute("/", "format", std::string(kResultsFormat));
+  h.write_attribute("/", "format_version", kResultsFormatVersion);
+  h.write_attribute("/", "tool", std::string("simulate"));
+  h.write_attribute("/", "thickness", thickness);
+  for (const auto& [k, v] : attributes) h.write_attribute("/", k, v);
+  h.write("/particles/x", p.x);
+  h.write("/particles/y", p.y);
+  h.write("/particles/radius", p.radius);
+  h.write("/particles/layer", p.layer);
+  h.ensure_group("/frames");
+}
+
+ResultsWriter::~ResultsWriter() = default;
+
+void ResultsWriter::write_frame(const FrameInfo& info, const std::map<std::string, std::vector<double>>& fields,
+                                const std::vector<std::uint8_t>& layer) {
+  const std::string g = frame_group(frames_);
+  for (const auto& s : results_field_specs())
+    if (s.required && !fields.count(s.name))
+      throw InputError(impl_->target.string() + ": frame " + std::to_string(frames_) + ": missing required field '" + s.name + "'");
+  for (const auto& [name, v] : fields) {
+    if (name == "layer" || name.empty() || name.find('/') != std::string::npos)
+      throw InputError(impl_->target.string() + ": bad field name '" + name + "'");
+    if (v.size() != particles_)
+      throw InputError(impl_->target.string() + ": frame " + std::to_string(frames_) + " field '" + name + "' has " +
+                       std::to_string(v.size()) + " values, expected " + std::to_string(particles_));
+  }
+  if (!layer.empty() && layer.size() != particles_)
+    throw InputError(impl_->target.string() + ": frame " + std::to_string(frames_) + ": layer needs one label per particle");
+  h5::File& h = impl_->file;
+  for (const auto& [name, v] : fields) h.write(g + "/" + name, v);
+  if (!layer.empty()) h.write(g + "/layer", layer);
+  h.ensure_group(g);
+  h.write_attribute(g, "time", info.time);
+  h.write_attribute(g, "load_factor", info.load_factor);
+  if (info.temperature) h.write_attribute(g, "temperature", *info.temperature);
+  ++frames_;
+}
+
+void ResultsWriter::write_probe(const ProbeSeries& p) {
+  if (p.name.empty() || p.name.find('/') != std::string::npos)
+    throw InputError(impl_->target.string() + ": bad probe name '" + p.name + "'");
+  if (!p.series.count("time")) throw InputError(impl_->target.string() + ": probe '" + p.name + "' needs a time series");
+  const std::string g = "/probes/" + p.name;
+  for (const auto& [s, v] : p.series) impl_->file.write(g + "/" + s, v);
+  impl_->file.write_attribute(g, "particle", p.particle);
+  impl_->file.write_attribute(g, "x", p.x);
+  impl_->file.write_attribute(g, "y", p.y);
+}
+
+void ResultsWriter::commit() {
+  if (impl_->committed) return;
+  impl_->file.write_attribute("/", "frames", std::int64_t(frames_));
+  impl_->file.close();
+  impl_->out.commit();
+  impl_->committed = true;
+}
+
+}  // namespace tbc

@@ -1,0 +1,138 @@
+// Results file writer/reader round trip, optional fields, frame selection and the error messages
+// for bad input (not a results file, a missing frame, a field or probe that does not exist).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <unistd.h>
+
+#include "tbc/core/errors.hpp"
+#include "tbc/io/h5.hpp"
+#include "tbc/io/results_io.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("tbc_results_io_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d / name;
+}
+
+std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+tbc::ResultsParticles three() {
+  return {{0.0, 1e-6, 2e-6}, {0.0, 0.5e-6, 1e-6}, {0.5e-6, 0.6e-6, 0.7e-6}, {1, 2, 3}};
+}
+
+std::map<std::string, std::vector<double>> fields(double s) {
+  return {{"ux", {s, 2 * s, 3 * s}}, {"uy", {0, 0, s}}, {"theta", {0, 1e-3, 0}}, {"sxx", {1e6 * s, 2e6, 3e6}},
+          {"syy", {0, 1, 2}}, {"sxy", {5, 6, 7}}, {"von_mises", {1, 2, 3}}};
+}
+
+TEST(ResultsIo, RoundTripWithOptionalFields) {
+  const auto path = scratch("rt.h5");
+  {
+    tbc::ResultsWriter w(path, three(), 2e-6, {{"solver", "implicit"}});
+    w.write_frame({0.0, 0.0, 25.0}, fields(1e-9));
+    auto f = fields(2e-9);
+    f["creep_eq"] = {1e-4, 2e-4, 3e-4};
+    w.write_frame({300.0, 1.0, 1100.0}, f, {1, 2, 2});
+    w.write_probe({"P1", 1, 1e-6, 0.5e-6, {{"time", {0, 300}}, {"sxx", {2e6, 2e6}}}});
+    w.commit();
+  }
+  const tbc::ResultsFile r(path);
+  ASSERT_EQ(r.frames(), 2u);
+  EXPECT_EQ(r.particles().size(), 3u);
+  EXPECT_EQ(r.particles().layer[2], 3);
+  EXPECT_EQ(r.attribute("solver"), "implicit");
+  EXPECT_DOUBLE_EQ(r.thickness(), 2e-6);
+  EXPECT_DOUBLE_EQ(r.frame_info(1).time, 300.0);
+  EXPECT_DOUBLE_EQ(*r.frame_info(1).temperature, 1100.0);
+  EXPECT_TRUE(r.has_temperature());
+  // Exact round trip of the values (float64 stored).
+  EXPECT_EQ(r.read_field(1, "ux"), fields(2e-9)["ux"]);
+  EXPECT_EQ(r.read_field(1, "creep_eq"), (std::vector<double>{1e-4, 2e-4, 3e-4}));
+  EXPECT_FALSE(r.has_field(0, "creep_eq"));
+  EXPECT_EQ(r.layer(0), (std::vector<std::uint8_t>{1, 2, 3}));  // initial layers
+  EXPECT_EQ(r.layer(1), (std::vector<std::uint8_t>{1, 2, 2}));  // after growth
+  EXPECT_EQ(r.fields(0).size(), 7u);
+  const tbc::Frame fr = r.read_frame(1, {"sxx"});
+  EXPECT_EQ(fr.field("sxx")[1], 2e6);
+  EXPECT_NE(message_of([&] { fr.field("syy"); }).find("frame 1 has no field 'syy'"), std::string::npos);
+  EXPECT_EQ(r.probe_names(), std::vector<std::string>{"P1"});
+  const auto p = r.read_probe("P1");
+  EXPECT_EQ(p.particle, 1);
+  EXPECT_EQ(p.series.at("sxx")[1], 2e6);
+  // Frame selectors.
+  EXPECT_EQ(r.select_frame("last"), 1u);
+  EXPECT_EQ(r.select_frame("0"), 0u);
+  EXPECT_EQ(r.select_frame("time=200"), 1u);
+}
+
+TEST(ResultsIo, ErrorsNameFileFrameAndField) {
+  const auto path = scratch("err.h5");
+  {
+    tbc::ResultsWriter w(path, three(), 1.0);
+    w.write_frame({0.0, 0.0, {}}, fields(1e-9));
+    w.commit();
+  }
+  const tbc::ResultsFile r(path);
+  const std::string missing = message_of([&] { r.read_field(0, "creep_eq"); });
+  EXPECT_NE(missing.find(path.string() + ": frame 0 has no field 'creep_eq'"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("fields: sxx, sxy, syy, theta, ux, uy, von_mises"), std::string::npos) << missing;
+  EXPECT_NE(message_of([&] { r.read_field(3, "sxx"); }).find("no frame 3 (frames 0..0)"), std::string::npos);
+  EXPECT_NE(message_of([&] { r.select_frame("7"); }).find("no frame 7"), std::string::npos);
+  EXPECT_NE(message_of([&] { r.select_frame("lats"); }).find("expected last, first"), std::string::npos);
+  EXPECT_NE(message_of([&] { r.read_probe("P9"); }).find("no probe 'P9' (probes: none)"), std::string::npos);
+  EXPECT_FALSE(r.has_temperature());
+  // A writer missing a required field, or with the wrong length, refuses and leaves no file.
+  const auto bad = scratch("bad.h5");
+  EXPECT_NE(message_of([&] {
+              tbc::ResultsWriter w(bad, three(), 1.0);
+              auto f = fields(1.0);
+              f.erase("sxy");
+              w.write_frame({0, 0, {}}, f);
+            }).find("missing required field 'sxy'"),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(bad));
+}
+
+TEST(ResultsIo, NotAResultsFile) {
+  const auto text = scratch("text.h5");
+  { std::ofstream(text) << "hello"; }
+  EXPECT_NE(message_of([&] { tbc::ResultsFile r(text); }).find("not a results file (not HDF5"), std::string::npos);
+  const auto packing = scratch("packing.h5");
+  {
+    auto h = tbc::h5::File::create(packing);
+    h.write_attribute("/", "format", std::string("tbc-packing"));
+    h.close();
+  }
+  EXPECT_NE(message_of([&] { tbc::ResultsFile r(packing); }).find("not a results file (root attribute format = 'tbc-packing', a packing file"),
+            std::string::npos);
+  EXPECT_NE(message_of([&] { tbc::ResultsFile r(scratch("absent.h5")); }).find("file does not exist"), std::string::npos);
+  // A file that says 2 frames but holds one: a missing frame, named.
+  const auto torn = scratch("torn.h5");
+  {
+    auto h = tbc::h5::File::create(torn);
+    h.write_attribute("/", "tool", std::string("simulate"));
+    h.write_attribute("/", "frames", std::int64_t(2));
+    for (const char* d : {"/particles/x", "/particles/y", "/particles/radius"}) h.write(d, std::vector<double>{0.0});
+    h.write("/particles/layer", std::vector<std::uint8_t>{1});
+    h.write("/frames/0/sxx", std::vector<double>{0.0});
+    h.write_attribute("/frames/0", "time", 0.0);
+    h.close();
+  }
+  EXPECT_NE(message_of([&] { tbc::ResultsFile r(torn); }).find("missing frame 1 (/frames/1"), std::string::npos);
+}
+
+}  // namespace
