@@ -33,8 +33,13 @@ target_include_directories(tbc_effects PUBLIC include ${CMAKE_CURRENT_SOURCE_DIR
 target_link_libraries(tbc_effects PUBLIC tbc_solver tbc_lattice tbc_materials tbc_core
                       PRIVATE PkgConfig::TOMLPP)
 
+# Validation cases (creep and thermal against theory), shared by the tests and the program below.
+add_library(tbc_effects_validation validation/creep_cases.cpp)
+target_link_libraries(tbc_effects_validation PUBLIC tbc_effects PRIVATE tbc_packing Eigen3::Eigen)
+target_compile_definitions(tbc_effects_validation PRIVATE TBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # The validation program of the pipeline targets (pipelines/validation/effects.mk).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/validation/effects_validation.cpp)
   add_executable(effects_validation validation/effects_validation.cpp)
-  target_link_libraries(effects_validation PRIVATE tbc_effects tbc_packing nlohmann_json::nlohmann_json)
+  target_link_libraries(effects_validation PRIVATE tbc_effects_validation nlohmann_json::nlohmann_json)
 endif()

@@ -51,7 +51,10 @@ class Equilibrium {
     ++rep_.solves;
     if (stale_) refine(f);
     internal_forces(lat_, u_, Kinematics::kLinear, fint_, &bond_forces_);
-    stress_ = zhou_stress(lat_, u_, bond_forces_);
+    // Small strain, as the linear solver: Zhou's branch vectors in the reference configuration
+    // (with x0 + u a 2 % creep elongation alone would raise sigma_xx by 2 % at constant load).
+    if (zero_.size() != u_.size()) zero_.assign(u_.size(), 0.0);
+    stress_ = zhou_stress(lat_, zero_, bond_forces_);
     ctx_.u = &u_;
     ctx_.stress = &stress_;
   }
@@ -96,7 +99,7 @@ class Equilibrium {
   std::unique_ptr<ImplicitSolver> solver_;
   std::vector<double> E_factored_;
   bool stale_ = false;
-  std::vector<double> u_, fint_;
+  std::vector<double> u_, fint_, zero_;
   std::vector<BondForces> bond_forces_;
   ParticleStress stress_;
 };

@@ -1,0 +1,329 @@
+// Validation cases of norton_creep and thermal_expansion against closed-form solutions.
+// BC data at 1100 degC from data/materials/tbc_paper.toml (E 109 GPa held beyond 800 degC,
+// nu 0.3, B 1.11e-7 s^-1 MPa^-1); the lattice's E_mu is set from one tensile test so that its
+// interior modulus is E(1100 degC). Geometry: case 1 L = 1e-5 m, b = 6.67e-6 m (conventions.md).
+#include "validation/creep_cases.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <numbers>
+
+#include "norton_creep/norton_creep.hpp"
+#include "tbc/core/errors.hpp"
+#include "tbc/core/log.hpp"
+#include "tbc/effects/registry.hpp"
+#include "tbc/lattice/stress.hpp"
+#include "tbc/materials/material_file.hpp"
+#include "tbc/packing/pack.hpp"
+#include "tbc/solver/calibration.hpp"
+#include "tbc/solver/implicit.hpp"
+
+namespace tbc::validation {
+namespace {
+
+constexpr double kHours10 = 36000.0, kT = 1100.0, kStrain10h = 0.02;
+
+Packing packing(double w, double h, int particles, std::uint64_t seed, double y_split = -1,
+                PackingEdges edges = PackingEdges::kWalls) {
+  PackOptions opt;
+  opt.rcp.particles = particles;
+  opt.rcp.seed = seed;
+  opt.rcp.edges = edges;
+  if (y_split > 0)
+    return make_packing(*make_layered_domain(w, h, {InterfaceCurve{y_split, 0, 1, 0}}, {kBondCoat, kTopCoat}), opt);
+  return make_packing(*make_rectangle_domain(w, h), opt);
+}
+
+MaterialTable constant_layer(const std::string& name, int label, double E, double nu, double alpha,
+                             double B = 0, double n = 1, double onset = 700) {
+  return MaterialTable(name, label, PiecewiseLinear(E), PiecewiseLinear(nu), PiecewiseLinear(alpha),
+                       B > 0 ? PiecewiseLinear(B) : PiecewiseLinear(), B > 0 ? PiecewiseLinear(n) : PiecewiseLinear(),
+                       onset);
+}
+
+/// E_mu / E of a packing at r_mu (interior modulus of one tensile test; the lattice is linear in E_mu).
+double micro_ratio(const Packing& pk, double r_mu) {
+  const Lattice probe = build_lattice(pk, {{kBondCoat, {1e9, r_mu, 1.0}}, {kTopCoat, {1e9, r_mu, 1.0}}});
+  return 1e9 / tensile_test(probe, 1e6).E;
+}
+
+const MaterialTable& paper_bc() {
+  static const MaterialSet set = read_material_set(std::string(TBC_SOURCE_DIR) + "/" + kDefaultMaterialsFile);
+  return set.by_name("BC");
+}
+
+std::vector<std::int32_t> gauge(const Lattice& lat, double margin, bool full_height) {
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (std::size_t p = 0; p < lat.particles(); ++p) {
+    x0 = std::min(x0, lat.x0[p]); x1 = std::max(x1, lat.x0[p]);
+    y0 = std::min(y0, lat.y0[p]); y1 = std::max(y1, lat.y0[p]);
+  }
+  std::vector<std::int32_t> ids;
+  for (std::size_t p = 0; p < lat.particles(); ++p) {
+    const bool in_x = lat.x0[p] > x0 + margin && lat.x0[p] < x1 - margin;
+    const bool in_y = full_height || (lat.y0[p] > y0 + margin && lat.y0[p] < y1 - margin);
+    if (in_x && in_y) ids.push_back(std::int32_t(p));
+  }
+  return ids;
+}
+
+double mean_of(const Lattice& lat, const std::vector<double>& u, const std::vector<std::int32_t>& ids, int c) {
+  double s = 0;
+  for (auto p : ids) s += u[3 * std::size_t(p) + std::size_t(c)];
+  return s / double(ids.size());
+  (void)lat;
+}
+
+/// B int_0^t sigma(s) |sigma(s)|^(n-1) ds by composite Simpson (2000 panels per output interval).
+std::vector<double> norton_integral(const std::function<double(double)>& sigma, double B, double n,
+                                    const std::vector<double>& times) {
+  std::vector<double> out;
+  double acc = 0, t_prev = 0;
+  auto f = [&](double t) { const double s = sigma(t); return s * std::pow(std::abs(s), n - 1.0); };
+  for (double t : times) {
+    const int m = 2000;
+    const double h = (t - t_prev) / m;
+    double sum = f(t_prev) + f(t);
+    for (int k = 1; k < m; ++k) sum += (k % 2 ? 4.0 : 2.0) * f(t_prev + k * h);
+    acc += B * sum * h / 3.0;
+    out.push_back(acc);
+    t_prev = t;
+  }
+  return out;
+}
+
+/// Max relative error: point-wise (monotonic histories) or normalised by the largest |theory|.
+double max_error(const std::vector<double>& sim, const std::vector<double>& th, bool by_peak) {
+  double peak = 0, e = 0;
+  for (double v : th) peak = std::max(peak, std::abs(v));
+  for (std::size_t k = 0; k < th.size(); ++k) {
+    const double ref = by_peak ? peak : std::abs(th[k]);
+    if (ref > 0) e = std::max(e, std::abs(sim[k] - th[k]) / ref);
+  }
+  return e;
+}
+
+void record_stress(const Lattice& lat, const ParticleStress& st, const std::vector<std::int32_t>& ids,
+                   CreepCaseResult& res) {
+  const AverageStress a = average_stress(lat, st, ids);
+  double m = 0, m2 = 0;
+  for (auto p : ids) {
+    const double v = von_mises(st.xx[p], st.yy[p], st.xy[p]);
+    m += v;
+    m2 += v * v;
+  }
+  m /= double(ids.size());
+  m2 /= double(ids.size());
+  res.stress_xx.push_back(a.xx);
+  res.stress_yy.push_back(a.yy);
+  res.stress_cov.push_back(std::sqrt(std::max(0.0, m2 - m * m)) / m);
+}
+
+struct Setup {
+  Lattice lat;
+  MaterialSet mats;
+  std::map<std::uint8_t, MicroMaterial> micro;
+};
+
+Setup make_setup(const Packing& pk, const MaterialTable& layer, double thickness) {
+  Setup s;
+  const double ratio = micro_ratio(pk, 0.5);
+  s.micro = {{kBondCoat, {layer.E(kT) * ratio, 0.5, 1.0}}};
+  s.lat = build_lattice(pk, s.micro, thickness);
+  s.mats.add(layer);
+  return s;
+}
+
+std::vector<std::unique_ptr<Effect>> creep_effects(const CreepCaseOptions& opt) {
+  std::vector<std::unique_ptr<Effect>> fx;
+  fx.push_back(make_effect("norton_creep", "tolerance = " + std::to_string(opt.tolerance) +
+                                               "\nsafety = " + std::to_string(opt.safety)));
+  return fx;
+}
+
+std::vector<double> output_times(double t_end, int n) {
+  std::vector<double> t;
+  for (int k = 1; k <= n; ++k) t.push_back(t_end * k / n);
+  return t;
+}
+
+}  // namespace
+
+CreepCaseResult tensile_creep(const std::string& load_kind, double n, const CreepCaseOptions& opt) {
+  Stopwatch clock;
+  const double L = 1e-5, b = 6.67e-6;
+  const MaterialTable& bc = paper_bc();
+  const double sigma_c = n == 1.0 ? kStrain10h / (bc.norton_B(kT) * kHours10) : 5.005e6;  // 2 % at 10 h
+  const double B = n == 1.0 ? bc.norton_B(kT) : kStrain10h / (kHours10 * std::pow(sigma_c, n));
+  const MaterialTable layer = constant_layer("BC", 1, bc.E(kT), bc.nu(kT), 0, B, n, 700);
+  const double F_c = 1.8e-2, thickness = F_c / (sigma_c * b);
+  const Packing pk = packing(L, b, opt.particles, opt.seed, -1, opt.edges);
+  Setup s = make_setup(pk, layer, thickness);
+  Lattice& lat = s.lat;
+  std::function<double(double)> force;  // total force on the right edge [N]
+  if (load_kind == "constant") force = [=](double) { return F_c; };
+  else if (load_kind == "linear") force = [](double t) { return 3.5e-2 * t / kHours10; };
+  else if (load_kind == "cyclic") force = [](double t) { return 1.6e-1 * std::sin(2 * std::numbers::pi * t / kHours10); };
+  else throw InputError("tensile_creep: load must be constant, linear or cyclic");
+  const DofMap map = make_dof_map(lat, {{BcKind::kSymmetry, "left", {}, {}, {}, {}},
+                                        {BcKind::kPrescribed, "nearest:0," + std::to_string(0.5 * b), {}, {}, 0.0, {}}});
+  MechanicalLoad load;
+  load.f_unit = external_forces(lat, {{"right", 1.0, 0.0, false}});
+  load.factor = force;
+  // Elastic reference: the same lattice without creep, at unit load (linear: scale by F(t)).
+  std::vector<double> u_el1;
+  {
+    Lattice el = lat;
+    ImplicitSolver solver(el, map);
+    u_el1 = solver.solve(load.f_unit, 1.0);
+  }
+  const auto gauge_ids = gauge(lat, 3 * lat.mean_radius, true);
+  const auto right = resolve_set(lat, "right");
+  const auto left = resolve_set(lat, "left");
+  const double Lc = [&] {
+    double xr = 0, xl = 0;
+    for (auto p : right) xr += lat.x0[p];
+    for (auto p : left) xl += lat.x0[p];
+    return xr / double(right.size()) - xl / double(left.size());
+  }();
+  CreepCaseResult res;
+  res.name = "tensile_" + load_kind + (n == 1.0 ? "" : "_n" + std::to_string(int(n)));
+  res.particles = lat.particles();
+  TimeLoopOptions to;
+  to.output_times = output_times(kHours10, opt.outputs);
+  to.tolerance = opt.tolerance;
+  to.on_output = [&](const TimeLoopFrame& f) {
+    const double a = force(f.time);
+    std::vector<double> uc(f.u->size());
+    for (std::size_t d = 0; d < uc.size(); ++d) uc[d] = (*f.u)[d] - a * u_el1[d];
+    const AverageStrain g = average_strain(lat, uc, gauge_ids);
+    res.time.push_back(f.time);
+    res.disp_x.push_back(g.xx);
+    res.disp_y.push_back(g.yy);
+    const auto* creep = dynamic_cast<const NortonCreep*>((*f.effects)[0].get());
+    const auto m = creep->mean_strain(lat, gauge_ids);
+    res.sim_x.push_back(m[0]);
+    res.sim_y.push_back(m[1]);
+    res.edge_x.push_back((mean_of(lat, uc, right, 0) - mean_of(lat, uc, left, 0)) / Lc);
+    record_stress(lat, *f.stress, gauge_ids, res);
+  };
+  auto fx = creep_effects(opt);
+  res.report = run_time_loop(lat, map, s.mats, s.micro, load, TemperatureHistory::constant(kT), fx, to);
+  const auto sigma = [&](double t) { return force(t) / (thickness * b); };
+  res.theory_x = norton_integral(sigma, B, n, res.time);
+  for (double v : res.theory_x) res.theory_y.push_back(-0.5 * v);
+  const bool by_peak = load_kind == "cyclic";
+  res.error_measure = by_peak ? "max |sim - theory| / max |theory| over the history (theory returns to 0 at 10 h)"
+                              : "max over output times of |sim - theory| / |theory|";
+  res.max_rel_error_x = max_error(res.sim_x, res.theory_x, by_peak);
+  res.max_rel_error_y = max_error(res.sim_y, res.theory_y, by_peak);
+  res.max_rel_error = std::max(res.max_rel_error_x, res.max_rel_error_y);
+  res.disp_rel_error_x = max_error(res.disp_x, res.theory_x, by_peak);
+  res.disp_rel_error_y = max_error(res.disp_y, res.theory_y, by_peak);
+  res.edge_rel_error = max_error(res.edge_x, res.theory_x, by_peak);
+  res.wall_seconds = clock.seconds();
+  return res;
+}
+
+CreepCaseResult shear_creep(const CreepCaseOptions& opt) {
+  Stopwatch clock;
+  const double L = 1e-5;
+  const MaterialTable& bc = paper_bc();
+  const double B = bc.norton_B(kT);
+  const double tau = kStrain10h / (3 * B * kHours10);  // 2 % engineering shear at 10 h
+  const double F = 2.5e-2, thickness = F / (tau * L);
+  const MaterialTable layer = constant_layer("BC", 1, bc.E(kT), bc.nu(kT), 0, B, 1, 700);
+  const Packing pk = packing(L, L, opt.particles, opt.seed + 1);
+  Setup s = make_setup(pk, layer, thickness);
+  Lattice& lat = s.lat;
+  // Rigid-body motion removed by holding the particle nearest to the centre (ux, uy, theta).
+  const DofMap map = make_dof_map(lat, {{BcKind::kFixed, "nearest:5e-6,5e-6", {}, {}, {}, {}}});
+  MechanicalLoad load;
+  load.f_unit = external_forces(lat, {{"right", 0, F, false}, {"left", 0, -F, false},
+                                      {"top", F, 0, false}, {"bottom", -F, 0, false}});
+  std::vector<double> u_el;
+  {
+    Lattice el = lat;
+    ImplicitSolver solver(el, map);
+    u_el = solver.solve(load.f_unit, 1.0);
+  }
+  const auto gauge_ids = gauge(lat, 3 * lat.mean_radius, false);
+  CreepCaseResult res;
+  res.name = "shear";
+  res.particles = lat.particles();
+  TimeLoopOptions to;
+  to.output_times = output_times(kHours10, opt.outputs);
+  to.tolerance = opt.tolerance;
+  to.on_output = [&](const TimeLoopFrame& f) {
+    std::vector<double> uc(f.u->size());
+    for (std::size_t d = 0; d < uc.size(); ++d) uc[d] = (*f.u)[d] - u_el[d];
+    const AverageStrain g = average_strain(lat, uc, gauge_ids);
+    res.time.push_back(f.time);
+    res.disp_x.push_back(2 * g.xy);  // engineering shear
+    res.disp_y.push_back(g.xx + g.yy);  // no volume change expected
+    const auto* creep = dynamic_cast<const NortonCreep*>((*f.effects)[0].get());
+    const auto m = creep->mean_strain(lat, gauge_ids);
+    res.sim_x.push_back(2 * m[2]);
+    res.sim_y.push_back(m[0] + m[1]);
+  };
+  auto fx = creep_effects(opt);
+  res.report = run_time_loop(lat, map, s.mats, s.micro, load, TemperatureHistory::constant(kT), fx, to);
+  for (double t : res.time) {
+    res.theory_x.push_back(3 * B * tau * t);
+    res.theory_y.push_back(0);
+  }
+  res.error_measure = "max over output times of |gamma_sim - 3 B tau t| / (3 B tau t)";
+  res.max_rel_error_x = max_error(res.sim_x, res.theory_x, false);
+  res.max_rel_error = res.max_rel_error_x;
+  res.disp_rel_error_x = max_error(res.disp_x, res.theory_x, false);
+  res.wall_seconds = clock.seconds();
+  return res;
+}
+
+CreepCaseResult stress_relaxation(const CreepCaseOptions& opt) {
+  Stopwatch clock;
+  const double L = 1e-5, b = 6.67e-6;
+  const MaterialTable& bc = paper_bc();
+  const double B = bc.norton_B(kT), E = bc.E(kT);
+  const MaterialTable layer = constant_layer("BC", 1, E, bc.nu(kT), 0, B, 1, 700);
+  const Packing pk = packing(L, b, opt.particles, opt.seed + 2);
+  Setup s = make_setup(pk, layer, 1e-3);
+  Lattice& lat = s.lat;
+  const double eps0 = 5e6 / E;
+  const DofMap map = make_dof_map(lat, {{BcKind::kSymmetry, "left", {}, {}, {}, {}},
+                                        {BcKind::kPrescribed, "right", {}, eps0 * L, {}, {}},
+                                        {BcKind::kPrescribed, "nearest:0," + std::to_string(0.5 * b), {}, {}, 0.0, {}}});
+  MechanicalLoad load;
+  load.f_unit.assign(lat.dofs(), 0.0);
+  const auto gauge_ids = gauge(lat, 3 * lat.mean_radius, true);
+  const double t_end = 3.0 / (E * B);  // three relaxation times: sigma down to 5 %
+  CreepCaseResult res;
+  res.name = "relaxation";
+  res.particles = lat.particles();
+  double sigma0 = 0;
+  TimeLoopOptions to;
+  to.output_times = output_times(t_end, opt.outputs);
+  to.output_times.insert(to.output_times.begin(), 0.0);
+  to.tolerance = opt.tolerance;
+  to.on_output = [&](const TimeLoopFrame& f) {
+    const AverageStress a = average_stress(lat, *f.stress, gauge_ids);
+    if (f.time == 0) {
+      sigma0 = a.xx;
+      return;
+    }
+    res.time.push_back(f.time);
+    res.sim_x.push_back(a.xx / sigma0);
+    res.theory_x.push_back(std::exp(-E * B * f.time));
+  };
+  auto fx = creep_effects(opt);
+  res.report = run_time_loop(lat, map, s.mats, s.micro, load, TemperatureHistory::constant(kT), fx, to);
+  res.error_measure = "max over output times (to 3 relaxation times) of |sigma/sigma0 - exp(-E B t)| / exp(-E B t)";
+  res.max_rel_error_x = max_error(res.sim_x, res.theory_x, false);
+  res.max_rel_error = res.max_rel_error_x;
+  res.wall_seconds = clock.seconds();
+  return res;
+}
+
+}  // namespace tbc::validation

@@ -1,0 +1,61 @@
+// The creep and thermal validation cases of issue 4 (conventions.md reference cases 1 and 2, Norton
+// exponents 3 and 5, stress relaxation), shared by tests/unit/effects and the validation program
+// (effects_validation, pipelines/validation/effects.mk). Each case builds a packing in memory, runs
+// the time loop with norton_creep and compares with the analytic solution.
+//
+// Measured creep strain (the tested quantity): the Omega-weighted mean of the particles' creep
+// strains over the gauge section (particles more than 3 mean radii inside the loaded edges; full
+// height for the bars). It is what the creep law integrates from Zhou's stress, so it checks the
+// law, the stress and the time integration. Reported beside it, from the displacement field: the
+// least-squares displacement gradient of the gauge minus the elastic one at the same load (an
+// extensometer) and the loaded edge's creep displacement over the gauge length; these differ from
+// the particle mean by the lattice's own viscous homogenisation (1-3 %, docs/effects.md).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "tbc/effects/time_loop.hpp"
+#include "tbc/packing/rcp.hpp"
+
+namespace tbc::validation {
+
+struct CreepCaseOptions {
+  int particles = 1000;
+  std::uint64_t seed = 3;
+  double tolerance = 1e-3;   ///< norton_creep tolerance
+  double safety = 0.5;       ///< norton_creep safety
+  int outputs = 10;          ///< output times over the history
+  PackingEdges edges = PackingEdges::kWalls;  ///< packing edges of the tensile bar
+};
+
+struct CreepCaseResult {
+  std::string name;
+  std::vector<double> time;                ///< output times [s]
+  std::vector<double> sim_x, sim_y;        ///< measured creep strain (tensile: xx, yy; shear: gamma, -)
+  std::vector<double> theory_x, theory_y;  ///< analytic
+  std::vector<double> disp_x, disp_y;      ///< extensometer: gauge displacement gradient minus elastic
+  std::vector<double> stress_xx, stress_yy, stress_cov;  ///< gauge Omega-mean stress [Pa], CoV of sigma_e
+  std::vector<double> edge_x;              ///< loaded edge creep displacement / gauge length (tensile)
+  double max_rel_error = 0, max_rel_error_x = 0, max_rel_error_y = 0;  ///< particle mean vs theory
+  double disp_rel_error_x = 0, disp_rel_error_y = 0, edge_rel_error = 0;  ///< displacement-based
+  std::string error_measure;               ///< how the relative error is normalised
+  TimeLoopReport report;
+  std::size_t particles = 0;
+  double wall_seconds = 0;
+};
+
+/// Case 1, tensile creep of BC at 1100 degC for 10 h: load "constant", "linear" or "cyclic"
+/// (paper 2.2.1), Norton exponent n (1: the paper's BC; 3, 5: B chosen for 2 % at 10 h).
+CreepCaseResult tensile_creep(const std::string& load, double n, const CreepCaseOptions& opt);
+/// Case 2, pure shear creep of BC at 1100 degC for 10 h: gamma_dot = 3 B tau (n = 1).
+CreepCaseResult shear_creep(const CreepCaseOptions& opt);
+/// Stress relaxation of a bar held at a fixed length (n = 1): sigma = sigma0 exp(-E B t).
+CreepCaseResult stress_relaxation(const CreepCaseOptions& opt);
+
+/// Thermal validation errors (the three thermal_expansion tests of issue 4).
+struct ThermalResult {
+  double free_expansion_rel_error = 0, free_max_stress_ratio = 0, clamped_stress_rel_error = 0, bimetal_rel_error = 0;
+};
+ThermalResult thermal_cases(int particles = 1000);
+
+}  // namespace tbc::validation

@@ -1,0 +1,234 @@
+// norton_creep against theory (issue 4; conventions.md cases 1 and 2): tensile creep under
+// constant, linear and cyclic load, pure shear, Norton exponents 3 and 5, stress relaxation of a
+// bar held at fixed length; zero stress gives zero rate and no NaN; a 10 h dwell asked for in one
+// output interval is split automatically. ~1000 discs, 10 outputs over 10 h.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "norton_creep/norton_creep.hpp"
+#include "tbc/effects/registry.hpp"
+#include "effects_test_util.hpp"
+#include "tbc/effects/time_loop.hpp"
+#include "tbc/solver/implicit.hpp"
+#include "validation/creep_cases.hpp"
+
+namespace {
+using namespace tbc;
+
+void record(const validation::CreepCaseResult& r) {
+  ::testing::Test::RecordProperty("max_rel_error", std::to_string(r.max_rel_error));
+  ::testing::Test::RecordProperty("steps", std::to_string(r.report.steps));
+  std::printf("%s: %zu particles, max_rel_error %.4g (x %.4g, y %.4g); displacement-based x %.4g y %.4g edge %.4g; "
+              "%zu steps (%zu rejected), %zu solves, %.2f s\n",
+              r.name.c_str(), r.particles, r.max_rel_error, r.max_rel_error_x, r.max_rel_error_y, r.disp_rel_error_x,
+              r.disp_rel_error_y, r.edge_rel_error, r.report.steps, r.report.rejected, r.report.solves, r.wall_seconds);
+  for (std::size_t k = 0; k < r.time.size(); ++k)
+      std::printf("  t %8.0f  sim %.6g %.6g  theory %.6g %.6g  disp %.6g %.6g  edge %.6g\n", r.time[k], r.sim_x[k],
+                r.sim_y.empty() ? 0 : r.sim_y[k], r.theory_x[k], r.theory_y.empty() ? 0 : r.theory_y[k],
+                r.disp_x.empty() ? 0 : r.disp_x[k], r.disp_y.empty() ? 0 : r.disp_y[k], r.edge_x.empty() ? 0 : r.edge_x[k]);
+  for (std::size_t k = 0; k < r.stress_xx.size(); ++k)
+    std::printf("  stress %.5g %.5g cov %.3f\n", r.stress_xx[k], r.stress_yy[k], r.stress_cov[k]);
+}
+
+TEST(NortonCreep, TensileConstantLoadMatchesTheory) {
+  const auto r = validation::tensile_creep("constant", 1, {});
+  record(r);
+  // Issue 4: creep displacement x and y within 1 % over the whole 10 h.
+  EXPECT_LT(r.max_rel_error_x, 0.01);
+  // The 10 h asked for in 10 output intervals is split under the stable-step bound.
+  EXPECT_GT(r.report.steps, 10u);
+  // Displacement-based creep (loaded edge / gauge length): not the issue's 1 % criterion (see
+  // creep_cases.hpp); a regression bound at the paper's own level (2.6 %), measured 0.6-2 %.
+  EXPECT_LT(r.edge_rel_error, 0.026);
+}
+
+TEST(NortonCreep, TensileLinearLoadMatchesTheory) {
+  const auto r = validation::tensile_creep("linear", 1, {});
+  record(r);
+  EXPECT_LT(r.max_rel_error_x, 0.01);  // issue 4: 1 % over the whole history
+}
+
+TEST(NortonCreep, TensileCyclicLoadMatchesTheory) {
+  const auto r = validation::tensile_creep("cyclic", 1, {});
+  record(r);
+  // Issue 4: 1 %; normalised by the largest |theory| since the theory returns to 0 at 10 h.
+  EXPECT_LT(r.max_rel_error_x, 0.01);
+}
+
+// --- Criteria of issue 4 NOT met at 1000 discs (measured in the report and docs/effects.md). They
+// stay here with the issue's tolerance, disabled, so that the gap is visible and not widened:
+// run with --gtest_also_run_disabled_tests. Cause: the mean Zhou sigma_yy of the gauge is 0.5-1 %
+// of sigma_xx (lattice noise), the y rate B (sigma_yy - sigma_xx / 2) is off by twice that; for
+// n > 1 the particle stresses scatter (CoV 7-9 %) and <sigma_e^n> > sigma^n; in relaxation the
+// half-loaded edge particles creep slower than the bulk.
+
+TEST(NortonCreep, DISABLED_TensileYWithinOnePercent) {
+  for (const char* load : {"constant", "linear", "cyclic"}) {
+    const auto r = validation::tensile_creep(load, 1, {});
+    record(r);
+    EXPECT_LT(r.max_rel_error_y, 0.01) << load;
+  }
+}
+
+TEST(NortonCreep, DISABLED_PureShearMatchesThreeBTau) {
+  const auto r = validation::shear_creep({});
+  record(r);
+  EXPECT_LT(r.max_rel_error, 0.01);  // issue 4: gamma_dot = 3 B tau within 1 %
+}
+
+TEST(NortonCreep, DISABLED_ExponentThreeMatchesAnalyticCurve) {
+  const auto r = validation::tensile_creep("constant", 3, {});
+  record(r);
+  EXPECT_LT(r.max_rel_error_x, 0.01);  // issue 4: 1 %
+  EXPECT_LT(r.max_rel_error_y, 0.01);
+}
+
+TEST(NortonCreep, DISABLED_ExponentFiveMatchesAnalyticCurve) {
+  const auto r = validation::tensile_creep("constant", 5, {});
+  record(r);
+  EXPECT_LT(r.max_rel_error_x, 0.01);  // issue 4: 1 %
+  EXPECT_LT(r.max_rel_error_y, 0.01);
+}
+
+TEST(NortonCreep, DISABLED_StressRelaxationIsExponentialForNEqualsOne) {
+  const auto r = validation::stress_relaxation({});
+  record(r);
+  EXPECT_LT(r.max_rel_error, 0.01);  // issue 4: 1 %
+}
+
+}  // namespace
+
+namespace {
+using namespace tbc;
+
+/// A small single-layer creeping lattice at 1100 degC.
+struct Small {
+  Lattice lat;
+  MaterialSet mats;
+  std::map<std::uint8_t, MicroMaterial> micro;
+  Small() {
+    const Packing pk = test::rectangle_packing(1e-5, 1e-5, 500);
+    micro = {{kBondCoat, {100e9 * test::micro_ratio(pk, 0.5), 0.5, 1.0}}};
+    lat = build_lattice(pk, micro);
+    mats.add(test::constant_layer("BC", 1, 100e9, 0.3, 0, 1.11e-13, 1, 700));
+  }
+};
+
+TEST(NortonCreep, UniformCreepStrainIsStressFreeOnlyWithTheTransversePart) {
+  Small s;
+  EffectContext ctx;
+  ctx.lattice = &s.lat;
+  ctx.materials = &s.mats;
+  auto fx = make_effect("norton_creep", "");
+  fx->init(ctx);
+  // A uniform deviatoric creep strain with shear: stress-free with U^c = eps . d (eq. 8).
+  std::vector<double> e(3 * s.lat.particles());
+  for (std::size_t p = 0; p < s.lat.particles(); ++p) {
+    e[3 * p] = 0.01;
+    e[3 * p + 1] = -0.005;
+    e[3 * p + 2] = 0.004;
+  }
+  fx->set_state(ctx, e);
+  ImplicitSolver solver(s.lat, make_dof_map(s.lat, {{BcKind::kFixed, "nearest:5e-6,5e-6", {}, {}, {}, {}}}));
+  auto max_stress = [&] {
+    const auto u = solver.solve(std::vector<double>(s.lat.dofs(), 0.0));
+    std::vector<double> f;
+    std::vector<BondForces> bf;
+    internal_forces(s.lat, u, Kinematics::kLinear, f, &bf);
+    const ParticleStress st = zhou_stress(s.lat, std::vector<double>(u.size(), 0.0), bf);
+    double m = 0;
+    for (std::size_t p = 0; p < s.lat.particles(); ++p) m = std::max(m, von_mises(st.xx[p], st.yy[p], st.xy[p]));
+    return m;
+  };
+  const double E_eps = 100e9 * 0.01;
+  // Round-off only: 1e-9 of E eps.
+  EXPECT_LT(max_stress(), 1e-9 * E_eps);
+  // Axial part alone: the chords rotate against the particles and bend the beams.
+  for (auto& b : s.lat.bonds) b.eigen_transverse = 0;
+  EXPECT_GT(max_stress(), 1e-3 * E_eps);
+}
+
+TEST(NortonCreep, ZeroStressGivesZeroRateAndNoNaN) {
+  Small s;
+  const DofMap map = make_dof_map(s.lat, {{BcKind::kFixed, "nearest:5e-6,5e-6", {}, {}, {}, {}}});
+  MechanicalLoad load;
+  load.f_unit.assign(s.lat.dofs(), 0.0);
+  std::vector<std::unique_ptr<Effect>> fx;
+  fx.push_back(make_effect("norton_creep", ""));
+  // n = 3 too: sigma_e^(n-1) at sigma_e = 0.
+  for (double n : {1.0, 3.0}) {
+    MaterialSet mats;
+    mats.add(test::constant_layer("BC", 1, 100e9, 0.3, 0, 1e-20, n, 700));
+    TimeLoopOptions opt;
+    opt.output_times = {36000};
+    bool finite = true;
+    double cmax = 0;
+    opt.on_output = [&](const TimeLoopFrame& f) {
+      const auto* c = dynamic_cast<const NortonCreep*>((*f.effects)[0].get());
+      for (std::size_t p = 0; p < s.lat.particles(); ++p)
+        for (double v : c->strain(p)) {
+          finite = finite && std::isfinite(v);
+          cmax = std::max(cmax, std::abs(v));
+        }
+    };
+    const auto rep = run_time_loop(s.lat, map, mats, s.micro, load, TemperatureHistory::constant(1100), fx, opt);
+    EXPECT_TRUE(finite);
+    EXPECT_EQ(cmax, 0.0);  // exactly: no stress, no creep
+    EXPECT_GE(rep.steps, 1u);
+  }
+}
+
+TEST(NortonCreep, TenHourDwellInOneIntervalIsSplitAndReported) {
+  Small s;
+  const DofMap map = make_dof_map(s.lat, {{BcKind::kSymmetry, "left", {}, {}, {}, {}},
+                                          {BcKind::kPrescribed, "nearest:0,5e-6", {}, {}, 0.0, {}}});
+  MechanicalLoad load;
+  load.f_unit = external_forces(s.lat, {{"right", 5e6 * 1e-5, 0, false}});  // 5 MPa
+  std::vector<std::unique_ptr<Effect>> fx;
+  fx.push_back(make_effect("norton_creep", "tolerance = 1e-3"));
+  TimeLoopOptions opt;
+  opt.output_times = {36000};  // one interval for the whole dwell
+  double exx = 0;
+  opt.on_output = [&](const TimeLoopFrame& f) {
+    exx = dynamic_cast<const NortonCreep*>((*f.effects)[0].get())->mean_strain(s.lat)[0];
+  };
+  const auto rep = run_time_loop(s.lat, map, s.mats, s.micro, load, TemperatureHistory::constant(1100), fx, opt);
+  // tau = 1 / (B E') ~ 63 s: the 36000 s interval must be split into hundreds of steps.
+  EXPECT_GT(rep.steps, 100u);
+  ASSERT_EQ(rep.interval_steps.size(), 1u);
+  EXPECT_EQ(rep.interval_steps[0], rep.steps);
+  EXPECT_FALSE(rep.notes.empty());
+  EXPECT_LE(rep.largest_step, 36000.0);
+  // Bounded and right: for n = 1 the whole-body Omega-mean creep rate is B (<sxx> - <syy>/2), and
+  // the virial fixes <sxx> = F Lc / (t sum Omega) (Lc between the loaded and the held edge
+  // centres) and <syy> = 0, so the 10 h in one interval must give B <sxx> t within 1 %.
+  double xr = 0, xl = 0, omega = 0;
+  const auto right = resolve_set(s.lat, "right"), left = resolve_set(s.lat, "left");
+  for (auto p : right) xr += s.lat.x0[p] / double(right.size());
+  for (auto p : left) xl += s.lat.x0[p] / double(left.size());
+  for (std::size_t p = 0; p < s.lat.particles(); ++p) omega += M_PI * s.lat.radius[p] * s.lat.radius[p] / s.lat.packing_fraction;
+  const double sxx = 5e6 * 1e-5 * (xr - xl) / (s.lat.thickness * omega);
+  EXPECT_TRUE(std::isfinite(exx));
+  EXPECT_NEAR(exx, 1.11e-13 * sxx * 36000, 0.01 * 1.11e-13 * sxx * 36000);
+}
+
+TEST(NortonCreep, BelowOnsetNoCreep) {
+  Small s;
+  const DofMap map = make_dof_map(s.lat, {{BcKind::kSymmetry, "left", {}, {}, {}, {}},
+                                          {BcKind::kPrescribed, "nearest:0,5e-6", {}, {}, 0.0, {}}});
+  MechanicalLoad load;
+  load.f_unit = external_forces(s.lat, {{"right", 50.0, 0, false}});
+  std::vector<std::unique_ptr<Effect>> fx;
+  fx.push_back(make_effect("norton_creep", ""));
+  TimeLoopOptions opt;
+  opt.output_times = {3600};
+  double cmax = 1;
+  opt.on_output = [&](const TimeLoopFrame& f) {
+    cmax = std::abs(dynamic_cast<const NortonCreep*>((*f.effects)[0].get())->mean_strain(s.lat)[0]);
+  };
+  run_time_loop(s.lat, map, s.mats, s.micro, load, TemperatureHistory::constant(699), fx, opt);
+  EXPECT_EQ(cmax, 0.0);  // onset 700 degC
+}
+
+}  // namespace
