@@ -8,6 +8,8 @@
 //     fem-probes       reads CalculiX's .dat and writes the stress histories at the probes P1..P6
 //                      and their values at the cycle points A..D (docs/formats.md, fem probe JSON).
 //     fem-convergence  compares fem_probes files of a mesh refinement (relative changes).
+//     vtk, map, plot, table, values, halo: a run's results (ParaView files, PNG maps and plots,
+//                      tables); usage and sample runs in results_commands.cpp.
 //
 // Usage:
 //   post fem-deck --reference-cell --materials M.toml --element-size H [--no-creep] [--plane stress|strain]
@@ -31,6 +33,7 @@
 #include "tbc/core/version.hpp"
 #include "tbc/fem/deck_writer.hpp"
 #include "tbc/materials/material_file.hpp"
+#include "results_commands.hpp"
 
 namespace {
 
@@ -40,7 +43,7 @@ struct DeckArgs {
   double element_size = 0.5e-6;
   bool no_creep = false;
   std::string plane = "stress", element = "quad8r", probes = "reference", output;
-  double cetol = 1e-5, ramp_increment = 2.0, dwell_increment = 1800.0, dwell = 36000.0;
+  double cetol = 1e-4, ramp_increment = 10.0, dwell_increment = 1800.0, dwell = 36000.0, grading = 0.75;
 };
 
 struct ProbeArgs {
@@ -73,7 +76,7 @@ int run_fem_deck(const DeckArgs& a) {
   const auto kind = a.element == "quad8" ? tbc::fem::ElementKind::kQuad8
                     : a.element == "quad4" ? tbc::fem::ElementKind::kQuad4
                                            : tbc::fem::ElementKind::kQuad8Reduced;
-  const tbc::fem::CellMesh mesh = tbc::fem::build_cell_mesh(g, a.element_size, kind);
+  const tbc::fem::CellMesh mesh = tbc::fem::build_cell_mesh(g, a.element_size, kind, a.grading);
   tbc::fem::DeckOptions opt;
   opt.plane_strain = a.plane == "strain";
   opt.element = kind;
@@ -161,6 +164,7 @@ int post_main(int argc, char** argv) {
   deck->add_flag("--no-creep", d.no_creep, "elastic + thermal expansion only (*STATIC steps)");
   deck->add_option("--plane", d.plane, "2D model")->check(CLI::IsMember({"stress", "strain"}))->capture_default_str();
   deck->add_option("--element", d.element, "quad8r (CPS8R/CPE8R), quad8, quad4")->check(CLI::IsMember({"quad8r", "quad8", "quad4"}))->capture_default_str();
+  deck->add_option("--grading", d.grading, "row grading towards the interfaces, [0, 1): 0 uniform")->capture_default_str();
   deck->add_option("--probes", d.probes, "reference (P1..P6) or NAME:X:Y,... [m]")->capture_default_str();
   deck->add_option("--cetol", d.cetol, "creep strain tolerance per increment (*VISCO CETOL)")->capture_default_str();
   deck->add_option("--ramp-increment", d.ramp_increment, "largest increment while heating/cooling [s]")->capture_default_str();
@@ -183,6 +187,7 @@ int post_main(int argc, char** argv) {
   conv->add_option("--by", c.by, "the refined model parameter")->check(CLI::IsMember({"element_size", "cetol"}))->capture_default_str();
   conv->add_option("-o,--output", c.output, "convergence JSON")->required();
 
+  tbc::ResultsCommands results(app);  // vtk, map, plot, table, values, halo
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -190,6 +195,7 @@ int post_main(int argc, char** argv) {
   }
   tbc::set_log_prefix("post");
   tbc::set_quiet(quiet);
+  if (results.selected()) return results.run();
   if (*deck) return run_fem_deck(d);
   if (*probes) return run_fem_probes(p);
   return run_fem_convergence(c);

@@ -12,7 +12,8 @@
 #
 # Variables: BIN (tools), CCX (CalculiX), THREADS (ccx threads), MATERIALS, SIZE (element size of the
 # main result, m), SIZES / CREEP_SIZES (refinement meshes, m), CETOL and RAMP (creep time control),
-# ELEMENT (quad8r, quad8, quad4), OUT (output folder).
+# ELEMENT (quad8r, quad8, quad4), GRADING (rows towards the interfaces), OUT (output folder).
+# `make -j2 THREADS=1` runs two ccx at once (better use of 2 cores than one ccx on 2 threads).
 BIN         ?= ../../build/bin
 CCX         ?= ccx
 THREADS     ?= 2
@@ -20,7 +21,8 @@ MATERIALS   ?= ../../data/materials/tbc_paper.toml
 PLANE       ?= stress
 ELEMENT     ?= quad8r
 SIZE        ?= 5e-7
-SIZES       ?= 1e-6 5e-7 2.5e-7
+SIZES       ?= 1e-6 5e-7 2.5e-7 1.25e-7
+GRADING     ?= 0.75
 CREEP_SIZES ?= 1e-6 5e-7 2.5e-7
 CETOL       ?= 1e-4
 RAMP        ?= 10
@@ -34,7 +36,8 @@ PROBES      ?= reference,FBC:6e-6:2e-6,FTC:6e-6:34e-6
 SUFFIX      := $(if $(filter strain,$(PLANE)),-strain,)
 CREEP_DIR   := $(OUT)/creep$(SUFFIX)
 ELASTIC_DIR := $(OUT)/elastic$(SUFFIX)
-DECK_FLAGS  := --reference-cell --materials $(MATERIALS) --plane $(PLANE) --element $(ELEMENT) --probes $(PROBES)
+DECK_FLAGS  := --reference-cell --materials $(MATERIALS) --plane $(PLANE) --element $(ELEMENT) --grading $(GRADING) \
+               --probes $(PROBES)
 
 # Run a command with its stderr kept in a log, shown on failure.
 run = $(1) 2> $(2) || (cat $(2); exit 1); cat $(2)

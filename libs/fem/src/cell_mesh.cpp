@@ -72,12 +72,17 @@ CellGeometry reference_cell_geometry() {
 int nodes_per_element(ElementKind kind) { return kind == ElementKind::kQuad4 ? 4 : 8; }
 
 // ---
-CellMesh build_cell_mesh(const CellGeometry& g, double element_size, ElementKind kind) {
+double graded_eta(double s, double beta) { return s - beta / (2 * std::numbers::pi) * std::sin(2 * std::numbers::pi * s); }
+
+// ---
+CellMesh build_cell_mesh(const CellGeometry& g, double element_size, ElementKind kind, double grading) {
   g.validate();
   if (!(element_size > 0) || !std::isfinite(element_size))
     throw InputError("--element-size: expected a positive length in metres");
+  if (!(grading >= 0 && grading < 1)) throw InputError("--grading: expected a value in [0, 1)");
   CellMesh mesh;
   mesh.kind = kind;
+  mesh.grading = grading;
   const int m = kind == ElementKind::kQuad4 ? 1 : 2;
   mesh.nx = std::max(2, 2 * int(std::lround(g.width / element_size / 2)));
   const std::size_t nl = g.labels.size();
@@ -109,7 +114,7 @@ CellMesh build_cell_mesh(const CellGeometry& g, double element_size, ElementKind
       const bool centre = m == 2 && (c % 2 == 1) && (local % 2 == 1);
       if (centre) continue;
       const double x = c == ncol - 1 ? g.width : g.width * c / (m * mesh.nx);
-      const double eta = double(local) / (m * mesh.rows[k]);
+      const double eta = graded_eta(double(local) / (m * mesh.rows[k]), grading);
       double y = g.map_y(k, x, eta);
       if (r == nrow - 1) y = g.height;
       at(c, r) = next;
@@ -146,7 +151,7 @@ std::vector<int> CellMesh::elements_at(const CellGeometry& g, std::size_t layer,
   }
   const int n = rows[layer];
   for (int j = 0; j < n; ++j)
-    if (eta >= double(j) / n - tol && eta <= double(j + 1) / n + tol) rws.push_back(j);
+    if (eta >= graded_eta(double(j) / n, grading) - tol && eta <= graded_eta(double(j + 1) / n, grading) + tol) rws.push_back(j);
   int first = 0;  // id offset of the layer's first element
   for (std::size_t k = 0; k < layer; ++k) first += rows[k] * nx;
   std::vector<int> out;

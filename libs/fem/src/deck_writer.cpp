@@ -132,6 +132,7 @@ std::string element_type_name(ElementKind kind, bool plane_strain) {
 // ---
 nlohmann::json deck_model_json(const CellMesh& mesh, const MaterialSet& materials, const DeckOptions& opt) {
   return {{"element_size", opt.element_size},
+          {"grading", mesh.grading},
           {"length_unit", kDeckLengthUnit},
           {"stress_unit", kDeckStressUnit},
           {"thickness", opt.thickness > 0 ? opt.thickness : opt.element_size / 1000},

@@ -65,15 +65,23 @@ struct CellMesh {
   int corner_bottom_right = 0, corner_top_left = 0, corner_top_right = 0;
   /// The x of element column boundary i (0..nx) [m].
   std::vector<double> x_lines;
+  /// Grading of the rows towards the interfaces (graded_eta); 0 = uniform rows.
+  double grading = 0;
   /// Elements (ids) of layer `layer` whose mapped cell [x_i, x_i+1] x [eta_j, eta_j+1] holds (x, y),
   /// one or (on a shared edge or corner) several.
   std::vector<int> elements_at(const CellGeometry& g, std::size_t layer, double x, double y) const;
 };
 
-/// Meshes the cell with square-ish elements of about `element_size` [m]: nx = round(width / h)
-/// columns (even, so that x = width / 2 is a column boundary), and in each layer
-/// ceil(mean thickness / h) rows. Throws InputError for a non-positive or too coarse size.
-CellMesh build_cell_mesh(const CellGeometry& g, double element_size, ElementKind kind);
+/// The row coordinate eta in [0, 1] of the grid coordinate s in [0, 1], graded towards both bounding
+/// curves: eta = s - beta / (2 pi) sin(2 pi s), so the first and last rows are (1 - beta) times and
+/// the middle ones (1 + beta) times the mean height; beta in [0, 1), 0 = uniform.
+double graded_eta(double s, double beta);
+
+/// Meshes the cell with elements of about `element_size` [m]: nx = round(width / h) columns (even,
+/// so that x = width / 2 is a column boundary), and in each layer ceil(mean thickness / h) rows,
+/// graded towards the interfaces by `grading` (graded_eta), where the stress varies fastest. Throws
+/// InputError for a non-positive or too fine size, or a grading outside [0, 1).
+CellMesh build_cell_mesh(const CellGeometry& g, double element_size, ElementKind kind, double grading = 0.0);
 
 /// Nodes per element of a kind (8 or 4).
 int nodes_per_element(ElementKind kind);

@@ -35,9 +35,9 @@ struct DeckOptions {
   /// relative error in a flat trilayer, element_size / 1000 under 1e-5 (test_fem_ccx.cpp).
   double thickness = 0;
   ThermalCycle cycle;
-  double ramp_increment = 2.0;     ///< largest time increment while heating and cooling [s]
+  double ramp_increment = 10.0;    ///< largest time increment while heating and cooling [s]
   double dwell_increment = 1800.0; ///< largest time increment in the dwell [s]
-  double cetol = 1e-5;             ///< *VISCO creep strain tolerance per increment [-]
+  double cetol = 1e-4;             ///< *VISCO creep strain tolerance per increment [-]
   std::vector<Probe> probes;       ///< probes whose elements get *EL PRINT output
   std::string description;         ///< written into the deck's header comments
   double element_size = 0;         ///< the requested element size [m], recorded in the deck's model line

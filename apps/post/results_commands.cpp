@@ -1,0 +1,252 @@
+// post's results subcommands: how a user looks at a run (docs/formats.md, "post outputs").
+//
+// Usage:
+//   post vtk    results.h5 [--packing packing.h5] [--frames all|last|K,K,...] [--halo R] [--no-bonds] -o out/run.pvd
+//   post map    results.h5 [--field sxx] [--frame last|first|K|time=T] [--zoom x0,y0,x1,y1 (um)]
+//                          [--range lo,hi (MPa)] [--halo R] -o map.png
+//   post plot   results.h5 [--probes P1,P2] [--field sxx] [--cycle reference|none|A=300,...] -o hist.png
+//   post plot   results.h5 --temperature -o temperature.png
+//   post table  results.h5 (--probes-csv | --layers [--frames ...] | --region x0,y0,x1,y1[:LAYER]) -o t.csv|t.json
+//   post values results.h5 [--times reference|A=300,B=18300,...] -o values.json
+//   post halo   results.h5 --radius R [--frame last] -o halo.json
+// Lengths in metres except --zoom (um); times in seconds; --range in the map's display unit.
+//
+// Sample runs:
+//   post vtk results.h5 --packing packing.h5 -o out/run.pvd      # then open out/run.pvd in ParaView
+//   post map results.h5 --field sxx --frame time=300 -o sxx_A.png
+//   post plot results.h5 --probes P1,P2 --field sxx -o sxx_probes.png
+//   post table results.h5 --layers -o layers.csv
+//   post values results.h5 --times A=300,B=18300,C=36300,D=36600 -o values.json
+//   post halo results.h5 --radius 0.5e-6 -o halo.json
+#include "results_commands.hpp"
+
+#include <array>
+#include <cmath>
+#include <sstream>
+
+#include "tbc/core/atomic_file.hpp"
+#include "tbc/core/errors.hpp"
+#include "tbc/core/log.hpp"
+#include "tbc/core/summary.hpp"
+#include "tbc/io/packing_io.hpp"
+#include "tbc/io/results_io.hpp"
+#include "tbc/post/field_map.hpp"
+#include "tbc/post/fields.hpp"
+#include "tbc/post/halo.hpp"
+#include "tbc/post/plots.hpp"
+#include "tbc/post/tables.hpp"
+#include "tbc/post/vtk_frames.hpp"
+
+namespace tbc {
+namespace {
+
+std::vector<std::string> split(const std::string& s, char sep = ',') {
+  std::vector<std::string> out;
+  std::istringstream in(s);
+  std::string item;
+  while (std::getline(in, item, sep))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+template <std::size_t N> std::array<double, N> numbers(const std::string& s, const std::string& flag, const std::string& what) {
+  const auto parts = split(s);
+  std::array<double, N> v{};
+  bool ok = parts.size() == N;
+  for (std::size_t i = 0; ok && i < N; ++i) {
+    std::size_t used = 0;
+    try {
+      v[i] = std::stod(parts[i], &used);
+    } catch (const std::exception&) {
+      ok = false;
+    }
+    ok = ok && used == parts[i].size();
+  }
+  if (!ok) throw InputError(flag + " '" + s + "': expected " + what);
+  return v;
+}
+
+std::vector<std::size_t> frame_list(const ResultsFile& r, const std::string& spec) {
+  std::vector<std::size_t> ks;
+  if (spec == "all") {
+    for (std::size_t k = 0; k < r.frames(); ++k) ks.push_back(k);
+    return ks;
+  }
+  for (const auto& s : split(spec)) ks.push_back(r.select_frame(s));
+  return ks;
+}
+
+std::vector<post::NamedTime> cycle_points(const std::string& spec, const std::string& flag) {
+  if (spec == "reference") return post::reference_cycle_points();
+  if (spec == "none") return {};
+  return post::parse_named_times(spec, flag);
+}
+
+std::string suffix_of(const post::NamedTime* t) { return t ? "(" + t->name + ")" : ""; }
+
+}  // namespace
+
+struct ResultsCommands::Args {
+  CLI::App *vtk = nullptr, *map = nullptr, *plot = nullptr, *table = nullptr, *values = nullptr, *halo = nullptr;
+  std::string results, output, packing, frames = "all", frame = "last", field = "sxx", zoom, range, probes,
+      cycle = "reference", times = "reference", region;
+  double halo_radius = 0;
+  bool no_bonds = false, temperature = false, layers = false, probes_csv = false;
+};
+
+ResultsCommands::ResultsCommands(CLI::App& app) : a_(std::make_unique<Args>()) {
+  Args& a = *a_;
+  auto common = [&](CLI::App* c) {
+    c->add_option("results", a.results, "results file of simulate (.h5)")->required()->check(CLI::ExistingFile);
+  };
+  a.vtk = app.add_subcommand("vtk", "ParaView files: one .vtp per frame and a .pvd time series");
+  common(a.vtk);
+  a.vtk->add_option("--packing", a.packing, "the run's packing (.h5): adds bonds and boundary flags")->check(CLI::ExistingFile);
+  a.vtk->add_option("--frames", a.frames, "all, or a list of last|first|K|time=T")->capture_default_str();
+  a.vtk->add_option("--halo", a.halo_radius, "also write halo_sxx, halo_syy, halo_sxy over this radius [m]");
+  a.vtk->add_flag("--no-bonds", a.no_bonds, "points only, even with --packing");
+  a.vtk->add_option("-o,--output", a.output, ".pvd; the .vtp files go beside it as <stem>_<frame>.vtp")->required();
+
+  a.map = app.add_subcommand("map", "PNG field map of one frame");
+  common(a.map);
+  a.map->add_option("--field", a.field, "sxx, syy, sxy, von_mises, s1, s2, ux, uy, umag, theta, creep_*")->capture_default_str();
+  a.map->add_option("--frame", a.frame, "last, first, K or time=T [s]")->capture_default_str();
+  a.map->add_option("--zoom", a.zoom, "x0,y0,x1,y1 [um]");
+  a.map->add_option("--range", a.range, "lo,hi colour range in the display unit (MPa for stresses)");
+  a.map->add_option("--halo", a.halo_radius, "colour by the halo-smoothed stress over this radius [m]");
+  a.map->add_option("-o,--output", a.output, "PNG")->required();
+
+  a.plot = app.add_subcommand("plot", "PNG time histories of probe values, or of the temperature");
+  common(a.plot);
+  a.plot->add_option("--probes", a.probes, "probe names, comma-separated (default: all)");
+  a.plot->add_option("--field", a.field, "sxx, syy, sxy, von_mises, ux, uy, ...")->capture_default_str();
+  a.plot->add_flag("--temperature", a.temperature, "plot the temperature history instead");
+  a.plot->add_option("--cycle", a.cycle, "markers: reference (A..D of conventions.md), none, or A=300,B=...")->capture_default_str();
+  a.plot->add_option("-o,--output", a.output, "PNG")->required();
+
+  a.table = app.add_subcommand("table", "CSV/JSON tables: probe series, per-layer statistics, region averages");
+  common(a.table);
+  a.table->add_flag("--probes-csv", a.probes_csv, "probe time series (CSV)");
+  a.table->add_option("--probes", a.probes, "with --probes-csv: which probes (default: all)");
+  a.table->add_flag("--layers", a.layers, "per-layer min/max/mean of each stress component (CSV, or JSON if -o ends in .json)");
+  a.table->add_option("--frames", a.frames, "with --layers: all, or a list of last|first|K|time=T")->capture_default_str();
+  a.table->add_option("--region", a.region, "x0,y0,x1,y1[:LAYER] [m]: area-weighted means over the box at each frame (CSV)");
+  a.table->add_option("-o,--output", a.output, "CSV or JSON")->required();
+
+  a.values = app.add_subcommand("values", "probe values and layer statistics at named times (JSON)");
+  common(a.values);
+  a.values->add_option("--times", a.times, "reference (A=300,B=18300,C=36300,D=36600) or NAME=T,...")->capture_default_str();
+  a.values->add_option("-o,--output", a.output, "JSON")->required();
+
+  a.halo = app.add_subcommand("halo", "mesoscale halo stress: coefficient of variation raw vs smoothed (JSON)");
+  common(a.halo);
+  a.halo->add_option("--radius", a.halo_radius, "halo radius [m]")->required();
+  a.halo->add_option("--frame", a.frame, "last, first, K or time=T [s]")->capture_default_str();
+  a.halo->add_option("-o,--output", a.output, "JSON")->required();
+}
+
+ResultsCommands::~ResultsCommands() = default;
+
+bool ResultsCommands::selected() const {
+  for (const CLI::App* c : {a_->vtk, a_->map, a_->plot, a_->table, a_->values, a_->halo})
+    if (c->parsed()) return true;
+  return false;
+}
+
+int ResultsCommands::run() const {
+  const Args& a = *a_;
+  check_output_path(a.output, "-o");  // before any work
+  const ResultsFile res(a.results);
+  if (a.vtk->parsed()) {
+    std::optional<Packing> pk;
+    if (!a.packing.empty()) pk = read_packing(a.packing);
+    post::VtkOptions o;
+    o.packing = pk ? &*pk : nullptr;
+    o.bonds = !a.no_bonds;
+    o.halo_radius = a.halo_radius;
+    const auto files = post::write_time_series(a.output, res, o, frame_list(res, a.frames));
+    log_info(std::to_string(files.size()) + " frames (.vtp" + std::string(pk && o.bonds ? ", with bonds" : ", no bonds") +
+             ") -> " + a.output);
+  } else if (a.map->parsed()) {
+    post::MapOptions o;
+    o.field = a.field;
+    if (!a.zoom.empty()) {
+      auto z = numbers<4>(a.zoom, "--zoom", "x0,y0,x1,y1 in um");
+      for (auto& v : z) v *= 1e-6;
+      o.zoom = z;
+    }
+    if (!a.range.empty()) o.range = numbers<2>(a.range, "--range", "lo,hi");
+    o.halo_radius = a.halo_radius;
+    const std::size_t k = res.select_frame(a.frame);
+    const double t = res.frame_info(k).time;
+    for (const auto& p : post::reference_cycle_points())
+      if (std::abs(p.time - t) <= 1e-6 * std::max(1.0, t)) o.title_suffix = suffix_of(&p);
+    const auto info = post::write_field_map(a.output, res, k, o);
+    log_info(a.field + " at frame " + std::to_string(k) + ": " + std::to_string(info.discs) + " discs, range " +
+             std::to_string(info.vmin) + " .. " + std::to_string(info.vmax) + " " + info.unit + " -> " + a.output);
+  } else if (a.plot->parsed()) {
+    const auto marks = cycle_points(a.cycle, "--cycle");
+    const auto plot = a.temperature ? post::temperature_plot(res, marks) : post::probe_plot(res, split(a.probes), a.field, marks);
+    post::write_line_plot(a.output, plot);
+    log_info(plot.title + " -> " + a.output);
+  } else if (a.table->parsed()) {
+    const int modes = int(a.probes_csv) + int(a.layers) + int(!a.region.empty());
+    if (modes != 1) throw InputError("table: give exactly one of --probes-csv, --layers, --region");
+    if (a.probes_csv) {
+      post::write_probe_csv(a.output, res, split(a.probes));
+    } else if (a.layers) {
+      std::vector<post::LayerStats> st;
+      for (auto k : frame_list(res, a.frames)) st.push_back(post::layer_stats(res, k));
+      if (std::filesystem::path(a.output).extension() == ".json") write_summary(a.output, post::layer_json(st));
+      else post::write_layer_csv(a.output, st);
+    } else {
+      const auto colon = a.region.find(':');
+      const auto b = numbers<4>(a.region.substr(0, colon), "--region", "x0,y0,x1,y1[:LAYER] in m");
+      post::Region reg{b[0], b[1], b[2], b[3], 0};
+      if (colon != std::string::npos) {
+        const std::string l = a.region.substr(colon + 1);
+        reg.layer = l == "BC" || l == "1" ? 1 : l == "TGO" || l == "2" ? 2 : l == "TC" || l == "3" ? 3 : 0;
+        if (!reg.layer) throw InputError("--region: unknown layer '" + l + "'; known layers: BC, TGO, TC");
+      }
+      post::write_region_csv(a.output, res, reg);
+    }
+    log_info("table -> " + a.output);
+  } else if (a.values->parsed()) {
+    write_summary(a.output, post::values_at_times(res, cycle_points(a.times, "--times")));
+    log_info("values -> " + a.output);
+  } else {
+    const std::size_t k = res.select_frame(a.frame);
+    const auto& p = res.particles();
+    const auto layer = res.layer(k);
+    const auto sxx = res.read_field(k, "sxx"), syy = res.read_field(k, "syy"), sxy = res.read_field(k, "sxy");
+    post::HaloOptions ho;
+    ho.radius = a.halo_radius;
+    const auto h = post::halo_stress(p.x, p.y, p.radius, layer, sxx, syy, sxy, ho);
+    // Interior: farther than R from the packing's bounding box, where halos are whole.
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    for (std::size_t i = 0; i < p.size(); ++i) x0 = std::min(x0, p.x[i]), x1 = std::max(x1, p.x[i]), y0 = std::min(y0, p.y[i]), y1 = std::max(y1, p.y[i]);
+    std::vector<char> in(p.size());
+    std::size_t n_in = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      n_in += in[i] = p.x[i] - x0 > ho.radius && x1 - p.x[i] > ho.radius && p.y[i] - y0 > ho.radius && y1 - p.y[i] > ho.radius;
+    double mean_count = 0;
+    for (auto c : h.count) mean_count += double(c) / double(p.size());
+    nlohmann::json cov = nlohmann::json::object();
+    const std::vector<std::pair<const char*, std::pair<const std::vector<double>*, const std::vector<double>*>>> comps = {
+        {"sxx", {&sxx, &h.xx}}, {"syy", {&syy, &h.yy}}, {"sxy", {&sxy, &h.xy}}};
+    for (const auto& [name, v] : comps) {
+      const double raw = post::coefficient_of_variation(*v.first, in), sm = post::coefficient_of_variation(*v.second, in);
+      cov[name] = {{"raw", std::isfinite(raw) ? nlohmann::json(raw) : nlohmann::json(nullptr)},
+                   {"smoothed", std::isfinite(sm) ? nlohmann::json(sm) : nlohmann::json(nullptr)}};
+    }
+    write_summary(a.output, {{"format", "tbc-post-halo"}, {"version", 1}, {"source", a.results}, {"frame", k},
+                             {"time", res.frame_info(k).time}, {"radius", ho.radius}, {"same_layer", ho.same_layer},
+                             {"mean_particles_per_halo", mean_count}, {"interior_particles", n_in},
+                             {"coefficient_of_variation", cov},
+                             {"definition", "CoV = std / |mean| over particles farther than the radius from the packing's edges; halo = mean over the particles of the same layer within the radius, weighted by pi r^2"}});
+    log_info("halo R = " + std::to_string(ho.radius) + " m -> " + a.output);
+  }
+  return kExitOk;
+}
+
+}  // namespace tbc
