@@ -45,7 +45,7 @@ MaterialTable constant_layer(const std::string& name, int label, double E, doubl
 
 /// E_mu / E of a packing at r_mu (interior modulus of one tensile test; the lattice is linear in E_mu).
 double micro_ratio(const Packing& pk, double r_mu) {
-  const Lattice probe = build_lattice(pk, {{kBondCoat, {1e9, r_mu, 1.0}}, {kTopCoat, {1e9, r_mu, 1.0}}});
+  const Lattice probe = build_lattice(pk, {{kBondCoat, {1e9, r_mu, 1.0}}, {kOxide, {1e9, r_mu, 1.0}}, {kTopCoat, {1e9, r_mu, 1.0}}});
   return 1e9 / tensile_test(probe, 1e6).E;
 }
 

@@ -36,7 +36,7 @@ inline MaterialTable constant_layer(const std::string& name, int label, double E
 
 /// E_mu / E of a packing at r_mu, from one implicit tensile test (interior stress / strain).
 inline double micro_ratio(const Packing& pk, double r_mu, double* nu = nullptr) {
-  const Lattice probe = build_lattice(pk, {{kBondCoat, {1e9, r_mu, 1.0}}, {kTopCoat, {1e9, r_mu, 1.0}}});
+  const Lattice probe = build_lattice(pk, {{kBondCoat, {1e9, r_mu, 1.0}}, {kOxide, {1e9, r_mu, 1.0}}, {kTopCoat, {1e9, r_mu, 1.0}}});
   const TensileResult t = tensile_test(probe, 1e6);
   if (nu) *nu = t.nu;
   return 1e9 / t.E;

@@ -73,6 +73,7 @@ struct EffectContext {
   /// (length0 / 2 each at start; tgo_growth rescales a converted particle's half).
   std::vector<std::array<double, 2>> half_reference;
   bool thermal_expansion = false;                      ///< set by thermal_expansion at init
+  bool elasticity_follows_temperature = false;  ///< set by temperature_dependent_elasticity
   bool sections_changed = false;                       ///< set by an effect that changed sections
   bool geometry_changed = false;                       ///< set by an effect that changed rest lengths
   /// Largest relative change of a bond's modulus since the last factorisation for which the old
@@ -83,6 +84,15 @@ struct EffectContext {
     return materials->by_label(int(lattice->layer[particle]));
   }
 };
+
+/// Beam modulus E_mu [Pa] of a layer at T [degC]: the 25 degC value of ctx.micro, scaled by
+/// E_M(T) / E_M(25 degC) when temperature_dependent_elasticity is on (E_mu = Q(r_mu) E_M(T), r_mu
+/// fixed: the lattice is linear in E_mu).
+double layer_beam_modulus(const EffectContext& ctx, std::uint8_t layer, double T);
+
+/// Recomputes the section of bond k from its two particles' layers at T (series modulus, mean
+/// r_mu, as build_lattice does) and sets ctx.sections_changed when it changed.
+void update_bond_section(EffectContext& ctx, std::size_t k, double T);
 
 /// Base of every effect. All hooks are empty by default; hooks() says which ones are used.
 class Effect {

@@ -1,0 +1,45 @@
+// temperature_dependent_elasticity: every bond's section from its layers' E_M(T) (effect.cpp,
+// update_bond_section); the time loop decides between factor reuse and refactorisation from
+// refactor_threshold and counts both (TimeLoopReport::factorisations, refinement_iterations).
+#include "temperature_dependent_elasticity/temperature_dependent_elasticity.hpp"
+
+TBC_EFFECT("temperature_dependent_elasticity", TemperatureDependentElasticity)
+
+#include <set>
+
+#include "tbc/effects/registry.hpp"
+
+namespace tbc {
+
+TemperatureDependentElasticity::TemperatureDependentElasticity(const EffectParams& p) : params_(p) {}
+
+std::vector<ParamSpec> TemperatureDependentElasticity::schema() {
+  ParamSpec s;
+  s.key = "refactor_threshold";
+  s.unit = "-";
+  s.min = 0;
+  s.max = 0.2;
+  s.default_number = 0.01;
+  s.doc = "largest relative modulus change served by the old factor with iterative refinement (0: always refactorise)";
+  return {s};
+}
+
+std::vector<std::string> TemperatureDependentElasticity::describe() const {
+  return describe_params(schema(), params_);
+}
+
+void TemperatureDependentElasticity::init(EffectContext& ctx) {
+  ctx.elasticity_follows_temperature = true;
+  ctx.refactor_threshold = params_.number("refactor_threshold");
+}
+
+void TemperatureDependentElasticity::on_temperature(EffectContext& ctx, double T) {
+  if (!first_ && T == last_T_) return;  // a dwell changes nothing
+  first_ = false;
+  last_T_ = T;
+  std::set<std::uint8_t> layers(ctx.lattice->layer.begin(), ctx.lattice->layer.end());
+  for (auto l : layers) ctx.materials->by_label(int(l)).warn_out_of_range(T);
+  for (std::size_t k = 0; k < ctx.lattice->bonds.size(); ++k) update_bond_section(ctx, k, T);
+}
+
+}  // namespace tbc

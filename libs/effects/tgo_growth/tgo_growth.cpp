@@ -1,0 +1,119 @@
+// tgo_growth: oxidation time accumulated over increments (trapezoid of the indicator T >= onset,
+// exact for a dwell), conversions in order of distance, sections and half-beam references updated.
+#include "tgo_growth/tgo_growth.hpp"
+
+TBC_EFFECT("tgo_growth", TgoGrowth)
+
+#include <algorithm>
+#include <cmath>
+
+#include "tbc/core/errors.hpp"
+#include "tbc/core/log.hpp"
+#include "tbc/effects/registry.hpp"
+#include "thermal_expansion/thermal_expansion.hpp"
+
+namespace tbc {
+
+TgoGrowth::TgoGrowth(const EffectParams& p) : params_(p) {
+  K_ = p.number("growth_constant");
+  onset_ = p.number("onset_temperature");
+  t0_ = p.number("initial_exposure");
+}
+
+std::vector<ParamSpec> TgoGrowth::schema() {
+  std::vector<ParamSpec> s(3);
+  s[0].key = "growth_constant";
+  s[0].unit = "m s^-0.5";
+  s[0].min = 0;
+  s[0].default_number = 0.3646e-6 / 60.0;  // 0.3646 um h^-0.5
+  s[0].doc = "K of h = K sqrt(t) (0.3646 um h^-0.5, Liu et al. 2016)";
+  s[1].key = "onset_temperature";
+  s[1].unit = "degC";
+  s[1].min = -273.15;
+  s[1].default_number = 1100;
+  s[1].doc = "oxidation time counts while T >= this";
+  s[2].key = "initial_exposure";
+  s[2].unit = "s";
+  s[2].min = 0;
+  s[2].default_number = 0;
+  s[2].doc = "oxidation time before the simulation (h = K (sqrt(t + t0) - sqrt(t0)))";
+  return s;
+}
+
+std::vector<std::string> TgoGrowth::describe() const { return describe_params(schema(), params_); }
+
+double TgoGrowth::thickening(double t_ox) const { return K_ * (std::sqrt(t_ox + t0_) - std::sqrt(t0_)); }
+
+void TgoGrowth::init(EffectContext& ctx) {
+  const Lattice& lat = *ctx.lattice;
+  if (!ctx.materials->has_label(kOxide)) throw InputError("tgo_growth: the materials have no TGO layer (label 2)");
+  if (!ctx.micro.count(kOxide)) throw InputError("tgo_growth: no beam parameters (E_mu, r_mu) for the TGO layer");
+  // The initial interface: midpoints of the TGO-TC bonds, sorted by x (a polyline).
+  std::vector<std::pair<double, double>> pts;
+  bonds_of_.assign(lat.particles(), {});
+  for (std::size_t k = 0; k < lat.bonds.size(); ++k) {
+    const BeamBond& b = lat.bonds[k];
+    bonds_of_[std::size_t(b.i)].push_back(k);
+    bonds_of_[std::size_t(b.j)].push_back(k);
+    const auto li = lat.layer[std::size_t(b.i)], lj = lat.layer[std::size_t(b.j)];
+    if ((li == kOxide && lj == kTopCoat) || (li == kTopCoat && lj == kOxide))
+      pts.emplace_back(0.5 * (lat.x0[b.i] + lat.x0[b.j]), 0.5 * (lat.y0[b.i] + lat.y0[b.j]));
+  }
+  if (pts.empty()) throw InputError("tgo_growth: the lattice has no TGO/TC interface (no TGO-TC bond)");
+  std::sort(pts.begin(), pts.end());
+  distance_.assign(lat.particles(), -1.0);
+  for (std::size_t p = 0; p < lat.particles(); ++p) {
+    if (lat.layer[p] != kTopCoat) continue;
+    double d2 = 1e300;
+    for (std::size_t q = 0; q < pts.size(); ++q) {
+      // Distance to the segment q, q+1 of the polyline (or to the point when it is the last).
+      const auto [ax, ay] = pts[q];
+      const auto [bx, by] = q + 1 < pts.size() ? pts[q + 1] : pts[q];
+      const double ex = bx - ax, ey = by - ay, L2 = ex * ex + ey * ey;
+      const double s = L2 > 0 ? std::clamp(((lat.x0[p] - ax) * ex + (lat.y0[p] - ay) * ey) / L2, 0.0, 1.0) : 0.0;
+      const double dx = lat.x0[p] - ax - s * ex, dy = lat.y0[p] - ay - s * ey;
+      d2 = std::min(d2, dx * dx + dy * dy);
+    }
+    distance_[p] = std::sqrt(d2);
+    order_.push_back(p);
+  }
+  std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) { return distance_[a] < distance_[b]; });
+  last_T_ = ctx.temperature;
+  last_t_ = ctx.time;
+}
+
+void TgoGrowth::on_temperature(EffectContext&, double) {}
+
+void TgoGrowth::end_increment(EffectContext& ctx, double t0, double t1) {
+  // Oxidation time: the part of [t0, t1] at T >= onset (T linear over an increment).
+  const double Ta = last_T_, Tb = ctx.temperature;
+  if (Ta >= onset_ && Tb >= onset_) t_ox_ += t1 - t0;
+  else if (Ta >= onset_ || Tb >= onset_) {
+    const double tc = t0 + (onset_ - Ta) / (Tb - Ta) * (t1 - t0);
+    t_ox_ += Ta >= onset_ ? tc - t0 : t1 - tc;
+  }
+  last_T_ = Tb;
+  last_t_ = t1;
+  h_ = thickening(t_ox_);
+  Lattice& lat = *ctx.lattice;
+  const double T = ctx.temperature;
+  std::size_t now = 0;
+  while (next_ < order_.size() && distance_[order_[next_]] <= h_) {
+    const std::size_t p = order_[next_++];
+    const MaterialTable& tc = ctx.materials->by_label(kTopCoat);
+    const MaterialTable& ox = ctx.materials->by_label(kOxide);
+    for (std::size_t k : bonds_of_[p]) {
+      // Keep the half's current stress-free length: ref' (1 + eps_ox(T)) = ref (1 + eps_tc(T)).
+      const int end = lat.bonds[k].i == int(p) ? 0 : 1;
+      if (ctx.thermal_expansion && !ctx.half_reference.empty())
+        ctx.half_reference[k][std::size_t(end)] *= (1.0 + tc.thermal_strain(T)) / (1.0 + ox.thermal_strain(T));
+    }
+    lat.layer[p] = kOxide;
+    for (std::size_t k : bonds_of_[p]) update_bond_section(ctx, k, T);
+    ++now;
+  }
+  converted_ += now;
+  if (now) ctx.geometry_changed = true;
+}
+
+}  // namespace tbc

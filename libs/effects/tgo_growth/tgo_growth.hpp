@@ -1,0 +1,51 @@
+// tgo_growth: oxide thickening during the dwell (conventions.md; paper section 3.1, Liu et al.
+// 2016): h(t) = K (sqrt(t_ox + t0) - sqrt(t0)), K = 0.3646 um h^-0.5 = 6.0767e-9 m s^-0.5, t_ox the
+// time spent at T >= onset_temperature, t0 = initial_exposure (0: h = K sqrt(t_ox)). TC particles
+// whose centre lies within h of the initial TGO/TC interface (the polyline through the midpoints
+// of the initial TGO-TC bonds, sorted by x) turn into TGO; their bonds get the oxide's section.
+// Stress of a converted particle: its half-beams keep their current stress-free length (and
+// follow the oxide's alpha from then on), so the elastic strain is kept and the force scales
+// with the new stiffness; the loop then re-equilibrates. Under zero load a conversion creates no
+// stress. Growth strain of the new oxide is not modelled here (a separate effect, off by default).
+// Usage (scene):
+//   [effects.tgo_growth]
+//   onset_temperature = 1100
+#pragma once
+#include "tbc/effects/effect.hpp"
+
+namespace tbc {
+
+/// Conversion of top-coat particles into oxide as the TGO thickens.
+class TgoGrowth : public Effect {
+ public:
+  explicit TgoGrowth(const EffectParams& params);
+  static std::vector<ParamSpec> schema();
+  std::string name() const override { return "tgo_growth"; }
+  unsigned hooks() const override { return kHookIncrement | kHookTemperature; }
+  std::vector<std::string> required_fields() const override { return {"bond_half_reference", "oxide_thickness"}; }
+  void init(EffectContext& ctx) override;
+  void on_temperature(EffectContext& ctx, double T) override;
+  void end_increment(EffectContext& ctx, double t0, double t1) override;
+  std::vector<std::string> describe() const override;
+
+  /// Thickening h [m] after an oxidation time t_ox [s].
+  double thickening(double t_ox) const;
+  /// Current thickening [m], oxidation time [s] and number of converted particles.
+  double thickness_grown() const { return h_; }
+  double oxidation_time() const { return t_ox_; }
+  std::size_t converted() const { return converted_; }
+  /// Distance [m] of each initial TC particle's centre to the initial interface (others: -1).
+  const std::vector<double>& distance() const { return distance_; }
+
+ private:
+  EffectParams params_;
+  double K_ = 0, onset_ = 0, t0_ = 0;
+  double t_ox_ = 0, h_ = 0, last_T_ = 0, last_t_ = 0;
+  std::size_t converted_ = 0;
+  std::vector<double> distance_;
+  std::vector<std::size_t> order_;  ///< TC particles by distance
+  std::size_t next_ = 0;            ///< first unconverted in order_
+  std::vector<std::vector<std::size_t>> bonds_of_;
+};
+
+}  // namespace tbc
