@@ -36,7 +36,7 @@ target_link_libraries(tbc_effects PUBLIC tbc_solver tbc_lattice tbc_materials tb
 
 # Validation cases (creep and thermal against theory), shared by the tests and the program below.
 add_library(tbc_effects_validation validation/creep_cases.cpp)
-target_link_libraries(tbc_effects_validation PUBLIC tbc_effects PRIVATE tbc_packing Eigen3::Eigen)
+target_link_libraries(tbc_effects_validation PUBLIC tbc_effects tbc_packing PRIVATE Eigen3::Eigen)
 target_compile_definitions(tbc_effects_validation PRIVATE TBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The validation program of the pipeline targets (pipelines/validation/effects.mk).

@@ -18,6 +18,7 @@
 #include "tbc/materials/material_file.hpp"
 #include "tbc/packing/pack.hpp"
 #include "tbc/solver/calibration.hpp"
+#include "tbc/solver/boundary.hpp"
 #include "tbc/solver/implicit.hpp"
 
 namespace tbc::validation {
@@ -324,6 +325,95 @@ CreepCaseResult stress_relaxation(const CreepCaseOptions& opt) {
   res.max_rel_error = res.max_rel_error_x;
   res.wall_seconds = clock.seconds();
   return res;
+}
+
+}  // namespace tbc::validation
+
+// --- thermal_expansion cases (the same set-ups as tests/unit/effects/test_thermal_expansion.cpp)
+namespace tbc::validation {
+namespace {
+
+struct ThermalState {
+  std::vector<double> u;
+  ParticleStress stress;
+};
+
+ThermalState heat(Lattice& lat, const std::vector<BoundaryCondition>& bcs, const MaterialSet& mats,
+                  const std::map<std::uint8_t, MicroMaterial>& micro, double T1) {
+  const DofMap map = make_dof_map(lat, bcs);
+  MechanicalLoad load;
+  load.f_unit.assign(lat.dofs(), 0.0);
+  std::vector<std::unique_ptr<Effect>> fx;
+  fx.push_back(make_effect("thermal_expansion", ""));
+  TimeLoopOptions opt;
+  opt.output_times = {100.0};
+  ThermalState st;
+  opt.on_output = [&](const TimeLoopFrame& f) {
+    st.u = *f.u;
+    st.stress = *f.stress;
+  };
+  run_time_loop(lat, map, mats, micro, load, TemperatureHistory::table({0, 100}, {25, T1}), fx, opt);
+  return st;
+}
+
+}  // namespace
+
+ThermalResult thermal_cases(int particles) {
+  ThermalResult out;
+  const double E = 100e9, alpha = 12e-6, T1 = 1100, r_mu = 0.5, eth = alpha * (T1 - 25);
+  {  // free body: expansion alpha dT, no stress
+    const Packing pk = packing(1e-5, 1e-5, particles, 7);
+    const std::map<std::uint8_t, MicroMaterial> micro = {{kBondCoat, {E * micro_ratio(pk, r_mu), r_mu, 1.0}}};
+    Lattice lat = build_lattice(pk, micro);
+    MaterialSet mats;
+    mats.add(constant_layer("BC", 1, E, 0.3, alpha));
+    const ThermalState s = heat(lat, {{BcKind::kFixed, "nearest:5e-6,5e-6", {}, {}, {}, {}}}, mats, micro, T1);
+    const AverageStrain e = average_strain(lat, s.u);
+    out.free_expansion_rel_error = std::max(std::abs(e.xx - eth), std::abs(e.yy - eth)) / eth;
+    double smax = 0;
+    for (std::size_t p = 0; p < lat.particles(); ++p)
+      smax = std::max({smax, std::abs(s.stress.xx[p]), std::abs(s.stress.yy[p]), std::abs(s.stress.xy[p])});
+    out.free_max_stress_ratio = smax / (E * eth);
+  }
+  {  // bar clamped in x, free in y: sigma_xx = -E alpha dT (interior)
+    const Packing pk = packing(1e-5, 1e-5, particles, 7, -1, PackingEdges::kPeriodicCut);
+    const std::map<std::uint8_t, MicroMaterial> micro = {{kBondCoat, {E * micro_ratio(pk, r_mu), r_mu, 1.0}}};
+    Lattice lat = build_lattice(pk, micro);
+    MaterialSet mats;
+    mats.add(constant_layer("BC", 1, E, 0.3, alpha));
+    const ThermalState s = heat(lat, {{BcKind::kSymmetry, "left", {}, {}, {}, {}}, {BcKind::kSymmetry, "right", {}, {}, {}, {}},
+                                      {BcKind::kPrescribed, "nearest:0,5e-6", {}, {}, 0.0, {}}}, mats, micro, T1);
+    const AverageStress a = average_stress(lat, s.stress, interior_particles(lat, 3 * lat.mean_radius));
+    out.clamped_stress_rel_error = std::abs(a.xx + E * eth) / (E * eth);
+  }
+  {  // bilayer strip: Timoshenko's bimetal curvature
+    const double w = 4e-5, h = 4e-6, h1 = 2e-6, a1 = 10e-6, a2 = 20e-6, T = 125;
+    const Packing pk = packing(w, h, int(1.5 * particles), 11, h1);
+    const double ratio = micro_ratio(packing(1e-5, 1e-5, particles, 7), r_mu);
+    const std::map<std::uint8_t, MicroMaterial> micro = {{kBondCoat, {E * ratio, r_mu, 1.0}}, {kTopCoat, {E * ratio, r_mu, 1.0}}};
+    Lattice lat = build_lattice(pk, micro);
+    MaterialSet mats;
+    mats.add(constant_layer("BC", 1, E, 0.3, a1));
+    mats.add(constant_layer("TC", 3, E, 0.3, a2));
+    const ThermalState s = heat(lat, {{BcKind::kFixed, "nearest:2e-5,2e-6", {}, {}, {}, {}}}, mats, micro, T);
+    std::vector<std::size_t> ids;
+    for (std::size_t p = 0; p < lat.particles(); ++p)
+      if (std::abs(lat.x0[p] - 0.5 * w) < 0.25 * w) ids.push_back(p);
+    Eigen::MatrixXd A(Eigen::Index(ids.size()), 6);
+    Eigen::VectorXd b(Eigen::Index(ids.size()));
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      const double x = (lat.x0[ids[k]] - 0.5 * w) / h, y = (lat.y0[ids[k]] - 0.5 * h) / h;
+      A.row(Eigen::Index(k)) << 1, x, x * x, y, x * y, y * y;
+      b(Eigen::Index(k)) = s.u[3 * ids[k] + 1];
+    }
+    const Eigen::VectorXd c = A.colPivHouseholderQr().solve(b);
+    const double kappa = -2 * c(2) / (h * h);
+    const double m = h1 / (h - h1), n = 1.0, dT = T - 25;
+    const double theory = 6 * (a2 - a1) * dT * (1 + m) * (1 + m) /
+                          (h * (3 * (1 + m) * (1 + m) + (1 + m * n) * (m * m + 1 / (m * n))));
+    out.bimetal_rel_error = std::abs(kappa - theory) / theory;
+  }
+  return out;
 }
 
 }  // namespace tbc::validation

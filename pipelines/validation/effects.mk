@@ -1,0 +1,24 @@
+# Validation targets of the effects (issue 4), included by pipelines/validation/Makefile.
+#   make -C pipelines/validation creep    -> out/creep.json   (tensile_constant, tensile_linear,
+#        tensile_cyclic, shear, tensile_n3, tensile_n5, relaxation: max_rel_error, _x, _y, histories)
+#   make -C pipelines/validation thermal  -> out/thermal.json (free_expansion_rel_error,
+#        clamped_stress_rel_error, bimetal_rel_error)
+# Until `simulate` runs these scenes, they are run by build/bin/effects_validation (source:
+# libs/effects/validation/), built on demand in BUILD (default ../../build).
+BUILD ?= ../../build
+EFFECTS_VALIDATION := $(BUILD)/bin/effects_validation
+
+.PHONY: creep thermal effects-validation-bin
+creep: out/creep.json
+thermal: out/thermal.json
+
+effects-validation-bin:
+	cmake --build $(BUILD) --target effects_validation
+
+out/creep.json: effects-validation-bin
+	@mkdir -p out
+	$(EFFECTS_VALIDATION) creep $@.tmp > out/log.creep 2>&1 && mv $@.tmp $@
+
+out/thermal.json: effects-validation-bin
+	@mkdir -p out
+	$(EFFECTS_VALIDATION) thermal $@.tmp > out/log.thermal 2>&1 && mv $@.tmp $@
