@@ -87,6 +87,40 @@ TEST(FemCellMesh, ProbeElementsHoldTheProbe) {
   }
 }
 
+TEST(FemCellMesh, GradedRowsKeepTheCurvesAndFindTheProbes) {
+  // graded_eta: fixed ends and middle, monotone, first row (1 - beta) of the mean (hand values).
+  EXPECT_DOUBLE_EQ(tbc::fem::graded_eta(0.0, 0.75), 0.0);
+  EXPECT_NEAR(tbc::fem::graded_eta(1.0, 0.75), 1.0, 1e-15);
+  EXPECT_NEAR(tbc::fem::graded_eta(0.5, 0.75), 0.5, 1e-15);
+  for (int i = 0; i < 100; ++i) EXPECT_LT(tbc::fem::graded_eta(i / 100.0, 0.75), tbc::fem::graded_eta((i + 1) / 100.0, 0.75));
+  // Taylor at 0: (1 - beta) s + beta (2 pi)^2 s^3 / 6, so the first of 100 rows is ~0.25 / 100;
+  // the next term, beta (2 pi)^4 s^5 / 120, is 1e-11 here (tolerance 1e-9).
+  const double s = 0.01, tp2 = 4 * std::numbers::pi * std::numbers::pi;
+  EXPECT_NEAR(tbc::fem::graded_eta(s, 0.75), 0.25 * s + 0.75 * tp2 * s * s * s / 6, 1e-9);
+  const auto g = tbc::fem::reference_cell_geometry();
+  const CellMesh m = tbc::fem::build_cell_mesh(g, 1e-6, ElementKind::kQuad8Reduced, 0.75);
+  std::map<int, const CellMesh::Node*> by_id;
+  for (const auto& n : m.nodes) by_id[n.id] = &n;
+  for (const auto& e : m.elements)
+    if (e.ieta == 0)
+      for (int i = 0; i < 2; ++i) {
+        const auto* n = by_id.at(e.nodes[std::size_t(i)]);
+        EXPECT_NEAR(n->y, g.y_lo(std::size_t(e.layer), n->x), 36e-6 * 1e-12);
+      }
+  for (const auto& p : tbc::fem::reference_probes()) {
+    const std::size_t k = g.layer_at(p.x, p.y);
+    const auto ids = m.elements_at(g, k, p.x, p.y);
+    ASSERT_FALSE(ids.empty()) << p.name;
+    for (int id : ids) {
+      const auto& e = m.elements[std::size_t(id - 1)];
+      const double eta = g.eta_of(k, p.x, p.y);
+      EXPECT_GE(eta, tbc::fem::graded_eta(double(e.ieta) / m.rows[k], 0.75) - 1e-9) << p.name;
+      EXPECT_LE(eta, tbc::fem::graded_eta(double(e.ieta + 1) / m.rows[k], 0.75) + 1e-9) << p.name;
+    }
+  }
+  EXPECT_THROW(tbc::fem::build_cell_mesh(g, 1e-6, ElementKind::kQuad8, 1.0), tbc::InputError);
+}
+
 TEST(FemCellMesh, RefusesBadSizesAndGeometry) {
   const auto g = tbc::fem::reference_cell_geometry();
   EXPECT_THROW(tbc::fem::build_cell_mesh(g, 0.0, ElementKind::kQuad8), tbc::InputError);
