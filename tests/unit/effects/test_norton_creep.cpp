@@ -194,6 +194,7 @@ TEST(NortonCreep, TenHourDwellInOneIntervalIsSplitAndReported) {
     exx = dynamic_cast<const NortonCreep*>((*f.effects)[0].get())->mean_strain(s.lat)[0];
   };
   const auto rep = run_time_loop(s.lat, map, s.mats, s.micro, load, TemperatureHistory::constant(1100), fx, opt);
+  std::printf("%zu steps (%zu rejected): %s\n", rep.steps, rep.rejected, rep.notes.empty() ? "" : rep.notes[0].c_str());
   // tau = 1 / (B E') ~ 63 s: the 36000 s interval must be split into hundreds of steps.
   EXPECT_GT(rep.steps, 100u);
   ASSERT_EQ(rep.interval_steps.size(), 1u);
