@@ -30,8 +30,8 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
 
 std::string fmt(double v) {
   char b[32];
-  if (v != 0 && (std::abs(v) >= 1e5 || std::abs(v) < 1e-3)) std::snprintf(b, sizeof b, "%.3g", v);
-  else std::snprintf(b, sizeof b, "%.4g", v);
+  if (v != 0 && (std::abs(v) >= 1e7 || std::abs(v) < 1e-3)) std::snprintf(b, sizeof b, "%.3g", v);
+  else std::snprintf(b, sizeof b, "%.6g", v);
   return b;
 }
 

@@ -154,12 +154,12 @@ MapInfo write_field_map(const std::filesystem::path& png, const ResultsFile& res
     cv::line(img, {bx + bw, y}, {bx + bw + 5, y}, {0, 0, 0}, 1);
     draw::text(img, draw::fmt(t), {bx + bw + 8, y + 5}, 0.5);
   }
-  draw::vertical_text(img, o.field + (o.halo_radius > 0 ? " (halo)" : "") + " [" + f.display_unit + "]", {bx + bw + 95, by + bh / 2}, 0.6);
+  draw::vertical_text(img, o.field + (o.halo_radius > 0 ? " (halo)" : "") + " [" + f.display_unit + "]", {bx + bw + 68, by + bh / 2}, 0.6);
   // Title: field, frame, time, temperature.
   const FrameInfo& fi = res.frame_info(k);
   std::ostringstream t;
   t << o.field << (o.halo_radius > 0 ? " halo" : "") << "  frame " << k << ", t = " << draw::fmt(fi.time) << " s";
-  if (fi.time >= 7200) t << " (" << draw::fmt(fi.time / 3600.0) << " h)";
+  if (fi.time >= 7200) t << " (" << draw::fmt(std::round(fi.time / 36.0) / 100.0) << " h)";
   if (fi.temperature) t << ", T = " << draw::fmt(*fi.temperature) << " C";
   if (!o.title_suffix.empty()) t << " " << o.title_suffix;
   draw::text(img, t.str(), {left, 38}, 0.7, draw::Align::kLeft, {0, 0, 0}, 2);

@@ -73,11 +73,14 @@ void write_line_plot(const std::filesystem::path& png, const LinePlot& pl) {
   draw::text(img, hours ? "time [h]" : "time [s]", {left + pw / 2, H - 18}, 0.6, draw::Align::kCentre);
   draw::vertical_text(img, pl.y_label, {20, top + ph / 2}, 0.6);
   // Cycle points: dashed verticals with their names at the top.
+  int last_x = -1000, row = 0;
   for (const auto& m : pl.markers) {
     if (m.time < x0 || m.time > x1) continue;
     const int x = px(m.time);
     for (int y = top; y < top + ph; y += 10) cv::line(img, {x, y}, {x, std::min(y + 5, top + ph)}, {60, 60, 60}, 1);
-    draw::text(img, m.name, {x + 3, top + 16}, 0.6, draw::Align::kLeft, {60, 60, 60}, 2);
+    row = x - last_x < 30 ? row + 1 : 0;  // close markers (C, D of the cycle): labels stacked
+    last_x = x;
+    draw::text(img, m.name, {x + (row ? -18 : 4), top + 18 + 20 * row}, 0.6, draw::Align::kLeft, {60, 60, 60}, 2);
   }
   cv::Mat plot = img(cv::Rect(left, top, pw, ph));
   for (std::size_t k = 0; k < pl.series.size(); ++k) {

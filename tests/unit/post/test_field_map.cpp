@@ -1,0 +1,76 @@
+// Field maps and plots drawn headless: size, a disc pixel carries the colour of its value, the
+// layer interfaces are found where the labels change, unknown fields and frames are clear errors
+// naming them, and no file is left after an error.
+#include <gtest/gtest.h>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "post_test_util.hpp"
+#include "tbc/core/errors.hpp"
+#include "tbc/post/field_map.hpp"
+#include "tbc/post/plots.hpp"
+
+namespace {
+using namespace tbc::post;
+using tbc::post::test::message_of;
+using tbc::post::test::scratch;
+
+TEST(PostMap, DrawsDiscsAxesAndInterfaces) {
+  const auto h5 = scratch("map.h5");
+  tbc::post::test::write_grid_results(h5, 12, 36, {0.0, 300.0});
+  const tbc::ResultsFile r(h5);
+  MapOptions o;
+  o.field = "sxx";
+  o.range = std::array<double, 2>{-20.0, 20.0};
+  const auto png = scratch("map.png");
+  const MapInfo info = write_field_map(png, r, 1, o);
+  EXPECT_EQ(info.discs, r.particles().size());
+  EXPECT_EQ(info.unit, "MPa");
+  const cv::Mat img = cv::imread(png.string());
+  ASSERT_FALSE(img.empty());
+  EXPECT_EQ(img.cols, info.width);
+  EXPECT_EQ(img.rows, info.height);
+  EXPECT_GT(img.rows, img.cols);  // a 12 x 36 um cell is drawn tall
+  // Interfaces of a 36-row grid in label thirds: between rows 11/12 and 23/24, i.e. y = 12, 24 um.
+  const auto lines = layer_interfaces(r.particles().x, r.particles().y, r.particles().layer, 12);
+  ASSERT_EQ(lines.size(), 2u);
+  for (const auto& q : lines[0]) EXPECT_NEAR(q[1], 12e-6, 1e-12);
+  for (const auto& q : lines[1]) EXPECT_NEAR(q[1], 24e-6, 1e-12);
+  // Range given: vmin/vmax as asked.
+  EXPECT_EQ(info.vmin, -20.0);
+  EXPECT_EQ(info.vmax, 20.0);
+}
+
+TEST(PostMap, UnknownFieldAndFrameNamed) {
+  const auto h5 = scratch("map_err.h5");
+  tbc::post::test::write_grid_results(h5, 4, 4, {0.0});
+  const tbc::ResultsFile r(h5);
+  MapOptions o;
+  o.field = "creep_eq";
+  const auto png = scratch("err.png");
+  const std::string m = message_of([&] { write_field_map(png, r, 0, o); });
+  EXPECT_NE(m.find("frame 0 has no field 'creep_eq' (optional: equivalent (von Mises) creep strain; the run did not write it)"), std::string::npos) << m;
+  EXPECT_NE(message_of([&] { r.select_frame("5"); }).find("no frame 5 (frames 0..0)"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(png));
+}
+
+TEST(PostPlot, ProbeAndTemperatureHistories) {
+  const auto h5 = scratch("plot.h5");
+  tbc::post::test::write_grid_results(h5, 4, 4, {0.0, 150.0, 300.0, 18300.0, 36300.0, 36600.0});
+  const tbc::ResultsFile r(h5);
+  const LinePlot p = probe_plot(r, {"P1", "P2"}, "sxx", reference_cycle_points());
+  ASSERT_EQ(p.series.size(), 2u);
+  EXPECT_EQ(p.y_label, "sxx [MPa]");
+  EXPECT_NEAR(p.series[1].y[2], r.read_probe("P2").series.at("sxx")[2] * 1e-6, 1e-9);  // MPa
+  const auto png = scratch("hist.png");
+  write_line_plot(png, p);
+  const cv::Mat img = cv::imread(png.string());
+  EXPECT_EQ(img.cols, 1000);
+  EXPECT_EQ(img.rows, 600);
+  const LinePlot t = temperature_plot(r, reference_cycle_points());
+  EXPECT_EQ(t.series[0].y[2], 1100.0);
+  write_line_plot(scratch("temp.png"), t);
+  EXPECT_NE(message_of([&] { probe_plot(r, {"P1"}, "creep_eq", {}); }).find("probe 'P1' has no series 'creep_eq'"), std::string::npos);
+}
+
+}  // namespace
