@@ -189,6 +189,19 @@ CreepCaseResult tensile_creep(const std::string& load_kind, double n, const Cree
     for (auto p : left) xl += lat.x0[p];
     return xr / double(right.size()) - xl / double(left.size());
   }();
+  // Probes DE1..DE6 (conventions.md, case 1): the particles nearest to these points.
+  const double P[6][2] = {{0, 0.5}, {0.5, 0.5}, {1, 0.5}, {0.4, 0.2}, {0.6, 0.8}, {0.2, 0.7}};
+  std::size_t probes[6];
+  for (int k = 0; k < 6; ++k) {
+    double best = 1e300;
+    for (std::size_t p = 0; p < lat.particles(); ++p) {
+      const double d = std::hypot(lat.x0[p] - P[k][0] * L, lat.y0[p] - P[k][1] * b);
+      if (d < best) {
+        best = d;
+        probes[k] = p;
+      }
+    }
+  }
   CreepCaseResult res;
   res.name = "tensile_" + load_kind + (n == 1.0 ? "" : "_n" + std::to_string(int(n)));
   res.particles = lat.particles();
@@ -209,6 +222,14 @@ CreepCaseResult tensile_creep(const std::string& load_kind, double n, const Cree
     res.sim_y.push_back(m[1]);
     res.edge_x.push_back((mean_of(lat, uc, right, 0) - mean_of(lat, uc, left, 0)) / Lc);
     record_stress(lat, *f.stress, gauge_ids, res);
+    std::array<double, 6> vm{};
+    for (int k = 0; k < 6; ++k)
+      vm[std::size_t(k)] = von_mises(f.stress->xx[probes[k]], f.stress->yy[probes[k]], f.stress->xy[probes[k]]);
+    res.probe_vm.push_back(vm);
+    double vm_sum = 0;
+    for (std::size_t p = 0; p < lat.particles(); ++p) vm_sum += von_mises(f.stress->xx[p], f.stress->yy[p], f.stress->xy[p]);
+    res.mean_vm.push_back(vm_sum / double(lat.particles()));
+    res.theory_vm.push_back(std::abs(force(f.time)) / (thickness * b));
   };
   auto fx = creep_effects(opt);
   res.report = run_time_loop(lat, map, s.mats, s.micro, load, TemperatureHistory::constant(kT), fx, to);
@@ -216,6 +237,12 @@ CreepCaseResult tensile_creep(const std::string& load_kind, double n, const Cree
   res.theory_x = norton_integral(sigma, B, n, res.time);
   for (double v : res.theory_x) res.theory_y.push_back(-0.5 * v);
   const bool by_peak = load_kind == "cyclic";
+  res.mean_vm_max_rel_error = max_error(res.mean_vm, res.theory_vm, by_peak);
+  for (int k = 0; k < 6; ++k) {
+    std::vector<double> v;
+    for (const auto& a : res.probe_vm) v.push_back(a[std::size_t(k)]);
+    res.probe_vm_max_rel_error = std::max(res.probe_vm_max_rel_error, max_error(v, res.theory_vm, by_peak));
+  }
   res.error_measure = by_peak ? "max |sim - theory| / max |theory| over the history (theory returns to 0 at 10 h)"
                               : "max over output times of |sim - theory| / |theory|";
   res.max_rel_error_x = max_error(res.sim_x, res.theory_x, by_peak);

@@ -11,6 +11,7 @@
 // extensometer) and the loaded edge's creep displacement over the gauge length; these differ from
 // the particle mean by the lattice's own viscous homogenisation (1-3 %, docs/effects.md).
 #pragma once
+#include <array>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,9 @@ struct CreepCaseResult {
   std::vector<double> theory_x, theory_y;  ///< analytic
   std::vector<double> disp_x, disp_y;      ///< extensometer: gauge displacement gradient minus elastic
   std::vector<double> stress_xx, stress_yy, stress_cov;  ///< gauge Omega-mean stress [Pa], CoV of sigma_e
+  std::vector<std::array<double, 6>> probe_vm;  ///< von Mises at DE1..DE6 (nearest particles) [Pa]
+  std::vector<double> mean_vm, theory_vm;       ///< mean von Mises over all particles, theory [Pa]
+  double probe_vm_max_rel_error = 0, mean_vm_max_rel_error = 0;  ///< reported (not a criterion)
   std::vector<double> edge_x;              ///< loaded edge creep displacement / gauge length (tensile)
   double max_rel_error = 0, max_rel_error_x = 0, max_rel_error_y = 0;  ///< particle mean vs theory
   double disp_rel_error_x = 0, disp_rel_error_y = 0, edge_rel_error = 0;  ///< displacement-based

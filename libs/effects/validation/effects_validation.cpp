@@ -35,6 +35,11 @@ json to_json(const tbc::validation::CreepCaseResult& r) {
   j["displacement_x"] = r.disp_x;
   j["displacement_y"] = r.disp_y;
   j["edge_x"] = r.edge_x;
+  j["probe_von_mises_DE1_DE6"] = r.probe_vm;
+  j["mean_von_mises"] = r.mean_vm;
+  j["theory_von_mises"] = r.theory_vm;
+  j["probe_von_mises_max_rel_error"] = r.probe_vm_max_rel_error;
+  j["mean_von_mises_max_rel_error"] = r.mean_vm_max_rel_error;
   j["gauge_stress_xx"] = r.stress_xx;
   j["gauge_stress_yy"] = r.stress_yy;
   j["stress_cov"] = r.stress_cov;
