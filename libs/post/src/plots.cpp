@@ -73,14 +73,10 @@ void write_line_plot(const std::filesystem::path& png, const LinePlot& pl) {
   draw::text(img, hours ? "time [h]" : "time [s]", {left + pw / 2, H - 18}, 0.6, draw::Align::kCentre);
   draw::vertical_text(img, pl.y_label, {20, top + ph / 2}, 0.6);
   // Cycle points: dashed verticals with their names at the top.
-  int last_x = -1000, row = 0;
   for (const auto& m : pl.markers) {
     if (m.time < x0 || m.time > x1) continue;
     const int x = px(m.time);
     for (int y = top; y < top + ph; y += 10) cv::line(img, {x, y}, {x, std::min(y + 5, top + ph)}, {60, 60, 60}, 1);
-    row = x - last_x < 30 ? row + 1 : 0;  // close markers (C, D of the cycle): labels stacked
-    last_x = x;
-    draw::text(img, m.name, {x + (row ? -18 : 4), top + 18 + 20 * row}, 0.6, draw::Align::kLeft, {60, 60, 60}, 2);
   }
   cv::Mat plot = img(cv::Rect(left, top, pw, ph));
   for (std::size_t k = 0; k < pl.series.size(); ++k) {
@@ -92,15 +88,30 @@ void write_line_plot(const std::filesystem::path& png, const LinePlot& pl) {
     if (pts.size() <= 40)
       for (const auto& q : pts) cv::circle(plot, q, 3, draw::series_colour(k), cv::FILLED, cv::LINE_AA);
   }
+  int last_x = -1000, row = 0;
+  for (const auto& m : pl.markers) {  // names on top of the lines, stacked where close (C, D)
+    if (m.time < x0 || m.time > x1) continue;
+    const int x = px(m.time);
+    row = x - last_x < 30 ? row + 1 : 0;
+    last_x = x;
+    const cv::Point at{x + (row ? -20 : 4), top + 20 + 22 * row};
+    cv::rectangle(img, cv::Rect(at.x - 2, at.y - 16, 18, 20), {255, 255, 255}, cv::FILLED);
+    draw::text(img, m.name, at, 0.6, draw::Align::kLeft, {60, 60, 60}, 2);
+  }
   cv::rectangle(img, cv::Rect(left, top, pw, ph), {0, 0, 0}, 1);
-  // Legend, top right inside the plot.
+  // Legend in the top corner (left or right) holding fewer data points.
   if (pl.series.size() > 1 || !pl.series.front().label.empty()) {
     int lw = 0;
     for (const auto& s : pl.series) {
       int base = 0;
       lw = std::max(lw, cv::getTextSize(s.label, cv::FONT_HERSHEY_SIMPLEX, 0.55, 1, &base).width);
     }
-    const int lx = left + pw - lw - 60, ly = top + 28;
+    std::size_t in_left = 0, in_right = 0;
+    for (const auto& sr : pl.series)
+      for (std::size_t i = 0; i < sr.x.size(); ++i)
+        if (std::isfinite(sr.y[i]) && py(sr.y[i]) < top + 40 + 24 * int(pl.series.size()))
+          (px(sr.x[i]) < left + lw + 120 ? in_left : in_right) += px(sr.x[i]) < left + lw + 120 || px(sr.x[i]) > left + pw - lw - 120;
+    const int lx = in_right <= in_left ? left + pw - lw - 60 : left + 60, ly = top + 48;
     cv::rectangle(img, cv::Rect(lx - 8, ly - 18, lw + 60, 24 * int(pl.series.size()) + 8), {255, 255, 255}, cv::FILLED);
     cv::rectangle(img, cv::Rect(lx - 8, ly - 18, lw + 60, 24 * int(pl.series.size()) + 8), {160, 160, 160}, 1);
     for (std::size_t k = 0; k < pl.series.size(); ++k) {

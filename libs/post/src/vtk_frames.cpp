@@ -171,15 +171,21 @@ std::vector<std::filesystem::path> write_time_series(const std::filesystem::path
   const std::string stem = pvd.stem().string();
   std::vector<PvdEntry> entries;
   std::vector<std::filesystem::path> written;
-  for (auto k : ks) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "_%04zu.vtp", k);
-    const std::string name = stem + buf;
-    write_frame_vtp(dir / name, res, k, opt);
-    written.push_back(dir / name);
-    entries.push_back({res.frame_info(k).time, name});
+  try {
+    for (auto k : ks) {
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "_%04zu.vtp", k);
+      const std::string name = stem + buf;
+      write_frame_vtp(dir / name, res, k, opt);
+      written.push_back(dir / name);
+      entries.push_back({res.frame_info(k).time, name});
+    }
+    write_pvd(pvd, entries);
+  } catch (...) {  // a bad frame late in the run: leave no partial series behind
+    std::error_code ec;
+    for (const auto& f : written) std::filesystem::remove(f, ec);
+    throw;
   }
-  write_pvd(pvd, entries);
   return written;
 }
 

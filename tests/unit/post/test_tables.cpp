@@ -99,3 +99,9 @@ TEST(PostTables, ProbeCsvAndRegion) {
 }
 
 }  // namespace
+
+// Regenerates the tiny results file of the bad-input cases (tests/cli/post.cases):
+//   build-post/bin/test_post --gtest_also_run_disabled_tests --gtest_filter='*WriteCliInput*'
+TEST(PostTables, DISABLED_WriteCliInput) {
+  tbc::post::test::write_grid_results(std::filesystem::path(TBC_SOURCE_DIR) / "tests/cli/inputs/post_results.h5", 3, 3, {0.0, 300.0});
+}
