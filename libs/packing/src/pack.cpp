@@ -28,11 +28,11 @@ void filter_discs(std::vector<double>& x, std::vector<double>& y, std::vector<do
   r.resize(m);
 }
 
-/// Discs within `reach_ratio` radii of an edge of the box.
-std::vector<char> edge_flags(const DiscSet& d, const Domain& domain, double reach_ratio) {
+/// Discs whose surface reaches within `band` of an edge of the box (the boundary sets' rule).
+std::vector<char> edge_flags(const DiscSet& d, const Domain& domain, double band) {
   std::vector<char> flags(d.x.size());
   for (std::size_t k = 0; k < flags.size(); ++k) {
-    const double reach = d.r[k] * reach_ratio;
+    const double reach = d.r[k] + band;
     flags[k] = d.x[k] <= reach || domain.width() - d.x[k] <= reach || d.y[k] <= reach || domain.height() - d.y[k] <= reach;
   }
   return flags;
@@ -79,18 +79,21 @@ Packing make_packing(const Domain& domain, const PackOptions& options) {
   filter_discs(discs.x, discs.y, discs.r, keep);
   if (discs.x.empty()) throw InputError("no disc centre falls on material; the mask is all pores at this particle size");
 
-  constexpr double kEdgeReach = 1.15;  // about where the gap tolerance lands for these targets
   // The domain edge cuts the periodic packing, so few discs touch it exactly: a set takes the discs
   // that reach within half a mean radius of its edge (they cover about 3/4 of the edge line).
-  constexpr double kEdgeBand = 0.5;
-  BondNetwork net = build_bond_network(discs.x, discs.y, discs.r, options.bonds, edge_flags(discs, domain, kEdgeReach));
+  // Against walls a set takes the discs touching the wall. The bond selection uses the same rule
+  // for its bulk coordination, so that the bulk it balances is the bulk that is reported.
+  constexpr double kEdgeBand = 0.5, kWallTouch = 0.01;
+  const bool cut = options.rcp.edges == PackingEdges::kPeriodicCut;
+  const double band = (cut ? kEdgeBand : kWallTouch) * discs.mean_radius;
+  BondNetwork net = build_bond_network(discs.x, discs.y, discs.r, options.bonds, edge_flags(discs, domain, band));
   int comps = 0;
   auto comp = bond_components(discs.x.size(), net.i, net.j, &comps);
   if (comps > 1) {  // fragments cut off by pores (or loose discs) cannot carry load: drop them
     for (std::size_t k = 0; k < keep.size() && k < comp.size(); ++k) keep[k] = comp[k] == 0;
     keep.resize(comp.size());
     filter_discs(discs.x, discs.y, discs.r, keep);
-    net = build_bond_network(discs.x, discs.y, discs.r, options.bonds, edge_flags(discs, domain, kEdgeReach));
+    net = build_bond_network(discs.x, discs.y, discs.r, options.bonds, edge_flags(discs, domain, band));
     std::ostringstream m;
     m << "dropped " << (comp.size() - discs.x.size()) << " discs in " << (comps - 1)
       << " fragment(s) not bonded to the main body";
@@ -113,9 +116,7 @@ Packing make_packing(const Domain& domain, const PackOptions& options) {
   p.bond_j = std::move(net.j);
   p.bond_interface.resize(p.bonds());
   for (std::size_t b = 0; b < p.bonds(); ++b) p.bond_interface[b] = p.layer[p.bond_i[b]] != p.layer[p.bond_j[b]];
-  // Cut edges: a disc reaching within half a mean radius of the edge; walls: a disc touching it.
-  const bool cut = options.rcp.edges == PackingEdges::kPeriodicCut;
-  tag_boundaries(p, cut ? kEdgeBand * discs.mean_radius : 0.01 * discs.mean_radius);
+  tag_boundaries(p, band);
 
   auto& g = p.generator;
   g.seed = options.rcp.seed;
@@ -127,8 +128,8 @@ Packing make_packing(const Domain& domain, const PackOptions& options) {
   g.gap_tolerance = net.gap_tolerance;
   g.version = version();
   net.i.clear();
-  const double band = 2 * discs.mean_radius;  // about two discs on each side of an interface
-  compute_quality(p, net, discs.max_overlap_ratio, discs.mean_overlap_ratio, near_interface_flags(p, domain, band));
+  const double interface_band = 2 * discs.mean_radius;  // about two discs on each side of an interface
+  compute_quality(p, net, discs.max_overlap_ratio, discs.mean_overlap_ratio, near_interface_flags(p, domain, interface_band));
   p.quality.removed_particles = std::int64_t(generated - n);
   return p;
 }
