@@ -43,7 +43,7 @@ struct DeckArgs {
   double element_size = 0.5e-6;
   bool no_creep = false;
   std::string plane = "stress", element = "quad8r", probes = "reference", output;
-  double cetol = 1e-5, ramp_increment = 2.0, dwell_increment = 1800.0, dwell = 36000.0;
+  double cetol = 1e-4, ramp_increment = 10.0, dwell_increment = 1800.0, dwell = 36000.0, grading = 0.75;
 };
 
 struct ProbeArgs {
@@ -76,7 +76,7 @@ int run_fem_deck(const DeckArgs& a) {
   const auto kind = a.element == "quad8" ? tbc::fem::ElementKind::kQuad8
                     : a.element == "quad4" ? tbc::fem::ElementKind::kQuad4
                                            : tbc::fem::ElementKind::kQuad8Reduced;
-  const tbc::fem::CellMesh mesh = tbc::fem::build_cell_mesh(g, a.element_size, kind);
+  const tbc::fem::CellMesh mesh = tbc::fem::build_cell_mesh(g, a.element_size, kind, a.grading);
   tbc::fem::DeckOptions opt;
   opt.plane_strain = a.plane == "strain";
   opt.element = kind;
@@ -164,6 +164,7 @@ int post_main(int argc, char** argv) {
   deck->add_flag("--no-creep", d.no_creep, "elastic + thermal expansion only (*STATIC steps)");
   deck->add_option("--plane", d.plane, "2D model")->check(CLI::IsMember({"stress", "strain"}))->capture_default_str();
   deck->add_option("--element", d.element, "quad8r (CPS8R/CPE8R), quad8, quad4")->check(CLI::IsMember({"quad8r", "quad8", "quad4"}))->capture_default_str();
+  deck->add_option("--grading", d.grading, "row grading towards the interfaces, [0, 1): 0 uniform")->capture_default_str();
   deck->add_option("--probes", d.probes, "reference (P1..P6) or NAME:X:Y,... [m]")->capture_default_str();
   deck->add_option("--cetol", d.cetol, "creep strain tolerance per increment (*VISCO CETOL)")->capture_default_str();
   deck->add_option("--ramp-increment", d.ramp_increment, "largest increment while heating/cooling [s]")->capture_default_str();
