@@ -182,8 +182,10 @@ int ResultsCommands::run() const {
     for (const auto& p : post::reference_cycle_points())
       if (std::abs(p.time - t) <= 1e-6 * std::max(1.0, t)) o.title_suffix = suffix_of(&p);
     const auto info = post::write_field_map(a.output, res, k, o);
-    log_info(a.field + " at frame " + std::to_string(k) + ": " + std::to_string(info.discs) + " discs, range " +
-             std::to_string(info.vmin) + " .. " + std::to_string(info.vmax) + " " + info.unit + " -> " + a.output);
+    std::ostringstream os;
+    os << a.field << " at frame " << k << ": " << info.discs << " discs, range " << info.vmin << " .. " << info.vmax << " "
+       << info.unit << " -> " << a.output;
+    log_info(os.str());
   } else if (a.plot->parsed()) {
     const auto marks = cycle_points(a.cycle, "--cycle");
     const auto plot = a.temperature ? post::temperature_plot(res, marks) : post::probe_plot(res, split(a.probes), a.field, marks);
@@ -244,7 +246,9 @@ int ResultsCommands::run() const {
                              {"mean_particles_per_halo", mean_count}, {"interior_particles", n_in},
                              {"coefficient_of_variation", cov},
                              {"definition", "CoV = std / |mean| over particles farther than the radius from the packing's edges; halo = mean over the particles of the same layer within the radius, weighted by pi r^2"}});
-    log_info("halo R = " + std::to_string(ho.radius) + " m -> " + a.output);
+    std::ostringstream os;
+    os << "halo R = " << ho.radius << " m, CoV(sxx) raw " << cov["sxx"]["raw"] << ", smoothed " << cov["sxx"]["smoothed"] << " -> " << a.output;
+    log_info(os.str());
   }
   return kExitOk;
 }
