@@ -218,6 +218,19 @@ std::vector<double> ResultsFile::read_field(std::size_t k, const std::string& na
   return v;
 }
 
+std::vector<std::string> ResultsFile::bond_fields(std::size_t k) const {
+  check_frame(k);
+  return list_datasets(impl_->raw, frame_group(k) + "/bonds", H5T_FLOAT);
+}
+
+std::vector<double> ResultsFile::read_bond_field(std::size_t k, const std::string& name) const {
+  check_frame(k);
+  const std::string d = frame_group(k) + "/bonds/" + name;
+  if (!impl_->file.has(d))
+    throw IoError(path_.string() + ": frame " + std::to_string(k) + " has no bond field '" + name + "'; bond fields: " + join(bond_fields(k)));
+  return impl_->file.read<double>(d);
+}
+
 std::vector<std::uint8_t> ResultsFile::layer(std::size_t k) const {
   check_frame(k);
   const std::string d = frame_group(k) + "/layer";
@@ -320,7 +333,8 @@ ResultsWriter::ResultsWriter(const std::filesystem::path& target, const ResultsP
 ResultsWriter::~ResultsWriter() = default;
 
 void ResultsWriter::write_frame(const FrameInfo& info, const std::map<std::string, std::vector<double>>& fields,
-                                const std::vector<std::uint8_t>& layer) {
+                                const std::vector<std::uint8_t>& layer,
+                                const std::map<std::string, std::vector<double>>& bond_fields) {
   const std::string g = frame_group(frames_);
   for (const auto& s : results_field_specs())
     if (s.required && !fields.count(s.name))
@@ -337,6 +351,13 @@ void ResultsWriter::write_frame(const FrameInfo& info, const std::map<std::strin
   h5::File& h = impl_->file;
   for (const auto& [name, v] : fields) h.write(g + "/" + name, v);
   if (!layer.empty()) h.write(g + "/layer", layer);
+  std::size_t m = 0;
+  for (const auto& [name, v] : bond_fields) {
+    if (name.empty() || name.find('/') != std::string::npos) throw InputError(impl_->target.string() + ": bad bond field name '" + name + "'");
+    if (m && v.size() != m) throw InputError(impl_->target.string() + ": bond field '" + name + "' differs in length from the others");
+    m = v.size();
+    h.write(g + "/bonds/" + name, v);
+  }
   h.ensure_group(g);
   h.write_attribute(g, "time", info.time);
   h.write_attribute(g, "load_factor", info.load_factor);

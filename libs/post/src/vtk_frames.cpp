@@ -136,6 +136,13 @@ void write_frame_vtp(const std::filesystem::path& path, const ResultsFile& res, 
     poly->SetLines(lines);
     poly->GetCellData()->AddArray(iface);
     poly->GetCellData()->AddArray(material);
+    for (const auto& name : res.bond_fields(k)) {  // bond forces and moments, when the run wrote them
+      const auto v = res.read_bond_field(k, name);
+      if (v.size() != pk->bonds())
+        throw InputError("--packing: " + std::to_string(pk->bonds()) + " bonds, but " + res.path().string() + " frame " +
+                         std::to_string(k) + " bond field '" + name + "' has " + std::to_string(v.size()) + ": not the packing of this run");
+      poly->GetCellData()->AddArray(scalar_array(name.c_str(), v));
+    }
   }
   write_file_atomic(path, [&](const std::filesystem::path& tmp) {
     vtkNew<vtkXMLPolyDataWriter> w;

@@ -46,7 +46,7 @@ TEST(ResultsIo, RoundTripWithOptionalFields) {
     w.write_frame({0.0, 0.0, 25.0}, fields(1e-9));
     auto f = fields(2e-9);
     f["creep_eq"] = {1e-4, 2e-4, 3e-4};
-    w.write_frame({300.0, 1.0, 1100.0}, f, {1, 2, 2});
+    w.write_frame({300.0, 1.0, 1100.0}, f, {1, 2, 2}, {{"bond_axial_force", {1e-3, -2e-3}}});
     w.write_probe({"P1", 1, 1e-6, 0.5e-6, {{"time", {0, 300}}, {"sxx", {2e6, 2e6}}}});
     w.commit();
   }
@@ -66,6 +66,11 @@ TEST(ResultsIo, RoundTripWithOptionalFields) {
   EXPECT_EQ(r.layer(0), (std::vector<std::uint8_t>{1, 2, 3}));  // initial layers
   EXPECT_EQ(r.layer(1), (std::vector<std::uint8_t>{1, 2, 2}));  // after growth
   EXPECT_EQ(r.fields(0).size(), 7u);
+  EXPECT_TRUE(r.bond_fields(0).empty());
+  EXPECT_EQ(r.bond_fields(1), std::vector<std::string>{"bond_axial_force"});
+  EXPECT_EQ(r.read_bond_field(1, "bond_axial_force"), (std::vector<double>{1e-3, -2e-3}));
+  EXPECT_EQ(r.fields(1).size(), 8u);  // the bonds subgroup is not a particle field
+  EXPECT_NE(message_of([&] { r.read_bond_field(0, "bond_moment"); }).find("frame 0 has no bond field 'bond_moment'; bond fields: none"), std::string::npos);
   const tbc::Frame fr = r.read_frame(1, {"sxx"});
   EXPECT_EQ(fr.field("sxx")[1], 2e6);
   EXPECT_NE(message_of([&] { fr.field("syy"); }).find("frame 1 has no field 'syy'"), std::string::npos);

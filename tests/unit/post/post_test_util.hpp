@@ -30,7 +30,8 @@ inline std::string message_of(const std::function<void()>& f) {
 /// A grid of nx x ny discs (spacing 1 um, radius 0.5 um, origin at 0.5 um) in three layers by
 /// row thirds (BC, TGO, TC); frames at the given times, with temperature 25 + t / 300 * 1075
 /// (capped at 1100), fields smooth functions of position and time; probes P1 (particle 0) and
-/// P2 (the last particle).
+/// P2 (the last particle); `bonds` > 0 adds per-bond bond_axial_force = 1e-3 b (1 + t) N and
+/// bond_moment = -1e-9 b N m.
 inline ResultsParticles grid_particles(int nx, int ny) {
   ResultsParticles p;
   for (int j = 0; j < ny; ++j)
@@ -55,7 +56,7 @@ inline double field_value(const std::string& f, double x, double y, double t, st
 }
 
 inline void write_grid_results(const std::filesystem::path& path, int nx, int ny, const std::vector<double>& times,
-                               bool creep = false) {
+                               bool creep = false, std::size_t bonds = 0) {
   const ResultsParticles p = grid_particles(nx, ny);
   ResultsWriter w(path, p, 1e-6, {{"solver", "implicit"}});
   ProbeSeries p1{"P1", 0, p.x[0], p.y[0], {}}, p2{"P2", std::int64_t(p.size() - 1), p.x.back(), p.y.back(), {}};
@@ -68,7 +69,10 @@ inline void write_grid_results(const std::filesystem::path& path, int nx, int ny
       f["von_mises"].push_back(std::sqrt(a * a - a * b + b * b + 3 * c * c));
       if (creep) f["creep_eq"].push_back(1e-6 * t);
     }
-    w.write_frame({t, t / 300.0, std::min(1100.0, 25.0 + t / 300.0 * 1075.0)}, f);
+    std::map<std::string, std::vector<double>> bf;
+    for (std::size_t b = 0; b < bonds; ++b)
+      bf["bond_axial_force"].push_back(1e-3 * double(b) * (1 + t)), bf["bond_moment"].push_back(-1e-9 * double(b));
+    w.write_frame({t, t / 300.0, std::min(1100.0, 25.0 + t / 300.0 * 1075.0)}, f, {}, bf);
     for (auto* pr : {&p1, &p2}) {
       pr->series["time"].push_back(t);
       for (const char* name : {"ux", "uy", "sxx", "syy", "sxy", "von_mises"})

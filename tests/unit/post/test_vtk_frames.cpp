@@ -40,7 +40,8 @@ tbc::Packing grid_packing(const tbc::ResultsParticles& rp, int nx) {
 
 TEST(PostVtk, ReadBackEqualsResults) {
   const auto h5 = scratch("vtk.h5");
-  tbc::post::test::write_grid_results(h5, 6, 9, {0.0, 300.0, 600.0}, true);
+  const std::size_t bonds = 5 * 9 + 6 * 8;  // of grid_packing(6 x 9)
+  tbc::post::test::write_grid_results(h5, 6, 9, {0.0, 300.0, 600.0}, true, bonds);
   const tbc::ResultsFile res(h5);
   const tbc::Packing pk = grid_packing(res.particles(), 6);
   VtkOptions opt;
@@ -48,6 +49,7 @@ TEST(PostVtk, ReadBackEqualsResults) {
   const auto pvd = scratch("run.pvd");
   const auto files = write_time_series(pvd, res, opt);
   ASSERT_EQ(files.size(), 3u);
+  ASSERT_EQ(pk.bonds(), bonds);
   // The .pvd lists the physical times and the files beside it.
   std::ifstream in(pvd);
   std::stringstream text;
@@ -99,6 +101,11 @@ TEST(PostVtk, ReadBackEqualsResults) {
     double read_interfaces = 0;
     for (vtkIdType c = 0; c < poly->GetNumberOfLines(); ++c) read_interfaces += poly->GetCellData()->GetArray("interface")->GetComponent(c, 0);
     EXPECT_EQ(read_interfaces, double(interfaces));
+    // Per-bond fields as cell arrays, exact.
+    vtkDataArray* axial = poly->GetCellData()->GetArray("bond_axial_force");
+    ASSERT_TRUE(axial && poly->GetCellData()->GetArray("bond_moment"));
+    const auto ref = res.read_bond_field(k, "bond_axial_force");
+    for (vtkIdType c = 0; c < poly->GetNumberOfLines(); ++c) ASSERT_EQ(axial->GetComponent(c, 0), ref[c]);
   }
 }
 

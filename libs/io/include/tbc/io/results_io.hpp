@@ -92,6 +92,11 @@ class ResultsFile {
   std::vector<double> read_field(std::size_t k, const std::string& name) const;
   /// Reads the fields named (all of the frame's when `names` is empty) and the frame's layers.
   Frame read_frame(std::size_t k, const std::vector<std::string>& names = {}) const;
+  /// Names of the per-bond float64 fields of frame k (/frames/<k>/bonds/<name>: bond_axial_force
+  /// [N], bond_shear_force [N], bond_moment [N m], in the packing's bond order), sorted; often none.
+  std::vector<std::string> bond_fields(std::size_t k) const;
+  /// Reads one per-bond field; IoError naming the file, frame and field if absent.
+  std::vector<double> read_bond_field(std::size_t k, const std::string& name) const;
   /// Layer labels at frame k (the frame's own `layer` dataset when present, else the initial).
   std::vector<std::uint8_t> layer(std::size_t k) const;
 
@@ -130,9 +135,11 @@ class ResultsWriter {
   ResultsWriter& operator=(const ResultsWriter&) = delete;
 
   /// Appends frame `frames()`; `fields` must hold every required field, each of N values;
-  /// `layer` (N labels) only when layers changed (TGO growth). InputError naming what is wrong.
+  /// `layer` (N labels) only when layers changed (TGO growth); `bond_fields` (each M values, the
+  /// packing's bond order) when the run has them. InputError naming what is wrong.
   void write_frame(const FrameInfo& info, const std::map<std::string, std::vector<double>>& fields,
-                   const std::vector<std::uint8_t>& layer = {});
+                   const std::vector<std::uint8_t>& layer = {},
+                   const std::map<std::string, std::vector<double>>& bond_fields = {});
   /// Writes a probe's series (each of `frames()` values, "time" among them).
   void write_probe(const ProbeSeries& probe);
   std::size_t frames() const { return frames_; }

@@ -23,7 +23,8 @@ struct VtkOptions {
 /// boundary_flags (with a packing), displacement (3 comp.) [m], theta [rad], stress (9 comp.,
 /// row-major 3x3, zz = szz or 0) [Pa], von_mises, s1, s2 [Pa], the optional stored fields (creep
 /// strain, ...) as they are; field data: time [s], load_factor, temperature [degC] when present.
-/// Cell arrays of the bond lines: interface (0/1), material (layer of both ends, 0 across).
+/// Cell arrays of the bond lines: interface (0/1), material (layer of both ends, 0 across), and
+/// the per-bond fields of the frame (bond_axial_force [N], bond_moment [N m], ...) when present.
 void write_frame_vtp(const std::filesystem::path& path, const ResultsFile& results, std::size_t k,
                      const VtkOptions& options = {});
 
