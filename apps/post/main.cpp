@@ -1,4 +1,4 @@
-// post: results after a run; for now the finite-element reference of the analytic TBC cell.
+// post: results after a run (ParaView files, PNG maps and plots, tables) and the finite-element reference of the TBC cell.
 //
 // Description:
 //   Subcommands (more join as issue 6 lands):
@@ -151,7 +151,7 @@ int run_fem_convergence(const ConvergenceArgs& a) {
 }
 
 int post_main(int argc, char** argv) {
-  CLI::App app{"post: results after a run (the finite-element reference of the TBC cell, for now)"};
+  CLI::App app{"post: results after a run (ParaView files, maps, plots, tables) and the finite-element reference of the TBC cell"};
   app.require_subcommand(1);
   bool quiet = false;
   app.add_flag("-q,--quiet", quiet, "no progress messages");
