@@ -119,6 +119,15 @@ double NortonCreep::stable_step(const EffectContext& ctx) const {
   return rate_max > 0 ? safety_ / rate_max : std::numeric_limits<double>::infinity();
 }
 
+bool NortonCreep::rate_active(const EffectContext& ctx, double T) const {
+  std::uint8_t seen[256] = {};
+  for (std::uint8_t l : ctx.lattice->layer) {
+    if (seen[l]++) continue;
+    if (ctx.materials->by_label(int(l)).creep_active(T)) return true;
+  }
+  return false;
+}
+
 double NortonCreep::state_scale(const EffectContext& ctx) const {
   // The larger of the creep strain reached and the elastic strain of the stress: a step's error
   // is measured against what the creep strain is, or is about to become.

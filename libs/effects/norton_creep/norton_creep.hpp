@@ -30,6 +30,7 @@ class NortonCreep : public Effect {
   void rate(const EffectContext& ctx, std::vector<double>& r) const override;
   double stable_step(const EffectContext& ctx) const override;
   double state_scale(const EffectContext& ctx) const override;
+  bool rate_active(const EffectContext& ctx, double T) const override;
   std::vector<std::string> describe() const override;
 
   /// Creep strain of particle p: (xx, yy, xy) tensor components [-].

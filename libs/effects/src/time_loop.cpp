@@ -221,7 +221,11 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
       if (b != breaks.end()) t_end = std::min(t_end, *b);
       double dt = std::min(t_end - t, opt.max_increment);
       double err = 0;
-      if (!on_rate.empty()) {
+      // Rate states that cannot change over this increment (T linear in it: both ends) are skipped.
+      bool rate_now = false;
+      for (Effect* e : on_rate)
+        rate_now = rate_now || e->rate_active(ctx, history(t)) || e->rate_active(ctx, history(t + dt));
+      if (rate_now) {
         const double dt_stable = stable_step();
         if (!(dt_try > 0)) dt_try = dt_stable;
         dt = std::min({dt, dt_try, dt_stable});

@@ -121,6 +121,9 @@ class Effect {
   virtual void rate(const EffectContext&, std::vector<double>& /*r*/) const {}
   /// kHookRate: the largest stable explicit step at the context's state [s] (inf if none).
   virtual double stable_step(const EffectContext&) const { return std::numeric_limits<double>::infinity(); }
+  /// kHookRate: false if the state cannot change at temperature T [degC] (creep below its onset
+  /// in every layer present): the loop then takes the increment without integrating it.
+  virtual bool rate_active(const EffectContext&, double /*T*/) const { return true; }
   /// kHookRate: a scale of the state for the error control (same unit as the state).
   virtual double state_scale(const EffectContext&) const { return 1.0; }
   /// kHookUpdate: an equilibrium at time t was accepted.
