@@ -15,6 +15,7 @@ packages=(
   nlohmann-json3-dev     # summary JSON files
   libgtest-dev libgmock-dev  # tests
   libbenchmark-dev       # benchmarks
+  clang libclang-rt-14-dev  # libFuzzer targets (tests/fuzz)
   calculix-ccx           # finite-element reference of the TBC cell (pipelines/fem, tests/unit/fem)
 )
 missing=()

@@ -2,10 +2,19 @@
 # The README's second command: set up, build, and run the whole test suite (what CI runs).
 #   scripts/run-tests.sh              Release build in build/, all tests
 #   scripts/run-tests.sh --sanitize   AddressSanitizer + UndefinedBehaviorSanitizer build in
-#                                     build-asan/, all tests (CI runs both)
+#                                     build-asan/, all tests
+#   scripts/run-tests.sh --fuzz       clang + libFuzzer build in build-fuzz/, each fuzz target for
+#                                     60 s from its seed corpus (CI runs all three)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-if [ "${1:-}" = "--sanitize" ]; then
+if [ "${1:-}" = "--fuzz" ]; then
+  bash scripts/install-deps.sh
+  CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTBC_FUZZ=ON \
+    -DTBC_BUILD_TESTS=OFF -DTBC_BUILD_BENCH=OFF
+  cmake --build build-fuzz -j"$(nproc)" --target fuzz_scene fuzz_label_mask fuzz_mask_metadata fuzz_packing_reader
+  cd build-fuzz
+  ctest --output-on-failure -L fuzz
+elif [ "${1:-}" = "--sanitize" ]; then
   bash scripts/install-deps.sh
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTBC_SANITIZE=ON -DTBC_BUILD_BENCH=OFF
   cmake --build build-asan -j"$(nproc)"

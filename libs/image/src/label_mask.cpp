@@ -1,6 +1,7 @@
 // Label-mask reading with the checks that keep bad masks out of `pack`.
 #include "tbc/image/label_mask.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -37,6 +38,16 @@ double pixel_size_from_json(const fs::path& json_path) {
 
 LabelMask read_label_mask(const fs::path& path, std::optional<double> pixel_size) {
   if (!fs::exists(path)) throw IoError(path.string() + ": mask file does not exist");
+  // Masks are PNG by definition (docs/formats.md): check the signature before decoding, so that no
+  // other of OpenCV's codecs ever sees a file named as a mask.
+  {
+    std::ifstream f(path, std::ios::binary);
+    char sig[8] = {};
+    f.read(sig, 8);
+    static const char kPng[8] = {'\x89', 'P', 'N', 'G', '\r', '\n', '\x1a', '\n'};
+    if (f.gcount() != 8 || !std::equal(sig, sig + 8, kPng))
+      throw IoError(path.string() + ": not a readable image (expected an 8-bit label PNG)");
+  }
   cv::Mat img = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
   if (img.empty()) throw IoError(path.string() + ": not a readable image (expected an 8-bit label PNG)");
   if (img.depth() != CV_8U)

@@ -1,0 +1,30 @@
+# libFuzzer targets for the readers of user files (clang only: configure with CC=clang CXX=clang++
+# -DTBC_FUZZ=ON; scripts/run-tests.sh --fuzz does it). Each target becomes a ctest test that fuzzes
+# for TBC_FUZZ_SECONDS from its seed corpus in tests/fuzz/corpus/<name>/ (copied to a scratch folder,
+# so that the repository is not written to). Crashes found are fixed and their inputs added to the
+# seed corpus as regression inputs.
+set(TBC_FUZZ_SECONDS 60 CACHE STRING "seconds each fuzz target runs in the test")
+# packing_reader is built but not run as a test: within a minute libFuzzer finds a heap-use-after-free
+# inside Debian 12's HDF5 1.10.8 (H5O__attr_open_by_name on a crafted attribute message; input in
+# corpus/hdf5_known/), which this project cannot fix. Run it by hand with -detect_leaks=0.
+set(fuzz_targets
+  scene:tbc_scene:test
+  label_mask:tbc_image:test
+  mask_metadata:tbc_image:test
+  packing_reader:tbc_io:build)
+foreach(entry ${fuzz_targets})
+  string(REPLACE ":" ";" parts ${entry})
+  list(GET parts 0 name)
+  list(GET parts 1 lib)
+  list(GET parts 2 mode)
+  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  target_link_libraries(fuzz_${name} PRIVATE ${lib})
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  if(NOT mode STREQUAL "test")
+    continue()
+  endif()
+  add_test(NAME fuzz.${name}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh $<TARGET_FILE:fuzz_${name}>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name} ${TBC_FUZZ_SECONDS})
+  set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 900)
+endforeach()
