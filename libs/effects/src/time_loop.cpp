@@ -292,4 +292,19 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
   return rep;
 }
 
+nlohmann::json summary_json(const TimeLoopReport& r) {
+  nlohmann::json j;
+  j["effects"] = r.effects;
+  j["creep_steps"] = r.steps;
+  j["rejected_steps"] = r.rejected;
+  j["time_steps"] = {{"end", r.step_end}, {"size", r.step_size}};
+  j["interval_steps"] = r.interval_steps;
+  j["factorisations"] = r.factorisations;
+  j["solves"] = r.solves;
+  j["refinement_iterations"] = r.refinement_iterations;
+  j["notes"] = r.notes;
+  j["wall_seconds"] = r.wall_seconds;
+  return j;
+}
+
 }  // namespace tbc

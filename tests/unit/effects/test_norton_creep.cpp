@@ -201,6 +201,10 @@ TEST(NortonCreep, TenHourDwellInOneIntervalIsSplitAndReported) {
   EXPECT_EQ(rep.interval_steps[0], rep.steps);
   EXPECT_FALSE(rep.notes.empty());
   EXPECT_LE(rep.largest_step, 36000.0);
+  const auto j = summary_json(rep);
+  EXPECT_EQ(j["effects"][0], "norton_creep");
+  EXPECT_EQ(j["creep_steps"].get<std::size_t>(), rep.steps);
+  EXPECT_EQ(j["time_steps"]["size"].size(), rep.steps);
   // Bounded and right: for n = 1 the whole-body Omega-mean creep rate is B (<sxx> - <syy>/2), and
   // the virial fixes <sxx> = F Lc / (t sum Omega) (Lc between the loaded and the held edge
   // centres) and <syy> = 0, so the 10 h in one interval must give B <sxx> t within 1 %.

@@ -8,6 +8,8 @@
 #include <functional>
 #include <limits>
 #include <memory>
+
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -71,5 +73,10 @@ TimeLoopReport run_time_loop(Lattice& lattice, const DofMap& map, const Material
                              const MechanicalLoad& load, const TemperatureHistory& history,
                              std::vector<std::unique_ptr<Effect>>& effects,
                              const TimeLoopOptions& options);
+
+/// The summary JSON keys of issue 4 for `simulate --summary`: "effects" (names that ran),
+/// "creep_steps" (accepted increments), "rejected_steps", "time_steps" ({"end": [...], "size":
+/// [...]} in s), "interval_steps", "factorisations", "solves", "refinement_iterations", "notes".
+nlohmann::json summary_json(const TimeLoopReport& report);
 
 }  // namespace tbc
