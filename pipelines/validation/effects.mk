@@ -4,8 +4,13 @@
 #   make -C pipelines/validation thermal  -> out/thermal.json (free_expansion_rel_error,
 #        clamped_stress_rel_error, bimetal_rel_error)
 # Until `simulate` runs these scenes, they are run by build/bin/effects_validation (source:
-# libs/effects/validation/), built on demand in BUILD (default ../../build).
+# libs/effects/validation/), built on demand in BUILD: the folder above $(BIN) when the Makefile
+# sets BIN (its default $(ROOT)/build/bin), else ../../build.
+ifdef BIN
+BUILD ?= $(BIN)/..
+else
 BUILD ?= ../../build
+endif
 EFFECTS_VALIDATION := $(BUILD)/bin/effects_validation
 
 .PHONY: creep thermal effects-validation-bin
