@@ -1,4 +1,4 @@
-// The quasi-static run loop and the HDF5 results file (schema in docs/formats.md, "Results file").
+// The quasi-static run loop; results through tbc::ResultsWriter (docs/formats.md, "Results file").
 // Progress goes to stderr through log_info (time, increment, residual, ETA).
 #include "tbc/scene/run.hpp"
 
@@ -8,11 +8,10 @@
 #include <limits>
 #include <sstream>
 
-#include "tbc/core/atomic_file.hpp"
 #include "tbc/core/errors.hpp"
 #include "tbc/core/log.hpp"
 #include "tbc/core/version.hpp"
-#include "tbc/io/h5.hpp"
+#include "tbc/io/results_io.hpp"
 #include "tbc/io/packing_io.hpp"
 #include "tbc/lattice/stress.hpp"
 #include "tbc/solver/calibration.hpp"
@@ -76,81 +75,68 @@ nlohmann::json run_scene(const Scene& scene, const std::filesystem::path& result
   std::vector<std::vector<double>> probe_series(scene.probes.size() * 7, std::vector<double>(nt));
   std::int64_t steps = 0;
   double last_residual = 0;
-  write_file_atomic(results, [&](const std::filesystem::path& tmp) {
-    auto h = h5::File::create(tmp);
-    h.write_attribute("/", "tool", std::string("simulate"));
-    h.write_attribute("/", "version", std::string(version()));
-    h.write_attribute("/", "solver", scene.solver);
-    h.write_attribute("/", "kinematics", std::string(scene.kinematics == Kinematics::kLinear ? "linear" : "corotational"));
-    h.write_attribute("/", "thickness", scene.thickness);
-    h.write_attribute("/", "frames", std::int64_t(nt));
-    h.write("/particles/x", lat.x0);
-    h.write("/particles/y", lat.y0);
-    h.write("/particles/radius", lat.radius);
-    h.write("/particles/layer", lat.layer);
-    for (std::size_t k = 0; k < nt; ++k) {
-      const double t = scene.output_times[k];
-      const double a = scene.load_function(t, scene.end_time);
-      std::vector<double> f(f1.size());
-      for (std::size_t d = 0; d < f.size(); ++d) f[d] = a * f1[d];
-      std::vector<double> u;
-      if (imp) {
-        u = imp->solve(f, a);
-      } else {
-        const RelaxResult r = exp->relax(f, a);
-        steps += r.steps;
-        last_residual = r.residual;
-        if (!r.converged) {
-          std::ostringstream os;
-          os << "dynamic relaxation did not reach the tolerance " << scene.tolerance << " at t = " << t
-             << " s within " << scene.max_steps << " steps (residual " << r.residual << ")";
-          throw NumericalError(os.str());
-        }
-        u = exp->displacement();
+  // The results schema lives in one place, tbc::ResultsWriter (libs/io, docs/formats.md).
+  ResultsWriter out(results, {lat.x0, lat.y0, lat.radius, lat.layer}, scene.thickness,
+                    {{"version", std::string(version())},
+                     {"solver", scene.solver},
+                     {"kinematics", std::string(scene.kinematics == Kinematics::kLinear ? "linear" : "corotational")}});
+  for (std::size_t k = 0; k < nt; ++k) {
+    const double t = scene.output_times[k];
+    const double a = scene.load_function(t, scene.end_time);
+    std::vector<double> f(f1.size());
+    for (std::size_t d = 0; d < f.size(); ++d) f[d] = a * f1[d];
+    std::vector<double> u;
+    if (imp) {
+      u = imp->solve(f, a);
+    } else {
+      const RelaxResult r = exp->relax(f, a);
+      steps += r.steps;
+      last_residual = r.residual;
+      if (!r.converged) {
+        std::ostringstream os;
+        os << "dynamic relaxation did not reach the tolerance " << scene.tolerance << " at t = " << t
+           << " s within " << scene.max_steps << " steps (residual " << r.residual << ")";
+        throw NumericalError(os.str());
       }
-      std::vector<double> fint;
-      std::vector<BondForces> bf;
-      internal_forces(lat, u, imp ? Kinematics::kLinear : scene.kinematics, fint, &bf);
-      const ParticleStress s = zhou_stress(lat, u, bf);
-      std::vector<double> ux(n), uy(n), th(n), vm(n);
-      for (std::size_t p = 0; p < n; ++p) {
-        ux[p] = u[3 * p];
-        uy[p] = u[3 * p + 1];
-        th[p] = u[3 * p + 2];
-        vm[p] = von_mises(s.xx[p], s.yy[p], s.xy[p]);
-      }
-      const std::string g = "/frames/" + std::to_string(k);
-      h.write(g + "/ux", ux);
-      h.write(g + "/uy", uy);
-      h.write(g + "/theta", th);
-      h.write(g + "/sxx", s.xx);
-      h.write(g + "/syy", s.yy);
-      h.write(g + "/sxy", s.xy);
-      h.write(g + "/von_mises", vm);
-      h.write_attribute(g, "time", t);
-      h.write_attribute(g, "load_factor", a);
-      for (std::size_t q = 0; q < probe_ids.size(); ++q) {
-        const auto p = std::size_t(probe_ids[q]);
-        const double vals[7] = {t, ux[p], uy[p], s.xx[p], s.yy[p], s.xy[p], vm[p]};
-        for (int c = 0; c < 7; ++c) probe_series[q * 7 + c][k] = vals[c];
-      }
-      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::ostringstream os;
-      os << "t = " << t << " s, increment " << k + 1 << "/" << nt << ", load factor " << a;
-      if (exp) os << ", residual " << last_residual;
-      os << ", ETA " << el / double(k + 1) * double(nt - k - 1) << " s";
-      log_info(os.str());
+      u = exp->displacement();
     }
-    static const char* names[7] = {"time", "ux", "uy", "sxx", "syy", "sxy", "von_mises"};
+    std::vector<double> fint;
+    std::vector<BondForces> bf;
+    internal_forces(lat, u, imp ? Kinematics::kLinear : scene.kinematics, fint, &bf);
+    ParticleStress s = zhou_stress(lat, u, bf);
+    std::vector<double> ux(n), uy(n), th(n), vm(n);
+    for (std::size_t p = 0; p < n; ++p) {
+      ux[p] = u[3 * p];
+      uy[p] = u[3 * p + 1];
+      th[p] = u[3 * p + 2];
+      vm[p] = von_mises(s.xx[p], s.yy[p], s.xy[p]);
+    }
     for (std::size_t q = 0; q < probe_ids.size(); ++q) {
-      const std::string g = "/probes/" + scene.probes[q].name;
-      for (int c = 0; c < 7; ++c) h.write(g + "/" + names[c], probe_series[q * 7 + c]);
-      h.write_attribute(g, "particle", std::int64_t(probe_ids[q]));
-      h.write_attribute(g, "x", scene.probes[q].x);
-      h.write_attribute(g, "y", scene.probes[q].y);
+      const auto p = std::size_t(probe_ids[q]);
+      const double vals[7] = {t, ux[p], uy[p], s.xx[p], s.yy[p], s.xy[p], vm[p]};
+      for (int c = 0; c < 7; ++c) probe_series[q * 7 + c][k] = vals[c];
     }
-    h.close();
-  });
+    out.write_frame({t, a, std::nullopt}, {{"ux", std::move(ux)},
+                                           {"uy", std::move(uy)},
+                                           {"theta", std::move(th)},
+                                           {"sxx", std::move(s.xx)},
+                                           {"syy", std::move(s.yy)},
+                                           {"sxy", std::move(s.xy)},
+                                           {"von_mises", std::move(vm)}});
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::ostringstream os;
+    os << "t = " << t << " s, increment " << k + 1 << "/" << nt << ", load factor " << a;
+    if (exp) os << ", residual " << last_residual;
+    os << ", ETA " << el / double(k + 1) * double(nt - k - 1) << " s";
+    log_info(os.str());
+  }
+  static const char* names[7] = {"time", "ux", "uy", "sxx", "syy", "sxy", "von_mises"};
+  for (std::size_t q = 0; q < probe_ids.size(); ++q) {
+    ProbeSeries probe{scene.probes[q].name, std::int64_t(probe_ids[q]), scene.probes[q].x, scene.probes[q].y, {}};
+    for (int c = 0; c < 7; ++c) probe.series[names[c]] = std::move(probe_series[q * 7 + c]);
+    out.write_probe(probe);
+  }
+  out.commit();
   nlohmann::json j;
   j["particles"] = n;
   j["bonds"] = lat.bonds.size();
