@@ -118,6 +118,7 @@ double elastic_energy(const Lattice& lat, const std::vector<double>& u, Kinemati
       BeamBond z = b;  // energy 1/2 u_e.K_e u_e of the elastic part (eigen-elongation left out)
       z.rest_length = z.length0;
       z.eigen_axial = 0;
+      z.eigen_transverse = 0;
       const BondForces fk = beam_forces_linear(z, ui, uj);
       e += -0.5 * (fk[0] * ui[0] + fk[1] * ui[1] + fk[2] * ui[2] + fk[3] * uj[0] + fk[4] * uj[1] + fk[5] * uj[2]);
     }
