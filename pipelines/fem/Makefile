@@ -39,8 +39,8 @@ ELASTIC_DIR := $(OUT)/elastic$(SUFFIX)
 DECK_FLAGS  := --reference-cell --materials $(MATERIALS) --plane $(PLANE) --element $(ELEMENT) --grading $(GRADING) \
                --probes $(PROBES)
 
-# Run a command with its stderr kept in a log, shown on failure.
-run = $(1) 2> $(2) || (cat $(2); exit 1); cat $(2)
+# Run a command with its stderr kept in a log, shown (and the recipe failed) on failure.
+run = $(1) 2> $(2) || { cat $(2); exit 1; }; cat $(2)
 
 .PHONY: all creep elastic convergence timestep clean
 all: creep elastic convergence timestep
@@ -49,15 +49,17 @@ elastic: $(ELASTIC_DIR)/fem_probes.json
 convergence: $(CREEP_DIR)/convergence.json $(ELASTIC_DIR)/convergence.json
 timestep: $(CREEP_DIR)/timestep.json
 
-$(ELASTIC_DIR)/h%/cell.inp: $(MATERIALS) $(BIN)/post
+# A deck is rewritten when the materials file changes, not when post is rebuilt or flags change
+# (a creep run takes minutes): after changing libs/fem or a variable, `make clean` (or OUT=) first.
+$(ELASTIC_DIR)/h%/cell.inp: $(MATERIALS) | $(BIN)/post
 	@mkdir -p $(@D)
 	@$(call run,$(BIN)/post fem-deck $(DECK_FLAGS) --element-size $* --no-creep -o $@,$(@D)/log.post-deck)
 
-$(CREEP_DIR)/h%/cell.inp: $(MATERIALS) $(BIN)/post
+$(CREEP_DIR)/h%/cell.inp: $(MATERIALS) | $(BIN)/post
 	@mkdir -p $(@D)
 	@$(call run,$(BIN)/post fem-deck $(DECK_FLAGS) --element-size $* --cetol $(CETOL) --ramp-increment $(RAMP) -o $@,$(@D)/log.post-deck)
 
-$(CREEP_DIR)-timestep/h%/cell.inp: $(MATERIALS) $(BIN)/post
+$(CREEP_DIR)-timestep/h%/cell.inp: $(MATERIALS) | $(BIN)/post
 	@mkdir -p $(@D)
 	@$(call run,$(BIN)/post fem-deck $(DECK_FLAGS) --element-size $* --cetol $(CETOL_FINE) --ramp-increment $(RAMP_FINE) -o $@,$(@D)/log.post-deck)
 

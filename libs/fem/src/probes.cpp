@@ -304,29 +304,36 @@ nlohmann::json convergence_json(const std::vector<nlohmann::json>& runs_in, cons
     const auto& a = runs[i]["probes"];
     const auto& b = runs[i + 1]["probes"];
     nlohmann::json pair = {{"coarse", runs[i]["model"][key]}, {"fine", runs[i + 1]["model"][key]},
-                           {"max_rel_change", nlohmann::json::object()}, {"probes", nlohmann::json::object()}};
+                           {"max_rel_change", nlohmann::json::object()}, {"max_change_over_von_mises", nlohmann::json::object()},
+                           {"probes", nlohmann::json::object()}};
     for (const auto& [name, pb] : b.items()) {
       if (!a.contains(name)) throw InputError("mesh convergence: probe " + name + " missing in a coarser run");
       for (const auto& [key, v] : pb.items()) {
-        if (key.size() != 1) continue;  // cycle points are the one-letter keys A..D
+        // Cycle points are the objects with stresses (A..D); skip x, y, elements, history.
+        if (!v.is_object() || !v.contains("sigma_xx") || !v["sigma_xx"].is_number() || !a[name].contains(key)) continue;
         // Floor: 1e-3 of the largest |component| over all probes at this point in the finer run.
         double floor = 0;
         for (const auto& [n2, q] : b.items())
           for (const auto& c : comps) floor = std::max(floor, std::abs(q[key][c].get<double>()));
         floor *= 1e-3;
+        // Also against the probe's own von Mises: a small component's change as a share of the
+        // stress state there (the component-wise figure exaggerates near-zero components).
+        const double vm = std::max({std::abs(v["von_mises"].get<double>()), floor, 1e-30});
         for (const auto& c : comps) {
           const double vf = v[c].get<double>(), vc = a[name][key][c].get<double>();
           const double rel = std::abs(vf - vc) / std::max({std::abs(vf), floor, 1e-30});
           pair["probes"][name][key][c] = rel;
-          double& m = pair["max_rel_change"][key].is_number() ? pair["max_rel_change"][key].get_ref<double&>()
-                                                               : (pair["max_rel_change"][key] = 0.0).get_ref<double&>();
-          m = std::max(m, rel);
+          for (const auto& [field, r] : {std::pair{"max_rel_change", rel}, std::pair{"max_change_over_von_mises", std::abs(vf - vc) / vm}}) {
+            auto& slot = pair[field][key];
+            slot = slot.is_number() ? std::max(slot.get<double>(), r) : r;
+          }
         }
       }
     }
     out["pairs"].push_back(std::move(pair));
   }
   out["finest_pair_max_rel_change"] = out["pairs"].back()["max_rel_change"];
+  out["finest_pair_max_change_over_von_mises"] = out["pairs"].back()["max_change_over_von_mises"];
   return out;
 }
 

@@ -94,7 +94,9 @@ TEST(FemProbes, ConvergenceTable) {
   auto run = [](double h, double sxx_p, double sxx_q) {
     nlohmann::json p = {{"sigma_xx", sxx_p}, {"sigma_yy", 0.0}, {"sigma_xy", 0.0}, {"von_mises", std::abs(sxx_p)}};
     nlohmann::json q = {{"sigma_xx", sxx_q}, {"sigma_yy", 0.0}, {"sigma_xy", 0.0}, {"von_mises", std::abs(sxx_q)}};
-    return nlohmann::json{{"model", {{"element_size", h}}}, {"probes", {{"P", {{"A", p}}}, {"Q", {{"A", q}}}}}};
+    // The other keys of a real probe object (x, y are one-letter too) must be skipped.
+    return nlohmann::json{{"model", {{"element_size", h}}},
+                          {"probes", {{"P", {{"A", p}, {"x", 0.0}, {"y", 1e-6}, {"elements", 1}, {"history", {{"sigma_xx", {1.0, 2.0}}}}}}, {"Q", {{"A", q}, {"x", 0.0}}}}}};
   };
   // Given out of order: sorted coarse to fine. P: 110 -> 101 -> 100 MPa; Q ~ 0 (below the floor).
   const auto c = tbc::fem::convergence_json({run(5e-7, 101e6, 2.0), run(1e-6, 110e6, 1.0), run(2.5e-7, 100e6, 3.0)});
@@ -103,6 +105,7 @@ TEST(FemProbes, ConvergenceTable) {
   // |101 - 110| / 101 and |100 - 101| / 100 (rounding only: 1e-12).
   EXPECT_NEAR(c["pairs"][0]["probes"]["P"]["A"]["sigma_xx"].get<double>(), 9.0 / 101.0, 1e-12);
   EXPECT_NEAR(c["finest_pair_max_rel_change"]["A"].get<double>(), 0.01, 1e-12);
+  EXPECT_NEAR(c["finest_pair_max_change_over_von_mises"]["A"].get<double>(), 0.01, 1e-12);  // vm = |sxx| here
   // Q changes by 1 Pa against a floor of 1e-3 * 100 MPa: 1e-5.
   EXPECT_NEAR(c["pairs"][1]["probes"]["Q"]["A"]["sigma_xx"].get<double>(), 1.0 / 1e5, 1e-12);
   EXPECT_THROW(tbc::fem::convergence_json({run(1e-6, 1.0, 1.0)}), tbc::InputError);

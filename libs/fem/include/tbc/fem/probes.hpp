@@ -70,7 +70,8 @@ nlohmann::json stress_checks(const std::vector<ProbeHistory>& h, const std::vect
 
 /// Convergence of a refinement: from fem_probes JSON objects sorted by model.<key> from the largest
 /// to the smallest ("element_size" for a mesh study, "cetol" for a time-step one), the relative change of each probe component between consecutive meshes at each cycle
-/// point, relative to max(|value|, floor) with floor = 1e-3 of the largest |value| at that point.
+/// point, relative to max(|value|, floor) with floor = 1e-3 of the largest |value| at that point
+/// (max_rel_change), and relative to the probe's von Mises there (max_change_over_von_mises).
 nlohmann::json convergence_json(const std::vector<nlohmann::json>& runs, const std::string& key = "element_size");
 
 }  // namespace tbc::fem
