@@ -13,7 +13,7 @@ foreach(dir ${unit_dirs})
       endif()
       target_compile_definitions(test_${lib} PRIVATE TBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                      TBC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-      gtest_discover_tests(test_${lib} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+      gtest_discover_tests(test_${lib} TEST_PREFIX "${lib}." DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
     endif()
   endif()
 endforeach()

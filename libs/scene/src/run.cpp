@@ -11,7 +11,10 @@
 #include "tbc/core/errors.hpp"
 #include "tbc/core/log.hpp"
 #include "tbc/core/version.hpp"
+#include "tbc/effects/registry.hpp"
+#include "tbc/effects/time_loop.hpp"
 #include "tbc/io/results_io.hpp"
+#include "tbc/materials/material_file.hpp"
 #include "tbc/io/packing_io.hpp"
 #include "tbc/lattice/stress.hpp"
 #include "tbc/solver/calibration.hpp"
@@ -20,7 +23,7 @@
 
 namespace tbc {
 
-Lattice scene_lattice(const Scene& scene, const Packing& packing) {
+Lattice scene_lattice(const Scene& scene, const Packing& packing, std::map<std::uint8_t, MicroMaterial>* micro_out) {
   std::map<std::uint8_t, MicroMaterial> micro;
   std::optional<Calibration> cal;
   for (const auto& [layer, m] : scene.materials) {
@@ -39,13 +42,87 @@ Lattice scene_lattice(const Scene& scene, const Packing& packing) {
        << micro[layer].E_mu << " Pa, r_mu = " << micro[layer].r_mu;
     log_info(os.str());
   }
+  if (micro_out) *micro_out = micro;
   return build_lattice(packing, micro, scene.thickness);
 }
+
+namespace {
+
+TemperatureHistory scene_temperature(const Scene& scene) {
+  const auto& t = scene.temperature;
+  if (t.kind == "preset") return TemperatureHistory::preset(t.preset);
+  if (t.kind == "table") return TemperatureHistory::table(t.times, t.values);
+  return TemperatureHistory::constant(t.kind == "constant" ? t.constant : 25.0);
+}
+
+/// The effects route: libs/effects' time loop over the output times; frames carry the temperature.
+nlohmann::json run_scene_with_effects(const Scene& scene, Lattice& lat, const DofMap& map,
+                                      const std::vector<double>& f1, const std::vector<std::int32_t>& probe_ids,
+                                      const std::map<std::uint8_t, MicroMaterial>& micro,
+                                      const std::filesystem::path& results) {
+  auto effects = parse_effects(scene.text, scene.file.string());
+  for (const auto& e : effects) log_info("Selecting " + e->name());
+  const MaterialSet materials = read_material_set(scene.material_tables);
+  const TemperatureHistory history = scene_temperature(scene);
+  MechanicalLoad load{f1, [&scene](double t) { return scene.load_function(t, scene.end_time); }};
+  ResultsWriter out(results, {lat.x0, lat.y0, lat.radius, lat.layer}, scene.thickness,
+                    {{"version", std::string(version())}, {"solver", scene.solver}, {"kinematics", std::string("linear")}});
+  const std::vector<std::uint8_t> initial_layer = lat.layer;
+  const std::size_t n = lat.particles(), nt = scene.output_times.size();
+  static const char* names[8] = {"time", "ux", "uy", "sxx", "syy", "sxy", "von_mises", "temperature"};
+  std::vector<std::vector<double>> probe_series(probe_ids.size() * 8, std::vector<double>(nt));
+  std::size_t k = 0;
+  TimeLoopOptions opt;
+  opt.output_times = scene.output_times;
+  opt.tolerance = scene.step_tolerance;
+  opt.on_output = [&](const TimeLoopFrame& fr) {
+    const auto& u = *fr.u;
+    const auto& st = *fr.stress;
+    std::vector<double> ux(n), uy(n), th(n), vm(n);
+    for (std::size_t p = 0; p < n; ++p) {
+      ux[p] = u[3 * p];
+      uy[p] = u[3 * p + 1];
+      th[p] = u[3 * p + 2];
+      vm[p] = von_mises(st.xx[p], st.yy[p], st.xy[p]);
+    }
+    for (std::size_t q = 0; q < probe_ids.size(); ++q) {
+      const auto p = std::size_t(probe_ids[q]);
+      const double vals[8] = {fr.time, ux[p], uy[p], st.xx[p], st.yy[p], st.xy[p], vm[p], fr.temperature};
+      for (int c = 0; c < 8; ++c) probe_series[q * 8 + c][k] = vals[c];
+    }
+    out.write_frame({fr.time, load.factor(fr.time), fr.temperature},
+                    {{"ux", std::move(ux)}, {"uy", std::move(uy)}, {"theta", std::move(th)}, {"sxx", st.xx},
+                     {"syy", st.yy}, {"sxy", st.xy}, {"von_mises", std::move(vm)}},
+                    lat.layer != initial_layer ? lat.layer : std::vector<std::uint8_t>{});
+    std::ostringstream os;
+    os << "t = " << fr.time << " s, T = " << fr.temperature << " degC, output " << k + 1 << "/" << nt;
+    log_info(os.str());
+    ++k;
+  };
+  const TimeLoopReport report = run_time_loop(lat, map, materials, micro, load, history, effects, opt);
+  for (const auto& note : report.notes) log_info(note);
+  for (std::size_t q = 0; q < probe_ids.size(); ++q) {
+    ProbeSeries probe{scene.probes[q].name, std::int64_t(probe_ids[q]), scene.probes[q].x, scene.probes[q].y, {}};
+    for (int c = 0; c < 8; ++c) probe.series[names[c]] = std::move(probe_series[q * 8 + c]);
+    out.write_probe(probe);
+  }
+  out.commit();
+  nlohmann::json j = summary_json(report);
+  j["particles"] = n;
+  j["bonds"] = lat.bonds.size();
+  j["solver"] = "implicit/" + ImplicitSolver::backend();
+  j["steps"] = report.steps;
+  j["frames"] = nt;
+  return j;
+}
+
+}  // namespace
 
 nlohmann::json run_scene(const Scene& scene, const std::filesystem::path& results) {
   const auto t0 = std::chrono::steady_clock::now();
   const Packing packing = read_packing(scene.packing);
-  const Lattice lat = scene_lattice(scene, packing);
+  std::map<std::uint8_t, MicroMaterial> micro;
+  Lattice lat = scene_lattice(scene, packing, &micro);
   const DofMap map = make_dof_map(lat, scene.bcs);
   const std::vector<double> f1 = external_forces(lat, scene.loads);
   std::vector<std::int32_t> probe_ids;
@@ -54,6 +131,12 @@ nlohmann::json run_scene(const Scene& scene, const std::filesystem::path& result
     os.precision(17);
     os << "nearest:" << p.x << "," << p.y;
     probe_ids.push_back(resolve_set(lat, os.str())[0]);
+  }
+  if (scene.has_effects) {
+    check_rigid_body_modes(lat, map);
+    nlohmann::json j = run_scene_with_effects(scene, lat, map, f1, probe_ids, micro, results);
+    j["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return j;
   }
   std::unique_ptr<ImplicitSolver> imp;
   std::unique_ptr<ExplicitSolver> exp;

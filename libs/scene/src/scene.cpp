@@ -3,6 +3,8 @@
 #include "tbc/scene/scene.hpp"
 
 #include <algorithm>
+#include <fstream>
+#include <iterator>
 #include <cmath>
 #include <sstream>
 #include <toml++/toml.h>
@@ -131,7 +133,36 @@ Scene read_scene(const std::filesystem::path& path) {
   Scene s;
   s.file = path;
   const auto dir = path.parent_path();
-  c.check_keys(root, "", {"packing", "calibration", "thickness", "materials", "bc", "load", "time", "solver", "output", "probe"});
+  c.check_keys(root, "", {"packing", "calibration", "thickness", "materials", "bc", "load", "time", "solver", "output",
+                          "probe", "effects", "temperature", "material_tables"});
+  {
+    std::ifstream in(path, std::ios::binary);
+    s.text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  s.has_effects = root["effects"].is_table();
+  if (root.contains("material_tables")) s.material_tables = dir / c.string(root, "", "material_tables");
+  if (const toml::table* t = root["temperature"].as_table()) {
+    const std::string p = "[temperature] ";
+    c.check_keys(*t, p, {"preset", "constant", "times", "values"});
+    if (t->contains("preset")) {
+      s.temperature.kind = "preset";
+      s.temperature.preset = c.string(*t, p, "preset", {"reference_cycle"});
+    } else if (t->contains("constant")) {
+      s.temperature.kind = "constant";
+      s.temperature.constant = c.number(*t, p, "constant", false);
+    } else if (t->contains("times") || t->contains("values")) {
+      s.temperature.kind = "table";
+      if (!t->contains("times") || !t->contains("values")) c.fail(*t, p, "a table needs times [s] and values [degC]");
+      s.temperature.times = c.numbers(*t, p, "times");
+      s.temperature.values = c.numbers(*t, p, "values");
+      if (s.temperature.times.size() != s.temperature.values.size() || s.temperature.times.empty())
+        c.fail(*t, p, "times and values must be as many, at least one");
+    } else {
+      c.fail(*t, p, "give preset = \"reference_cycle\", constant = T [degC], or times and values");
+    }
+  }
+  if (s.has_effects && s.material_tables.empty())
+    c.fail(*root["effects"].as_table(), "[effects]", "effects need a top-level material_tables = \"file.toml\" (temperature-dependent tables, e.g. data/materials/tbc_paper.toml)");
   if (!root.contains("packing")) throw InputError(c.file + ": packing: missing (the packing file to simulate)");
   s.packing = dir / c.string(root, "", "packing");
   if (root.contains("calibration")) s.calibration = dir / c.string(root, "", "calibration");
@@ -212,7 +243,8 @@ Scene read_scene(const std::filesystem::path& path) {
   }
   if (const toml::table* t = root["solver"].as_table()) {
     const std::string p = "[solver] ";
-    c.check_keys(*t, p, {"type", "kinematics", "tolerance", "safety", "max_steps"});
+    c.check_keys(*t, p, {"type", "kinematics", "tolerance", "safety", "max_steps", "step_tolerance"});
+    if (t->contains("step_tolerance")) s.step_tolerance = c.number(*t, p, "step_tolerance", true);
     if (t->contains("type")) s.solver = c.string(*t, p, "type", {"implicit", "explicit"});
     if (t->contains("kinematics"))
       s.kinematics = c.string(*t, p, "kinematics", {"linear", "corotational"}) == "linear" ? Kinematics::kLinear
@@ -231,6 +263,8 @@ Scene read_scene(const std::filesystem::path& path) {
     if (t->contains("times")) s.output_times = c.numbers(*t, "[output] ", "times");
   }
   if (s.output_times.empty()) s.output_times = {s.end_time};
+  if (s.has_effects && (s.solver != "implicit" || s.kinematics != Kinematics::kLinear))
+    c.fail(*root["effects"].as_table(), "[effects]", "effects run with the implicit solver and linear kinematics ([solver] type = \"implicit\")");
   if (const toml::array* probes = root["probe"].as_array()) {
     for (const auto& e : *probes) {
       const toml::table* t = e.as_table();

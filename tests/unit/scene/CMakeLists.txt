@@ -1,1 +1,2 @@
 target_link_libraries(test_scene PRIVATE tbc_io)
+target_link_libraries(test_scene PRIVATE tbc_packing)

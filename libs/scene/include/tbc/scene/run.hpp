@@ -1,8 +1,8 @@
 // Running a scene: build the lattice from the packing and the materials, solve each output time
 // quasi-statically (implicit: one factorisation reused; explicit: dynamic relaxation from the
 // previous state), write HDF5 frames and probe series, return the summary figures.
-// Effects (issue 4) will hook into this loop between output times through the bonds' rest_length
-// and eigen_axial; with none registered the loop is purely elastic.
+// With an [effects] table the time loop of libs/effects runs instead (docs/effects.md): it walks
+// only the effects listed; without one the loop is purely elastic and no effect code runs.
 #pragma once
 #include <filesystem>
 
@@ -16,7 +16,9 @@ namespace tbc {
 /// Returns the summary (particles, bonds, solver, steps, seconds, ...).
 nlohmann::json run_scene(const Scene& scene, const std::filesystem::path& results);
 
-/// The lattice of a scene (materials resolved through the calibration when E and nu are given).
-Lattice scene_lattice(const Scene& scene, const Packing& packing);
+/// The lattice of a scene (materials resolved through the calibration when E and nu are given);
+/// `micro_out`, if given, receives the beam parameters per layer it was built with.
+Lattice scene_lattice(const Scene& scene, const Packing& packing,
+                      std::map<std::uint8_t, MicroMaterial>* micro_out = nullptr);
 
 }  // namespace tbc

@@ -29,6 +29,15 @@ struct TimeFunction {
   double operator()(double t, double end_time) const;
 };
 
+/// Uniform temperature history of a scene: none (effects that need one refuse to run), a
+/// constant, a piecewise-linear table, or a preset ("reference_cycle").
+struct TemperatureSpec {
+  std::string kind = "none";           ///< none | constant | table | preset
+  double constant = 25;                ///< [degC]
+  std::vector<double> times, values;   ///< [s], [degC]
+  std::string preset;
+};
+
 struct Probe {
   std::string name;
   double x = 0, y = 0;
@@ -51,6 +60,13 @@ struct Scene {
   double end_time = 1.0;             ///< [s]
   std::vector<double> output_times;  ///< default {end_time}
   std::vector<Probe> probes;
+  // Effects (docs/effects.md): on iff the scene has an [effects] table; then the quasi-static time
+  // loop of libs/effects runs instead of the elastic load loop.
+  std::string text;                        ///< the scene file's text (the effects parse their own tables)
+  bool has_effects = false;
+  std::filesystem::path material_tables;   ///< temperature-dependent tables (libs/materials)
+  TemperatureSpec temperature;
+  double step_tolerance = 1e-3;            ///< effects: error per rate step / its scale
 };
 
 /// Reads and checks a scene file; InputError (file:line: key: reason) or IoError.
