@@ -48,6 +48,50 @@ Lattice scene_lattice(const Scene& scene, const Packing& packing, std::map<std::
 
 namespace {
 
+/// The per-particle fields of one frame (docs/formats.md, "Results file").
+std::map<std::string, std::vector<double>> frame_fields(const std::vector<double>& u, const ParticleStress& s) {
+  const std::size_t n = s.xx.size();
+  std::vector<double> ux(n), uy(n), th(n), vm(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    ux[p] = u[3 * p];
+    uy[p] = u[3 * p + 1];
+    th[p] = u[3 * p + 2];
+    vm[p] = von_mises(s.xx[p], s.yy[p], s.xy[p]);
+  }
+  return {{"ux", std::move(ux)}, {"uy", std::move(uy)}, {"theta", std::move(th)}, {"sxx", s.xx},
+          {"syy", s.yy},         {"sxy", s.xy},         {"von_mises", std::move(vm)}};
+}
+
+/// Probe series (the nearest particle's values at each output), written after the last frame.
+class ProbeRecorder {
+ public:
+  ProbeRecorder(const Scene& scene, std::vector<std::int32_t> ids, bool with_temperature)
+      : scene_(scene), ids_(std::move(ids)), series_(ids_.size()) {
+    names_ = {"ux", "uy", "sxx", "syy", "sxy", "von_mises"};
+    with_temperature_ = with_temperature;
+  }
+  void record(double time, const std::map<std::string, std::vector<double>>& fields, double temperature = 0) {
+    for (std::size_t q = 0; q < ids_.size(); ++q) {
+      const auto p = std::size_t(ids_[q]);
+      series_[q]["time"].push_back(time);
+      for (const auto& name : names_) series_[q][name].push_back(fields.at(name)[p]);
+      if (with_temperature_) series_[q]["temperature"].push_back(temperature);
+    }
+  }
+  void write(ResultsWriter& out) {
+    for (std::size_t q = 0; q < ids_.size(); ++q)
+      out.write_probe({scene_.probes[q].name, std::int64_t(ids_[q]), scene_.probes[q].x, scene_.probes[q].y,
+                       std::move(series_[q])});
+  }
+
+ private:
+  const Scene& scene_;
+  std::vector<std::int32_t> ids_;
+  std::vector<std::map<std::string, std::vector<double>>> series_;
+  std::vector<std::string> names_;
+  bool with_temperature_ = false;
+};
+
 TemperatureHistory scene_temperature(const Scene& scene) {
   const auto& t = scene.temperature;
   if (t.kind == "preset") return TemperatureHistory::preset(t.preset);
@@ -69,30 +113,15 @@ nlohmann::json run_scene_with_effects(const Scene& scene, Lattice& lat, const Do
                     {{"version", std::string(version())}, {"solver", scene.solver}, {"kinematics", std::string("linear")}});
   const std::vector<std::uint8_t> initial_layer = lat.layer;
   const std::size_t n = lat.particles(), nt = scene.output_times.size();
-  static const char* names[8] = {"time", "ux", "uy", "sxx", "syy", "sxy", "von_mises", "temperature"};
-  std::vector<std::vector<double>> probe_series(probe_ids.size() * 8, std::vector<double>(nt));
+  ProbeRecorder probes(scene, probe_ids, true);
   std::size_t k = 0;
   TimeLoopOptions opt;
   opt.output_times = scene.output_times;
   opt.tolerance = scene.step_tolerance;
   opt.on_output = [&](const TimeLoopFrame& fr) {
-    const auto& u = *fr.u;
-    const auto& st = *fr.stress;
-    std::vector<double> ux(n), uy(n), th(n), vm(n);
-    for (std::size_t p = 0; p < n; ++p) {
-      ux[p] = u[3 * p];
-      uy[p] = u[3 * p + 1];
-      th[p] = u[3 * p + 2];
-      vm[p] = von_mises(st.xx[p], st.yy[p], st.xy[p]);
-    }
-    for (std::size_t q = 0; q < probe_ids.size(); ++q) {
-      const auto p = std::size_t(probe_ids[q]);
-      const double vals[8] = {fr.time, ux[p], uy[p], st.xx[p], st.yy[p], st.xy[p], vm[p], fr.temperature};
-      for (int c = 0; c < 8; ++c) probe_series[q * 8 + c][k] = vals[c];
-    }
-    out.write_frame({fr.time, load.factor(fr.time), fr.temperature},
-                    {{"ux", std::move(ux)}, {"uy", std::move(uy)}, {"theta", std::move(th)}, {"sxx", st.xx},
-                     {"syy", st.yy}, {"sxy", st.xy}, {"von_mises", std::move(vm)}},
+    auto fields = frame_fields(*fr.u, *fr.stress);
+    probes.record(fr.time, fields, fr.temperature);
+    out.write_frame({fr.time, load.factor(fr.time), fr.temperature}, std::move(fields),
                     lat.layer != initial_layer ? lat.layer : std::vector<std::uint8_t>{});
     std::ostringstream os;
     os << "t = " << fr.time << " s, T = " << fr.temperature << " degC, output " << k + 1 << "/" << nt;
@@ -101,11 +130,7 @@ nlohmann::json run_scene_with_effects(const Scene& scene, Lattice& lat, const Do
   };
   const TimeLoopReport report = run_time_loop(lat, map, materials, micro, load, history, effects, opt);
   for (const auto& note : report.notes) log_info(note);
-  for (std::size_t q = 0; q < probe_ids.size(); ++q) {
-    ProbeSeries probe{scene.probes[q].name, std::int64_t(probe_ids[q]), scene.probes[q].x, scene.probes[q].y, {}};
-    for (int c = 0; c < 8; ++c) probe.series[names[c]] = std::move(probe_series[q * 8 + c]);
-    out.write_probe(probe);
-  }
+  probes.write(out);
   out.commit();
   nlohmann::json j = summary_json(report);
   j["particles"] = n;
@@ -155,7 +180,7 @@ nlohmann::json run_scene(const Scene& scene, const std::filesystem::path& result
     log_info(os.str());
   }
   const std::size_t n = lat.particles(), nt = scene.output_times.size();
-  std::vector<std::vector<double>> probe_series(scene.probes.size() * 7, std::vector<double>(nt));
+  ProbeRecorder probes(scene, probe_ids, false);
   std::int64_t steps = 0;
   double last_residual = 0;
   // The results schema lives in one place, tbc::ResultsWriter (libs/io, docs/formats.md).
@@ -186,26 +211,9 @@ nlohmann::json run_scene(const Scene& scene, const std::filesystem::path& result
     std::vector<double> fint;
     std::vector<BondForces> bf;
     internal_forces(lat, u, imp ? Kinematics::kLinear : scene.kinematics, fint, &bf);
-    ParticleStress s = zhou_stress(lat, u, bf);
-    std::vector<double> ux(n), uy(n), th(n), vm(n);
-    for (std::size_t p = 0; p < n; ++p) {
-      ux[p] = u[3 * p];
-      uy[p] = u[3 * p + 1];
-      th[p] = u[3 * p + 2];
-      vm[p] = von_mises(s.xx[p], s.yy[p], s.xy[p]);
-    }
-    for (std::size_t q = 0; q < probe_ids.size(); ++q) {
-      const auto p = std::size_t(probe_ids[q]);
-      const double vals[7] = {t, ux[p], uy[p], s.xx[p], s.yy[p], s.xy[p], vm[p]};
-      for (int c = 0; c < 7; ++c) probe_series[q * 7 + c][k] = vals[c];
-    }
-    out.write_frame({t, a, std::nullopt}, {{"ux", std::move(ux)},
-                                           {"uy", std::move(uy)},
-                                           {"theta", std::move(th)},
-                                           {"sxx", std::move(s.xx)},
-                                           {"syy", std::move(s.yy)},
-                                           {"sxy", std::move(s.xy)},
-                                           {"von_mises", std::move(vm)}});
+    auto fields = frame_fields(u, zhou_stress(lat, u, bf));
+    probes.record(t, fields);
+    out.write_frame({t, a, std::nullopt}, std::move(fields));
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::ostringstream os;
     os << "t = " << t << " s, increment " << k + 1 << "/" << nt << ", load factor " << a;
@@ -213,12 +221,7 @@ nlohmann::json run_scene(const Scene& scene, const std::filesystem::path& result
     os << ", ETA " << el / double(k + 1) * double(nt - k - 1) << " s";
     log_info(os.str());
   }
-  static const char* names[7] = {"time", "ux", "uy", "sxx", "syy", "sxy", "von_mises"};
-  for (std::size_t q = 0; q < probe_ids.size(); ++q) {
-    ProbeSeries probe{scene.probes[q].name, std::int64_t(probe_ids[q]), scene.probes[q].x, scene.probes[q].y, {}};
-    for (int c = 0; c < 7; ++c) probe.series[names[c]] = std::move(probe_series[q * 7 + c]);
-    out.write_probe(probe);
-  }
+  probes.write(out);
   out.commit();
   nlohmann::json j;
   j["particles"] = n;
