@@ -3,6 +3,7 @@
 // nu 0.3, B 1.11e-7 s^-1 MPa^-1); the lattice's E_mu is set from one tensile test so that its
 // interior modulus is E(1100 degC). Geometry: case 1 L = 1e-5 m, b = 6.67e-6 m (conventions.md).
 #include "validation/creep_cases.hpp"
+#include "validation/setup.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -26,29 +27,6 @@ namespace {
 
 constexpr double kHours10 = 36000.0, kT = 1100.0, kStrain10h = 0.02;
 
-Packing packing(double w, double h, int particles, std::uint64_t seed, double y_split = -1,
-                PackingEdges edges = PackingEdges::kWalls) {
-  PackOptions opt;
-  opt.rcp.particles = particles;
-  opt.rcp.seed = seed;
-  opt.rcp.edges = edges;
-  if (y_split > 0)
-    return make_packing(*make_layered_domain(w, h, {InterfaceCurve{y_split, 0, 1, 0}}, {kBondCoat, kTopCoat}), opt);
-  return make_packing(*make_rectangle_domain(w, h), opt);
-}
-
-MaterialTable constant_layer(const std::string& name, int label, double E, double nu, double alpha,
-                             double B = 0, double n = 1, double onset = 700) {
-  return MaterialTable(name, label, PiecewiseLinear(E), PiecewiseLinear(nu), PiecewiseLinear(alpha),
-                       B > 0 ? PiecewiseLinear(B) : PiecewiseLinear(), B > 0 ? PiecewiseLinear(n) : PiecewiseLinear(),
-                       onset);
-}
-
-/// E_mu / E of a packing at r_mu (interior modulus of one tensile test; the lattice is linear in E_mu).
-double micro_ratio(const Packing& pk, double r_mu) {
-  const Lattice probe = build_lattice(pk, {{kBondCoat, {1e9, r_mu, 1.0}}, {kOxide, {1e9, r_mu, 1.0}}, {kTopCoat, {1e9, r_mu, 1.0}}});
-  return 1e9 / tensile_test(probe, 1e6).E;
-}
 
 const MaterialTable& paper_bc() {
   static const MaterialSet set = read_material_set(std::string(TBC_SOURCE_DIR) + "/" + kDefaultMaterialsFile);
@@ -160,7 +138,7 @@ CreepCaseResult tensile_creep(const std::string& load_kind, double n, const Cree
   const double B = n == 1.0 ? bc.norton_B(kT) : kStrain10h / (kHours10 * std::pow(sigma_c, n));
   const MaterialTable layer = constant_layer("BC", 1, bc.E(kT), bc.nu(kT), 0, B, n, 700);
   const double F_c = 1.8e-2, thickness = F_c / (sigma_c * b);
-  const Packing pk = packing(L, b, opt.particles, opt.seed, -1, opt.edges);
+  const Packing pk = rectangle_packing(L, b, opt.particles, opt.seed, -1, opt.edges);
   Setup s = make_setup(pk, layer, thickness);
   Lattice& lat = s.lat;
   std::function<double(double)> force;  // total force on the right edge [N]
@@ -263,7 +241,7 @@ CreepCaseResult shear_creep(const CreepCaseOptions& opt) {
   const double tau = kStrain10h / (3 * B * kHours10);  // 2 % engineering shear at 10 h
   const double F = 2.5e-2, thickness = F / (tau * L);
   const MaterialTable layer = constant_layer("BC", 1, bc.E(kT), bc.nu(kT), 0, B, 1, 700);
-  const Packing pk = packing(L, L, opt.particles, opt.seed + 1);
+  const Packing pk = rectangle_packing(L, L, opt.particles, opt.seed + 1);
   Setup s = make_setup(pk, layer, thickness);
   Lattice& lat = s.lat;
   // Rigid-body motion removed by holding the particle nearest to the centre (ux, uy, theta).
@@ -316,7 +294,7 @@ CreepCaseResult stress_relaxation(const CreepCaseOptions& opt) {
   const MaterialTable& bc = paper_bc();
   const double B = bc.norton_B(kT), E = bc.E(kT);
   const MaterialTable layer = constant_layer("BC", 1, E, bc.nu(kT), 0, B, 1, 700);
-  const Packing pk = packing(L, b, opt.particles, opt.seed + 2);
+  const Packing pk = rectangle_packing(L, b, opt.particles, opt.seed + 2);
   Setup s = make_setup(pk, layer, 1e-3);
   Lattice& lat = s.lat;
   const double eps0 = 5e6 / E;
@@ -360,28 +338,7 @@ CreepCaseResult stress_relaxation(const CreepCaseOptions& opt) {
 namespace tbc::validation {
 namespace {
 
-struct ThermalState {
-  std::vector<double> u;
-  ParticleStress stress;
-};
-
-ThermalState heat(Lattice& lat, const std::vector<BoundaryCondition>& bcs, const MaterialSet& mats,
-                  const std::map<std::uint8_t, MicroMaterial>& micro, double T1) {
-  const DofMap map = make_dof_map(lat, bcs);
-  MechanicalLoad load;
-  load.f_unit.assign(lat.dofs(), 0.0);
-  std::vector<std::unique_ptr<Effect>> fx;
-  fx.push_back(make_effect("thermal_expansion", ""));
-  TimeLoopOptions opt;
-  opt.output_times = {100.0};
-  ThermalState st;
-  opt.on_output = [&](const TimeLoopFrame& f) {
-    st.u = *f.u;
-    st.stress = *f.stress;
-  };
-  run_time_loop(lat, map, mats, micro, load, TemperatureHistory::table({0, 100}, {25, T1}), fx, opt);
-  return st;
-}
+using ThermalState = ThermalRun;
 
 }  // namespace
 
@@ -389,7 +346,7 @@ ThermalResult thermal_cases(int particles) {
   ThermalResult out;
   const double E = 100e9, alpha = 12e-6, T1 = 1100, r_mu = 0.5, eth = alpha * (T1 - 25);
   {  // free body: expansion alpha dT, no stress
-    const Packing pk = packing(1e-5, 1e-5, particles, 7);
+    const Packing pk = rectangle_packing(1e-5, 1e-5, particles, 7);
     const std::map<std::uint8_t, MicroMaterial> micro = {{kBondCoat, {E * micro_ratio(pk, r_mu), r_mu, 1.0}}};
     Lattice lat = build_lattice(pk, micro);
     MaterialSet mats;
@@ -403,7 +360,7 @@ ThermalResult thermal_cases(int particles) {
     out.free_max_stress_ratio = smax / (E * eth);
   }
   {  // bar clamped in x, free in y: sigma_xx = -E alpha dT (interior)
-    const Packing pk = packing(1e-5, 1e-5, particles, 7, -1, PackingEdges::kPeriodicCut);
+    const Packing pk = rectangle_packing(1e-5, 1e-5, particles, 7, -1, PackingEdges::kPeriodicCut);
     const std::map<std::uint8_t, MicroMaterial> micro = {{kBondCoat, {E * micro_ratio(pk, r_mu), r_mu, 1.0}}};
     Lattice lat = build_lattice(pk, micro);
     MaterialSet mats;
@@ -415,8 +372,8 @@ ThermalResult thermal_cases(int particles) {
   }
   {  // bilayer strip: Timoshenko's bimetal curvature
     const double w = 4e-5, h = 4e-6, h1 = 2e-6, a1 = 10e-6, a2 = 20e-6, T = 125;
-    const Packing pk = packing(w, h, int(1.5 * particles), 11, h1);
-    const double ratio = micro_ratio(packing(1e-5, 1e-5, particles, 7), r_mu);
+    const Packing pk = rectangle_packing(w, h, int(1.5 * particles), 11, h1);
+    const double ratio = micro_ratio(rectangle_packing(1e-5, 1e-5, particles, 7), r_mu);
     const std::map<std::uint8_t, MicroMaterial> micro = {{kBondCoat, {E * ratio, r_mu, 1.0}}, {kTopCoat, {E * ratio, r_mu, 1.0}}};
     Lattice lat = build_lattice(pk, micro);
     MaterialSet mats;
@@ -441,6 +398,53 @@ ThermalResult thermal_cases(int particles) {
     out.bimetal_rel_error = std::abs(kappa - theory) / theory;
   }
   return out;
+}
+
+}  // namespace tbc::validation
+
+// --- set-ups shared with tests/unit/effects (setup.hpp)
+namespace tbc::validation {
+
+Packing rectangle_packing(double w, double h, int particles, std::uint64_t seed, double y_split, PackingEdges edges) {
+  PackOptions opt;
+  opt.rcp.particles = particles;
+  opt.rcp.seed = seed;
+  opt.rcp.edges = edges;
+  if (y_split > 0)
+    return make_packing(*make_layered_domain(w, h, {InterfaceCurve{y_split, 0, 1, 0}}, {kBondCoat, kTopCoat}), opt);
+  return make_packing(*make_rectangle_domain(w, h), opt);
+}
+
+MaterialTable constant_layer(const std::string& name, int label, double E, double nu, double alpha, double B, double n,
+                             double onset) {
+  return MaterialTable(name, label, PiecewiseLinear(E), PiecewiseLinear(nu), PiecewiseLinear(alpha),
+                       B > 0 ? PiecewiseLinear(B) : PiecewiseLinear(), B > 0 ? PiecewiseLinear(n) : PiecewiseLinear(),
+                       onset);
+}
+
+double micro_ratio(const Packing& pk, double r_mu, double* nu) {
+  const Lattice probe = build_lattice(pk, {{kBondCoat, {1e9, r_mu, 1.0}}, {kOxide, {1e9, r_mu, 1.0}}, {kTopCoat, {1e9, r_mu, 1.0}}});
+  const TensileResult t = tensile_test(probe, 1e6);
+  if (nu) *nu = t.nu;
+  return 1e9 / t.E;
+}
+
+ThermalRun heat(Lattice& lat, const std::vector<BoundaryCondition>& bcs, const MaterialSet& mats,
+                const std::map<std::uint8_t, MicroMaterial>& micro, double T1) {
+  const DofMap map = make_dof_map(lat, bcs);
+  MechanicalLoad load;
+  load.f_unit.assign(lat.dofs(), 0.0);
+  std::vector<std::unique_ptr<Effect>> fx;
+  fx.push_back(make_effect("thermal_expansion", ""));
+  TimeLoopOptions opt;
+  opt.output_times = {100.0};
+  ThermalRun run;
+  opt.on_output = [&](const TimeLoopFrame& f) {
+    run.u = *f.u;
+    run.stress = *f.stress;
+  };
+  run_time_loop(lat, map, mats, micro, load, TemperatureHistory::table({0, 100}, {25, T1}), fx, opt);
+  return run;
 }
 
 }  // namespace tbc::validation

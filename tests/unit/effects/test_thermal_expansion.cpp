@@ -15,29 +15,8 @@
 namespace {
 using namespace tbc;
 
-struct ThermalRun {
-  std::vector<double> u;
-  ParticleStress stress;
-};
-
-/// Heats `lat` from 25 degC to T1 with thermal_expansion only and returns the final state.
-ThermalRun heat(Lattice& lat, const std::vector<BoundaryCondition>& bcs, const MaterialSet& mats,
-                const std::map<std::uint8_t, MicroMaterial>& micro, double T1) {
-  const DofMap map = make_dof_map(lat, bcs);
-  MechanicalLoad load;
-  load.f_unit.assign(lat.dofs(), 0.0);
-  std::vector<std::unique_ptr<Effect>> fx;
-  fx.push_back(make_effect("thermal_expansion", ""));
-  TimeLoopOptions opt;
-  opt.output_times = {100.0};
-  ThermalRun run;
-  opt.on_output = [&](const TimeLoopFrame& f) {
-    run.u = *f.u;
-    run.stress = *f.stress;
-  };
-  run_time_loop(lat, map, mats, micro, load, TemperatureHistory::table({0, 100}, {25, T1}), fx, opt);
-  return run;
-}
+using validation::heat;
+using validation::ThermalRun;
 
 constexpr double kE = 100e9, kAlpha = 12e-6, kT1 = 1100, kRmu = 0.5;
 
