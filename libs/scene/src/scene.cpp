@@ -197,9 +197,10 @@ Scene read_scene(const std::filesystem::path& path) {
       if (!t->contains("set") || !t->contains("type")) c.fail(e, p, "needs set and type");
       BoundaryCondition bc;
       bc.set = c.string(*t, p, "set");
-      const std::string type = c.string(*t, p, "type", {"fixed", "symmetry", "coupled", "prescribed"});
+      const std::string type = c.string(*t, p, "type", {"fixed", "symmetry", "coupled", "prescribed", "mirror", "mirror_coupled"});
       bc.kind = type == "fixed" ? BcKind::kFixed : type == "symmetry" ? BcKind::kSymmetry
-                : type == "coupled" ? BcKind::kCoupled : BcKind::kPrescribed;
+                : type == "coupled" ? BcKind::kCoupled : type == "mirror" ? BcKind::kMirror
+                : type == "mirror_coupled" ? BcKind::kMirrorCoupled : BcKind::kPrescribed;
       if (t->contains("normal")) bc.normal = c.string(*t, p, "normal", {"x", "y"})[0];
       bc.ux = c.opt_number(*t, p, "ux", false);
       bc.uy = c.opt_number(*t, p, "uy", false);

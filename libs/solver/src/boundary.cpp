@@ -103,6 +103,9 @@ DofMap make_dof_map(const Lattice& lat, const std::vector<BoundaryCondition>& bc
             if (v[c]) claim(3 * p + c, k), fixed[3 * p + c] = 1, m.prescribed[3 * p + c] = *v[c];
         break;
       }
+      case BcKind::kMirror:
+      case BcKind::kMirrorCoupled:
+        throw InputError("boundary condition on \"" + bc.set + "\": mirror conditions are not available yet");
     }
   }
   m.index.assign(nd, -1);

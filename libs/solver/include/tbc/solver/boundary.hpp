@@ -17,6 +17,8 @@ enum class BcKind {
   kSymmetry,    ///< normal displacement zero (normal x for left/right, y for bottom/top)
   kCoupled,     ///< one common, free normal displacement for the whole set
   kPrescribed,  ///< the given components (ux, uy, theta) prescribed, times the load factor
+  kMirror,      ///< exact symmetry: bonds to the mirror images of the discs across the edge line
+  kMirrorCoupled,  ///< mirror across an edge line that moves as one free normal displacement
 };
 
 struct BoundaryCondition {
