@@ -291,6 +291,8 @@ ProbeSeries ResultsFile::read_probe(const std::string& name) const {
   if (h.has_attribute(g, "particle")) p.particle = h.read_int(g, "particle");
   if (h.has_attribute(g, "x")) p.x = h.read_double(g, "x");
   if (h.has_attribute(g, "y")) p.y = h.read_double(g, "y");
+  if (h.has_attribute(g, "radius")) p.radius = h.read_double(g, "radius");
+  if (h.has_attribute(g, "layer")) p.layer = h.read_int(g, "layer");
   for (const auto& s : list_datasets(impl_->raw, g, H5T_FLOAT)) {
     p.series[s] = h.read<double>(g + "/" + s);
     if (p.series[s].size() != frames())
@@ -369,11 +371,22 @@ void ResultsWriter::write_probe(const ProbeSeries& p) {
   if (p.name.empty() || p.name.find('/') != std::string::npos)
     throw InputError(impl_->target.string() + ": bad probe name '" + p.name + "'");
   if (!p.series.count("time")) throw InputError(impl_->target.string() + ": probe '" + p.name + "' needs a time series");
+  if (!(p.radius >= 0) || !std::isfinite(p.radius))
+    throw InputError(impl_->target.string() + ": probe '" + p.name + "': radius must be >= 0");
   const std::string g = "/probes/" + p.name;
-  for (const auto& [s, v] : p.series) impl_->file.write(g + "/" + s, v);
+  for (const auto& [s, v] : p.series) {
+    if (v.size() != frames_)
+      throw InputError(impl_->target.string() + ": probe '" + p.name + "' series '" + s + "' has " + std::to_string(v.size()) +
+                       " values, expected one per frame (" + std::to_string(frames_) + ")");
+    impl_->file.write(g + "/" + s, v);
+  }
   impl_->file.write_attribute(g, "particle", p.particle);
   impl_->file.write_attribute(g, "x", p.x);
   impl_->file.write_attribute(g, "y", p.y);
+  if (p.radius > 0) {
+    impl_->file.write_attribute(g, "radius", p.radius);
+    impl_->file.write_attribute(g, "layer", p.layer);
+  }
 }
 
 void ResultsWriter::commit() {

@@ -62,33 +62,77 @@ std::map<std::string, std::vector<double>> frame_fields(const std::vector<double
           {"syy", s.yy},         {"sxy", s.xy},         {"von_mises", std::move(vm)}};
 }
 
-/// Probe series (the nearest particle's values at each output), written after the last frame.
+/// Probe series, written after the last frame. Each probe averages the particles of its layer
+/// (scene key `layer`, default the layer of the particle nearest to the point) whose reference
+/// centres lie within its radius: the candidates within the radius are found once, and at each
+/// output those carrying the layer in the current labels (TGO growth relabels TC particles) are
+/// averaged. Series: the means of ux, uy, sxx, syy, sxy; von_mises of the mean stress; count;
+/// scatter_<f> = standard deviation (over count) of sxx, syy, sxy and of the particles' von Mises.
+/// An empty set writes count 0 and zeros (docs/formats.md: a reader checks count; no NaN).
 class ProbeRecorder {
  public:
-  ProbeRecorder(const Scene& scene, std::vector<std::int32_t> ids, bool with_temperature)
-      : scene_(scene), ids_(std::move(ids)), series_(ids_.size()) {
-    names_ = {"ux", "uy", "sxx", "syy", "sxy", "von_mises"};
-    with_temperature_ = with_temperature;
-  }
-  void record(double time, const std::map<std::string, std::vector<double>>& fields, double temperature = 0) {
+  ProbeRecorder(const Scene& scene, const Lattice& lat, std::vector<std::int32_t> ids, bool with_temperature)
+      : scene_(scene), ids_(std::move(ids)), series_(ids_.size()), with_temperature_(with_temperature) {
     for (std::size_t q = 0; q < ids_.size(); ++q) {
-      const auto p = std::size_t(ids_[q]);
-      series_[q]["time"].push_back(time);
-      for (const auto& name : names_) series_[q][name].push_back(fields.at(name)[p]);
-      if (with_temperature_) series_[q]["temperature"].push_back(temperature);
+      const Probe& pr = scene.probes[q];
+      layers_.push_back(pr.layer ? pr.layer : lat.layer[std::size_t(ids_[q])]);
+      std::vector<std::size_t> near;
+      for (std::size_t p = 0; p < lat.particles(); ++p) {
+        const double dx = lat.x0[p] - pr.x, dy = lat.y0[p] - pr.y;
+        if (dx * dx + dy * dy <= pr.radius * pr.radius) near.push_back(p);
+      }
+      candidates_.push_back(std::move(near));
+    }
+  }
+  void record(double time, const std::map<std::string, std::vector<double>>& fields, const std::vector<std::uint8_t>& layer,
+              double temperature = 0) {
+    for (std::size_t q = 0; q < ids_.size(); ++q) {
+      auto& out = series_[q];
+      out["time"].push_back(time);
+      if (with_temperature_) out["temperature"].push_back(temperature);
+      std::vector<std::size_t> set;
+      for (auto p : candidates_[q])
+        if (layer[p] == layers_[q]) set.push_back(p);
+      out["count"].push_back(double(set.size()));
+      const double n = double(set.size());
+      auto mean_std = [&](const std::vector<double>& v) {
+        if (set.empty()) return std::pair<double, double>{0.0, 0.0};
+        double m = 0;
+        for (auto p : set) m += v[p];
+        m /= n;
+        double s2 = 0;
+        for (auto p : set) s2 += (v[p] - m) * (v[p] - m);
+        return std::pair<double, double>{m, std::sqrt(s2 / n)};
+      };
+      for (const char* name : {"ux", "uy"}) out[name].push_back(mean_std(fields.at(name)).first);
+      double m[3];
+      int i = 0;
+      for (const char* name : {"sxx", "syy", "sxy"}) {
+        const auto [mean, sd] = mean_std(fields.at(name));
+        out[name].push_back(mean);
+        out[std::string("scatter_") + name].push_back(sd);
+        m[i++] = mean;
+      }
+      out["von_mises"].push_back(set.empty() ? 0.0 : von_mises(m[0], m[1], m[2]));
+      out["scatter_von_mises"].push_back(mean_std(fields.at("von_mises")).second);
     }
   }
   void write(ResultsWriter& out) {
-    for (std::size_t q = 0; q < ids_.size(); ++q)
-      out.write_probe({scene_.probes[q].name, std::int64_t(ids_[q]), scene_.probes[q].x, scene_.probes[q].y,
-                       std::move(series_[q])});
+    for (std::size_t q = 0; q < ids_.size(); ++q) {
+      const Probe& pr = scene_.probes[q];
+      ProbeSeries ps{pr.name, std::int64_t(ids_[q]), pr.x, pr.y, std::move(series_[q])};
+      ps.radius = pr.radius;
+      ps.layer = layers_[q];
+      out.write_probe(ps);
+    }
   }
 
  private:
   const Scene& scene_;
   std::vector<std::int32_t> ids_;
   std::vector<std::map<std::string, std::vector<double>>> series_;
-  std::vector<std::string> names_;
+  std::vector<std::uint8_t> layers_;
+  std::vector<std::vector<std::size_t>> candidates_;
   bool with_temperature_ = false;
 };
 
@@ -113,14 +157,14 @@ nlohmann::json run_scene_with_effects(const Scene& scene, Lattice& lat, const Do
                     {{"version", std::string(version())}, {"solver", scene.solver}, {"kinematics", std::string("linear")}});
   const std::vector<std::uint8_t> initial_layer = lat.layer;
   const std::size_t n = lat.particles(), nt = scene.output_times.size();
-  ProbeRecorder probes(scene, probe_ids, true);
+  ProbeRecorder probes(scene, lat, probe_ids, true);
   std::size_t k = 0;
   TimeLoopOptions opt;
   opt.output_times = scene.output_times;
   opt.tolerance = scene.step_tolerance;
   opt.on_output = [&](const TimeLoopFrame& fr) {
     auto fields = frame_fields(*fr.u, *fr.stress);
-    probes.record(fr.time, fields, fr.temperature);
+    probes.record(fr.time, fields, lat.layer, fr.temperature);
     out.write_frame({fr.time, load.factor(fr.time), fr.temperature}, std::move(fields),
                     lat.layer != initial_layer ? lat.layer : std::vector<std::uint8_t>{});
     std::ostringstream os;
@@ -180,7 +224,7 @@ nlohmann::json run_scene(const Scene& scene, const std::filesystem::path& result
     log_info(os.str());
   }
   const std::size_t n = lat.particles(), nt = scene.output_times.size();
-  ProbeRecorder probes(scene, probe_ids, false);
+  ProbeRecorder probes(scene, lat, probe_ids, false);
   std::int64_t steps = 0;
   double last_residual = 0;
   // The results schema lives in one place, tbc::ResultsWriter (libs/io, docs/formats.md).
@@ -212,7 +256,7 @@ nlohmann::json run_scene(const Scene& scene, const std::filesystem::path& result
     std::vector<BondForces> bf;
     internal_forces(lat, u, imp ? Kinematics::kLinear : scene.kinematics, fint, &bf);
     auto fields = frame_fields(u, zhou_stress(lat, u, bf));
-    probes.record(t, fields);
+    probes.record(t, fields, lat.layer);
     out.write_frame({t, a, std::nullopt}, std::move(fields));
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::ostringstream os;

@@ -119,6 +119,16 @@ std::uint8_t layer_of(const Ctx& c, const toml::node& n, const std::string& name
   c.fail(n, "[materials] " + name, msg + " (valid: BC, TGO, TC)");
 }
 
+std::uint8_t probe_layer(const Ctx& c, const toml::node& n, const std::string& name) {
+  if (name == "BC") return kBondCoat;
+  if (name == "TGO") return kOxide;
+  if (name == "TC") return kTopCoat;
+  std::string msg = "\"" + name + "\": unknown layer";
+  const std::string near = closest_key(name, {"BC", "TGO", "TC"});
+  if (!near.empty()) msg += "; did you mean \"" + near + "\"?";
+  c.fail(n, "[[probe]] layer", msg + " (valid: BC, TGO, TC)");
+}
+
 }  // namespace
 
 Scene read_scene(const std::filesystem::path& path) {
@@ -270,10 +280,17 @@ Scene read_scene(const std::filesystem::path& path) {
     for (const auto& e : *probes) {
       const toml::table* t = e.as_table();
       if (!t) c.fail(e, "[[probe]]", "expected a table");
-      c.check_keys(*t, "[[probe]] ", {"name", "x", "y"});
+      const std::string p = "[[probe]] ";
+      c.check_keys(*t, p, {"name", "x", "y", "radius", "layer"});
       if (!t->contains("name") || !t->contains("x") || !t->contains("y")) c.fail(e, "[[probe]]", "needs name, x, y");
-      s.probes.push_back({c.string(*t, "[[probe]] ", "name"), c.number(*t, "[[probe]] ", "x", false),
-                          c.number(*t, "[[probe]] ", "y", false)});
+      Probe pr{c.string(*t, p, "name"), c.number(*t, p, "x", false), c.number(*t, p, "y", false)};
+      if (pr.name.empty() || pr.name.find('/') != std::string::npos)
+        c.fail(*t->get("name"), p + "name", "\"" + pr.name + "\": expected a non-empty name without '/'");
+      for (const Probe& q : s.probes)
+        if (q.name == pr.name) c.fail(*t->get("name"), p + "name", "\"" + pr.name + "\": a probe of this name is already defined");
+      if (t->contains("radius")) pr.radius = c.number(*t, p, "radius", true);
+      if (t->contains("layer")) pr.layer = probe_layer(c, *t->get("layer"), c.string(*t, p, "layer"));
+      s.probes.push_back(pr);
     }
   }
   return s;

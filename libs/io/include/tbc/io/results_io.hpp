@@ -54,12 +54,19 @@ struct Frame {
   bool has(const std::string& name) const { return fields.count(name) > 0; }
 };
 
-/// A probe's time series (one value per frame).
+/// A probe's time series (one value per frame). Averaged probes (radius > 0): each value series
+/// is the mean over the particles of the probe's layer (the frame's labels) whose reference
+/// centres lie within `radius` of (x, y); "count" holds how many at each frame and
+/// "scatter_<series>" their standard deviation (divided by count). Where count = 0 the means and
+/// scatters are written as 0 and mean nothing: a reader must check count. radius = 0: a file of
+/// the first simulate versions, the series of the single nearest particle.
 struct ProbeSeries {
   std::string name;
   std::int64_t particle = -1;  ///< nearest particle id
   double x = 0, y = 0;         ///< requested point [m]
-  std::map<std::string, std::vector<double>> series;  ///< "time" [s], "ux", ..., "von_mises"
+  std::map<std::string, std::vector<double>> series;  ///< "time" [s], "ux", ..., "von_mises", "count", "scatter_sxx", ...
+  double radius = 0;           ///< averaging radius [m]; 0: nearest particle only
+  std::int64_t layer = 0;      ///< layer label averaged (1 BC, 2 TGO, 3 TC); 0: not recorded
 };
 
 /// An open, validated results file. Cheap to construct (reads the particles and frame

@@ -38,9 +38,17 @@ struct TemperatureSpec {
   std::string preset;
 };
 
+/// Default averaging radius of a probe [m] (0.25 um: about 20 discs of the 45,000-disc cell).
+inline constexpr double kDefaultProbeRadius = 2.5e-7;
+
+/// A probe point. Its series in the results file are the means over the particles of its layer
+/// (in each frame's labels: TGO growth turns TC into TGO) whose reference centres lie within
+/// `radius` of (x, y), with their count and standard deviation ("scatter"); docs/formats.md.
 struct Probe {
   std::string name;
-  double x = 0, y = 0;
+  double x = 0, y = 0;                 ///< [m]
+  double radius = kDefaultProbeRadius; ///< averaging radius [m], > 0
+  std::uint8_t layer = 0;              ///< 1 BC, 2 TGO, 3 TC; 0: the layer of the particle nearest to (x, y)
 };
 
 struct Scene {
