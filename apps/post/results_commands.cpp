@@ -9,6 +9,8 @@
 //   post table  results.h5 (--probes-csv | --layers [--frames ...] | --region x0,y0,x1,y1[:LAYER]) -o t.csv|t.json
 //   post values results.h5 [--times reference|A=300,B=18300,...] -o values.json
 //   post halo   results.h5 --radius R [--frame last] -o halo.json
+//   post report results.h5 [--stage NAME=summary.json ...] [--fem fem_probes.json] [--run run.json]
+//                          [--times reference|A=300,...] [--probes P1,...] [--title T] -o report.json [--markdown report.md]
 // Lengths in metres except --zoom (um); times in seconds; --range in the map's display unit.
 //
 // Sample runs:
@@ -18,10 +20,12 @@
 //   post table results.h5 --layers -o layers.csv
 //   post values results.h5 --times A=300,B=18300,C=36300,D=36600 -o values.json
 //   post halo results.h5 --radius 0.5e-6 -o halo.json
+//   post report results.h5 --stage pack=pack.json --stage simulate=simulate.json -o report.json   # + report.md
 #include "results_commands.hpp"
 
 #include <array>
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
 #include "tbc/core/atomic_file.hpp"
@@ -34,6 +38,7 @@
 #include "tbc/post/fields.hpp"
 #include "tbc/post/halo.hpp"
 #include "tbc/post/plots.hpp"
+#include "tbc/post/report.hpp"
 #include "tbc/post/tables.hpp"
 #include "tbc/post/vtk_frames.hpp"
 
@@ -87,7 +92,10 @@ std::string suffix_of(const post::NamedTime* t) { return t ? "(" + t->name + ")"
 }  // namespace
 
 struct ResultsCommands::Args {
-  CLI::App *vtk = nullptr, *map = nullptr, *plot = nullptr, *table = nullptr, *values = nullptr, *halo = nullptr;
+  CLI::App *vtk = nullptr, *map = nullptr, *plot = nullptr, *table = nullptr, *values = nullptr, *halo = nullptr,
+           *report = nullptr;
+  std::vector<std::string> stages;
+  std::string fem, run_file, markdown, title = "TBC thermal cycle";
   std::string results, output, packing, frames = "all", frame = "last", field = "sxx", zoom, range, probes,
       cycle = "reference", times = "reference", region;
   double halo_radius = 0;
@@ -143,12 +151,23 @@ ResultsCommands::ResultsCommands(CLI::App& app) : a_(std::make_unique<Args>()) {
   a.halo->add_option("--radius", a.halo_radius, "halo radius [m]")->required();
   a.halo->add_option("--frame", a.frame, "last, first, K or time=T [s]")->capture_default_str();
   a.halo->add_option("-o,--output", a.output, "JSON")->required();
+
+  a.report = app.add_subcommand("report", "report of a thermal-cycle run: probes and layer extremes at A..D, stage times, paper and FEM beside (JSON + Markdown)");
+  common(a.report);
+  a.report->add_option("--stage", a.stages, "NAME=summary.json (a 'seconds' key), repeatable, in stage order");
+  a.report->add_option("--fem", a.fem, "FEM probe JSON of post fem-probes, put beside ours")->check(CLI::ExistingFile);
+  a.report->add_option("--run", a.run_file, "JSON object describing the run (name, effects, ...), copied into the report")->check(CLI::ExistingFile);
+  a.report->add_option("--times", a.times, "reference (A=300,B=18300,C=36300,D=36600) or NAME=T,...")->capture_default_str();
+  a.report->add_option("--probes", a.probes, "probes, comma-separated (default P1..P6 where present, else all)");
+  a.report->add_option("--title", a.title, "title of report.md")->capture_default_str();
+  a.report->add_option("-o,--output", a.output, "report JSON")->required();
+  a.report->add_option("--markdown", a.markdown, "report Markdown (default: the JSON's name with .md)");
 }
 
 ResultsCommands::~ResultsCommands() = default;
 
 bool ResultsCommands::selected() const {
-  for (const CLI::App* c : {a_->vtk, a_->map, a_->plot, a_->table, a_->values, a_->halo})
+  for (const CLI::App* c : {a_->vtk, a_->map, a_->plot, a_->table, a_->values, a_->halo, a_->report})
     if (c->parsed()) return true;
   return false;
 }
@@ -213,6 +232,30 @@ int ResultsCommands::run() const {
       post::write_region_csv(a.output, res, reg);
     }
     log_info("table -> " + a.output);
+  } else if (a.report->parsed()) {
+    post::ReportOptions o;
+    o.points = cycle_points(a.times, "--times");
+    o.probes = split(a.probes);
+    o.title = a.title;
+    for (const auto& st : a.stages) {
+      const auto eq = st.find('=');
+      if (eq == std::string::npos || eq == 0 || eq + 1 == st.size())
+        throw InputError("--stage '" + st + "': expected NAME=summary.json");
+      if (!std::filesystem::exists(st.substr(eq + 1))) throw InputError("--stage " + st + ": file does not exist");
+      o.stages.emplace_back(st.substr(0, eq), st.substr(eq + 1));
+    }
+    if (!a.fem.empty()) o.fem_probes = a.fem;
+    if (!a.run_file.empty()) {
+      std::ifstream in(a.run_file, std::ios::binary);
+      std::ostringstream text;
+      text << in.rdbuf();
+      o.run = nlohmann::json::parse(text.str(), nullptr, false);
+      if (o.run.is_discarded() || !o.run.is_object()) throw InputError("--run " + a.run_file + ": not a JSON object");
+    }
+    const std::string md = a.markdown.empty() ? std::filesystem::path(a.output).replace_extension(".md").string() : a.markdown;
+    check_output_path(md, "--markdown");
+    post::write_report(a.output, md, post::report_json(res, o));
+    log_info("report -> " + a.output + ", " + md);
   } else if (a.values->parsed()) {
     write_summary(a.output, post::values_at_times(res, cycle_points(a.times, "--times")));
     log_info("values -> " + a.output);

@@ -142,8 +142,12 @@ LinePlot probe_plot(const ResultsFile& res, const std::vector<std::string>& prob
       for (const auto& [k, v] : p.series) have += (have.empty() ? "" : ", ") + k;
       throw IoError(res.path().string() + ": probe '" + n + "' has no series '" + fld + "' (series: " + have + ")");
     }
-    Series s{n, p.series.at("time"), it->second};
-    for (auto& v : s.y) v *= scale;
+    Series s{n, {}, {}};
+    // Averaged probes: frames where no particle of the probe's layer was within its radius
+    // (count 0) carry no value and are left out of the line.
+    const std::vector<double>* count = p.series.count("count") ? &p.series.at("count") : nullptr;
+    for (std::size_t k = 0; k < it->second.size(); ++k)
+      if (!count || (*count)[k] > 0) s.x.push_back(p.series.at("time")[k]), s.y.push_back(it->second[k] * scale);
     pl.series.push_back(std::move(s));
   }
   return pl;

@@ -1,0 +1,387 @@
+// The thermal-cycle report (report.hpp; docs/formats.md, "Report"). Values at a cycle point come
+// from the frame at that time (the nearest one; its time is given and a note added when it is not
+// the point's time): probes from their series (means over the probe's layer within its radius,
+// with count and scatter), layer extremes from the frame's own fields and layer labels.
+#include "tbc/post/report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "tbc/core/atomic_file.hpp"
+#include "tbc/core/errors.hpp"
+#include "tbc/core/packing.hpp"
+#include "tbc/core/summary.hpp"
+#include "tbc/core/version.hpp"
+
+namespace tbc::post {
+namespace {
+
+using nlohmann::json;
+
+const std::vector<std::pair<std::string, std::string>> kComponents = {
+    {"sigma_xx", "sxx"}, {"sigma_yy", "syy"}, {"sigma_xy", "sxy"}, {"von_mises", "von_mises"}};
+
+std::string label_name(std::int64_t l) {
+  if (l == kBondCoat) return "BC";
+  if (l == kOxide) return "TGO";
+  if (l == kTopCoat) return "TC";
+  return "layer" + std::to_string(l);
+}
+
+std::string num(double v, int prec = 6) {
+  std::ostringstream os;
+  os.precision(prec);
+  os << v;
+  return os.str();
+}
+
+json read_json_file(const std::filesystem::path& p, const std::string& what) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw IoError(p.string() + ": cannot open (" + what + ")");
+  std::ostringstream s;
+  s << in.rdbuf();
+  json j = json::parse(s.str(), nullptr, false);
+  if (j.is_discarded() || !j.is_object()) throw InputError(p.string() + ": not a JSON object (" + what + ")");
+  return j;
+}
+
+/// Stress value in MPa for the tables; "-" for null.
+std::string mpa(const json& v) {
+  if (!v.is_number()) return "-";
+  const double m = v.get<double>() / 1e6;
+  char b[32];
+  if (std::abs(m) >= 100) std::snprintf(b, sizeof b, "%.0f", m);
+  else if (std::abs(m) >= 1) std::snprintf(b, sizeof b, "%.1f", m);
+  else std::snprintf(b, sizeof b, "%.3g", m);
+  return b;
+}
+std::string um(const json& at) {
+  if (!at.is_object()) return "";
+  char b[64];
+  std::snprintf(b, sizeof b, "(%.2f, %.2f)", at["x"].get<double>() * 1e6, at["y"].get<double>() * 1e6);
+  return b;
+}
+
+}  // namespace
+
+json paper_reported_values() {
+  return {{"source", "paper-dem-tbc-creep, section 3, for its SEM-derived cell (conventions.md, reference case 3)"},
+          {"A_sigma_xx_min", {{"value", -181e6}, {"where", "BC/TGO interface at the peak (compression)"}}},
+          {"A_sigma_xx_max", {{"value", 234e6}, {"where", "BC/TGO interface at the valley (tension)"}}},
+          {"D_BC_sigma_xx_max", {{"value", 681e6}, {"where", "BC at the peaks (tension)"}}},
+          {"A_TC_max", {{"value", 2.11e6}, {"where", "TC"}}},
+          {"B_TC_max", {{"value", 0.29e6}, {"where", "TC"}}},
+          {"C_interface", {{"value", 0.02e6}, {"where", "interface stresses after the 10 h dwell (creep relaxation)"}}},
+          {"dem_vs_fem_heating", "within 4.2 % during heating"}};
+}
+
+json report_json(const ResultsFile& res, const ReportOptions& o) {
+  if (res.frames() == 0) throw IoError(res.path().string() + ": the file holds no frames");
+  json notes = json::array();
+  const double t0 = res.frame_info(0).time, t1 = res.frame_info(res.frames() - 1).time;
+  // Cycle points -> frames.
+  std::vector<std::size_t> frame_of;
+  json points = json::object();
+  for (const auto& p : o.points) {
+    const double tol = 1e-6 * std::max(1.0, std::abs(p.time));
+    if (p.time < t0 - tol || p.time > t1 + tol)
+      throw InputError("cycle point " + p.name + " = " + num(p.time) + " s: outside the run's frames (t = " + num(t0) + " .. " +
+                       num(t1) + " s)");
+    const std::size_t k = res.nearest_frame(p.time);
+    const double ft = res.frame_info(k).time;
+    if (std::abs(ft - p.time) > tol)
+      notes.push_back(p.name + ": no frame at t = " + num(p.time) + " s; the nearest frame " + std::to_string(k) + " (t = " + num(ft) +
+                      " s) is reported");
+    frame_of.push_back(k);
+    json pj = {{"time", p.time}, {"frame", k}, {"frame_time", ft}};
+    pj["temperature"] = res.frame_info(k).temperature ? json(*res.frame_info(k).temperature) : json(nullptr);
+    points[p.name] = pj;
+  }
+  // Probes.
+  std::vector<std::string> names = o.probes;
+  if (names.empty()) {
+    const auto have = res.probe_names();
+    for (int i = 1; i <= 6; ++i)
+      if (std::find(have.begin(), have.end(), "P" + std::to_string(i)) != have.end()) names.push_back("P" + std::to_string(i));
+    if (names.empty()) names = have;
+  }
+  json probes = json::object();
+  std::map<std::string, ProbeSeries> series;
+  for (const auto& n : names) {
+    ProbeSeries ps = res.read_probe(n);
+    const bool averaged = ps.series.count("count") > 0;
+    json pj = {{"x", ps.x}, {"y", ps.y}, {"particle", ps.particle}, {"averaged", averaged}};
+    pj["radius"] = averaged ? json(ps.radius) : json(nullptr);
+    pj["layer"] = ps.layer ? json(label_name(ps.layer)) : json(nullptr);
+    if (!averaged) notes.push_back(n + ": the results file holds the nearest particle's series only (no count): count 1, scatter null");
+    for (std::size_t i = 0; i < o.points.size(); ++i) {
+      const std::size_t k = frame_of[i];
+      const double count = averaged ? ps.series.at("count")[k] : 1.0;
+      json v = {{"frame_time", ps.series.at("time")[k]}, {"count", std::int64_t(std::llround(count))}};
+      json sc = json::object();
+      for (const auto& [key, s] : kComponents) {
+        const bool ok = count > 0 && ps.series.count(s);
+        v[key] = ok ? json(ps.series.at(s)[k]) : json(nullptr);
+        sc[key] = ok && ps.series.count("scatter_" + s) ? json(ps.series.at("scatter_" + s)[k]) : json(nullptr);
+      }
+      v["scatter"] = sc;
+      if (count == 0) {
+        const std::string why = n + " at " + o.points[i].name + ": no " + (ps.layer ? label_name(ps.layer) : std::string("layer")) +
+                                " particle within " + num(ps.radius * 1e6, 3) + " um of the point in this frame's labels" +
+                                (ps.layer == kTopCoat ? " (TGO growth may have turned them into oxide)" : "") + ": values null";
+        v["note"] = why;
+        notes.push_back(why);
+      }
+      pj[o.points[i].name] = v;
+    }
+    probes[n] = pj;
+    series.emplace(n, std::move(ps));
+  }
+  // Layer extremes of sigma_xx (the frame's labels).
+  const auto& part = res.particles();
+  json layers = json::object();
+  for (std::size_t i = 0; i < o.points.size(); ++i) {
+    const std::size_t k = frame_of[i];
+    const auto sxx = res.read_field(k, "sxx");
+    const auto lab = res.layer(k);
+    for (std::uint8_t l : {kBondCoat, kOxide, kTopCoat}) {
+      std::size_t n = 0, imin = 0, imax = 0;
+      double sum = 0;
+      for (std::size_t p = 0; p < lab.size(); ++p) {
+        if (lab[p] != l) continue;
+        if (n == 0 || sxx[p] < sxx[imin]) imin = p;
+        if (n == 0 || sxx[p] > sxx[imax]) imax = p;
+        sum += sxx[p];
+        ++n;
+      }
+      json lj = {{"frame", k}, {"time", res.frame_info(k).time}, {"count", n}};
+      if (n) {
+        lj["sigma_xx_min"] = sxx[imin];
+        lj["sigma_xx_min_at"] = {{"x", part.x[imin]}, {"y", part.y[imin]}, {"particle", imin}};
+        lj["sigma_xx_max"] = sxx[imax];
+        lj["sigma_xx_max_at"] = {{"x", part.x[imax]}, {"y", part.y[imax]}, {"particle", imax}};
+        lj["sigma_xx_mean"] = sum / double(n);
+      } else {
+        for (const char* key : {"sigma_xx_min", "sigma_xx_min_at", "sigma_xx_max", "sigma_xx_max_at", "sigma_xx_mean"}) lj[key] = nullptr;
+      }
+      layers[label_name(l)][o.points[i].name] = lj;
+    }
+  }
+  // Stage times.
+  json stages = json::object();
+  double total = 0;
+  for (const auto& [name, file] : o.stages) {
+    const json s = read_json_file(file, "summary of stage " + name);
+    if (!s.contains("seconds") || !s["seconds"].is_number())
+      throw InputError(file.string() + ": stage " + name + ": no number 'seconds'");
+    json sj = {{"seconds", s["seconds"]}, {"summary", file.string()}};
+    for (const char* key : {"particles", "bonds", "frames", "steps", "creep_steps", "rejected_steps", "factorisations", "solves",
+                            "refinement_iterations", "peak_rss_mb", "solver", "wall_seconds"})
+      if (s.contains(key) && (s[key].is_number() || s[key].is_string())) sj[key] = s[key];
+    total += s["seconds"].get<double>();
+    stages[name] = sj;
+  }
+  stages["total_seconds"] = total;
+  // The paper's values beside ours.
+  auto layer_at = [&](const std::string& l, const std::string& p) -> const json* {
+    if (!layers.contains(l) || !layers[l].contains(p)) return nullptr;
+    return &layers[l][p];
+  };
+  auto has_point = [&](const std::string& p) { return points.contains(p); };
+  json comparison = json::array();
+  const json paper = paper_reported_values();
+  if (has_point("A")) {
+    // BC and TGO together (the interface region of the paper's statement).
+    for (const char* which : {"min", "max"}) {
+      json best = nullptr, at = nullptr;
+      std::string in;
+      for (const char* l : {"BC", "TGO"}) {
+        const json* lj = layer_at(l, "A");
+        if (!lj || (*lj)[std::string("sigma_xx_") + which].is_null()) continue;
+        const double v = (*lj)[std::string("sigma_xx_") + which];
+        if (best.is_null() || (std::string(which) == "min" ? v < best.get<double>() : v > best.get<double>()))
+          best = v, at = (*lj)[std::string("sigma_xx_") + which + "_at"], in = l;
+      }
+      const std::string key = std::string("A_sigma_xx_") + which;
+      comparison.push_back({{"quantity", std::string("sigma_xx ") + which + " in BC and TGO at A"}, {"paper", paper[key]["value"]},
+                            {"paper_where", paper[key]["where"]}, {"ours", best}, {"ours_at", at}, {"ours_layer", in}});
+    }
+  }
+  if (has_point("D"))
+    if (const json* lj = layer_at("BC", "D"))
+      comparison.push_back({{"quantity", "sigma_xx max in the BC at D"}, {"paper", paper["D_BC_sigma_xx_max"]["value"]},
+                            {"paper_where", paper["D_BC_sigma_xx_max"]["where"]}, {"ours", (*lj)["sigma_xx_max"]},
+                            {"ours_at", (*lj)["sigma_xx_max_at"]}, {"ours_layer", "BC"}});
+  for (const char* p : {"A", "B"})
+    if (has_point(p))
+      if (const json* lj = layer_at("TC", p)) {
+        const std::string key = std::string(p) + "_TC_max";
+        comparison.push_back({{"quantity", std::string("sigma_xx max in the TC at ") + p}, {"paper", paper[key]["value"]},
+                              {"paper_where", paper[key]["where"]}, {"ours", (*lj)["sigma_xx_max"]},
+                              {"ours_at", (*lj)["sigma_xx_max_at"]}, {"ours_layer", "TC"}});
+      }
+  if (has_point("C")) {
+    json best = nullptr;
+    std::string who;
+    for (const auto& n : names) {
+      const json& v = probes[n]["C"];
+      for (const char* c : {"sigma_xx", "sigma_yy", "sigma_xy"})
+        if (v[c].is_number() && (best.is_null() || std::abs(v[c].get<double>()) > best.get<double>()))
+          best = std::abs(v[c].get<double>()), who = n + " " + c;
+    }
+    comparison.push_back({{"quantity", "largest |stress component| at the probes at C"}, {"paper", paper["C_interface"]["value"]},
+                          {"paper_where", paper["C_interface"]["where"]}, {"ours", best}, {"ours_at", nullptr}, {"ours_layer", who}});
+  }
+  json out = {{"format", "tbc-report"}, {"version", 1}, {"title", o.title}, {"source", res.path().string()},
+              {"post_version", version()}, {"units", "Pa, m, s, degC"}, {"run", o.run}, {"points", points},
+              {"probes", probes}, {"layers", layers}, {"stages", stages}, {"paper", paper}, {"comparison", comparison},
+              {"method", "probes: mean over the particles of the probe's layer within its radius at the frame of the cycle point "
+                         "(von_mises of the mean stress; scatter = standard deviation over the particles); layers: extremes of "
+                         "the particles' sigma_xx in the frame's labels"}};
+  out["solver"] = res.attribute("solver");
+  // The finite-element reference beside ours.
+  if (o.fem_probes) {
+    const json fem = read_json_file(*o.fem_probes, "FEM probe JSON of post fem-probes");
+    if (fem.value("format", "") != "tbc-fem-probes") throw InputError(o.fem_probes->string() + ": not a post fem-probes file (format)");
+    json fj = {{"source", o.fem_probes->string()}};
+    const json model = fem.value("model", json::object());
+    for (const char* key : {"element_size", "element", "plane", "creep", "tgo_growth"})
+      fj[key] = model.is_object() && model.contains(key) ? model[key] : json(nullptr);
+    json fp = json::object();
+    for (const auto& n : names) {
+      if (!fem.contains("probes") || !fem["probes"].contains(n)) {
+        notes.push_back("FEM: no probe " + n + " in " + o.fem_probes->string());
+        continue;
+      }
+      json pj = json::object();
+      for (const auto& p : o.points) {
+        if (!fem["probes"][n].contains(p.name)) continue;
+        const json& f = fem["probes"][n][p.name];
+        const json& ours = probes[n][p.name];
+        json fv = json::object(), dv = json::object();
+        for (const auto& [key, s] : kComponents) {
+          fv[key] = f.contains(key) ? f[key] : json(nullptr);
+          dv[key] = fv[key].is_number() && ours[key].is_number() ? json(ours[key].get<double>() - fv[key].get<double>()) : json(nullptr);
+        }
+        if (f.contains("sigma_zz")) fv["sigma_zz"] = f["sigma_zz"];
+        pj[p.name] = {{"fem", fv}, {"diff", dv}};
+      }
+      fp[n] = pj;
+    }
+    fj["probes"] = fp;
+    fj["diff"] = "ours - FEM";
+    const json eff = o.run.is_object() ? o.run.value("effects", json(nullptr)) : json(nullptr);
+    const bool grows = eff.is_array() && std::find(eff.begin(), eff.end(), "tgo_growth") != eff.end();
+    if (grows && !(fj["tgo_growth"].is_boolean() && fj["tgo_growth"].get<bool>()))
+      notes.push_back("FEM: the finite-element reference is the no-growth variant; this run grows the TGO (B, C, D differ by design; "
+                      "compare EFFECTS without tgo_growth)");
+    out["fem"] = fj;
+  }
+  out["notes"] = notes;
+  return out;
+}
+
+std::string report_markdown(const json& r) {
+  std::ostringstream md;
+  md << "# " << r.value("title", "report") << "\n\n";
+  md << "Results: `" << r.value("source", "") << "`; post " << r.value("post_version", "") << ". Stresses in MPa.\n\n";
+  if (r.contains("run") && r["run"].is_object() && !r["run"].empty()) {
+    md << "## Run\n\n| key | value |\n|---|---|\n";
+    for (const auto& [k, v] : r["run"].items()) md << "| " << k << " | " << (v.is_string() ? v.get<std::string>() : v.dump()) << " |\n";
+    md << "\n";
+  }
+  md << "## Stage times\n\n| stage | seconds |\n|---|---|\n";
+  for (const auto& [k, v] : r["stages"].items()) {
+    if (k == "total_seconds") continue;
+    md << "| " << k << " | " << num(v["seconds"].get<double>(), 4) << " |\n";
+  }
+  md << "| total | " << num(r["stages"]["total_seconds"].get<double>(), 4) << " |\n\n";
+  // Cycle points.
+  std::vector<std::string> pts;
+  for (const auto& [k, v] : r["points"].items()) pts.push_back(k);
+  std::sort(pts.begin(), pts.end(), [&](const std::string& a, const std::string& b) {
+    return r["points"][a]["time"].get<double>() < r["points"][b]["time"].get<double>();
+  });
+  md << "## Cycle points\n\n| point | time [s] | frame | frame time [s] | T [degC] |\n|---|---|---|---|---|\n";
+  for (const auto& p : pts) {
+    const json& v = r["points"][p];
+    md << "| " << p << " | " << num(v["time"].get<double>()) << " | " << v["frame"] << " | " << num(v["frame_time"].get<double>())
+       << " | " << (v["temperature"].is_number() ? num(v["temperature"].get<double>(), 5) : "-") << " |\n";
+  }
+  md << "\n## Probes (sigma_xx / sigma_yy / sigma_xy / von Mises, MPa; n particles, scatter of sigma_xx)\n\n";
+  md << "| probe | layer | (x, y) um |";
+  for (const auto& p : pts) md << " " << p << " |";
+  md << "\n|---|---|---|";
+  for (std::size_t i = 0; i < pts.size(); ++i) md << "---|";
+  md << "\n";
+  for (const auto& [n, pj] : r["probes"].items()) {
+    md << "| " << n << " | " << (pj["layer"].is_string() ? pj["layer"].get<std::string>() : "-") << " | " << um(pj) << " |";
+    for (const auto& p : pts) {
+      const json& v = pj[p];
+      if (v["sigma_xx"].is_null()) {
+        md << " null (n = 0) |";
+        continue;
+      }
+      md << " " << mpa(v["sigma_xx"]) << " / " << mpa(v["sigma_yy"]) << " / " << mpa(v["sigma_xy"]) << " / " << mpa(v["von_mises"])
+         << " (n = " << v["count"] << ", +-" << mpa(v["scatter"]["sigma_xx"]) << ") |";
+    }
+    md << "\n";
+  }
+  md << "\n## sigma_xx extremes per layer (MPa, at (x, y) um; the frame's layer labels)\n\n";
+  md << "| layer | point | n | min | at | max | at | mean |\n|---|---|---|---|---|---|---|---|\n";
+  for (const char* l : {"BC", "TGO", "TC"}) {
+    if (!r["layers"].contains(l)) continue;
+    for (const auto& p : pts) {
+      const json& v = r["layers"][l][p];
+      md << "| " << l << " | " << p << " | " << v["count"] << " | " << mpa(v["sigma_xx_min"]) << " | " << um(v["sigma_xx_min_at"])
+         << " | " << mpa(v["sigma_xx_max"]) << " | " << um(v["sigma_xx_max_at"]) << " | " << mpa(v["sigma_xx_mean"]) << " |\n";
+    }
+  }
+  md << "\n## Beside the paper (its SEM-derived cell; conventions.md)\n\n| quantity | paper | ours | ours at (x, y) um |\n|---|---|---|---|\n";
+  for (const auto& c : r["comparison"]) {
+    md << "| " << c["quantity"].get<std::string>() << " | " << mpa(c["paper"]) << " (" << c["paper_where"].get<std::string>() << ") | "
+       << mpa(c["ours"]) << " | " << um(c["ours_at"]) << (c["ours_layer"].get<std::string>().empty() ? "" : " " + c["ours_layer"].get<std::string>())
+       << " |\n";
+  }
+  md << "\nThe paper also reports DEM against FEM within 4.2 % during heating.\n";
+  if (r.contains("fem")) {
+    const json& f = r["fem"];
+    md << "\n## Beside the finite-element reference\n\n`" << f["source"].get<std::string>() << "`: element size "
+       << (f["element_size"].is_number() ? num(f["element_size"].get<double>() * 1e6, 3) + " um" : std::string("?")) << ", "
+       << (f["element"].is_string() ? f["element"].get<std::string>() : std::string("?")) << ", plane "
+       << (f["plane"].is_string() ? f["plane"].get<std::string>() : std::string("?")) << ", creep " << f["creep"].dump()
+       << ", no TGO growth. Diff = ours - FEM (MPa).\n\n";
+    md << "| probe | point | ours sxx | FEM sxx | diff | ours syy | FEM syy | diff | ours vM | FEM vM | diff |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& [n, pj] : f["probes"].items())
+      for (const auto& p : pts) {
+        if (!pj.contains(p)) continue;
+        const json& ours = r["probes"][n][p];
+        const json& fv = pj[p]["fem"];
+        const json& dv = pj[p]["diff"];
+        md << "| " << n << " | " << p;
+        for (const char* c : {"sigma_xx", "sigma_yy", "von_mises"}) md << " | " << mpa(ours[c]) << " | " << mpa(fv[c]) << " | " << mpa(dv[c]);
+        md << " |\n";
+      }
+  }
+  if (!r["notes"].empty()) {
+    md << "\n## Notes\n\n";
+    for (const auto& n : r["notes"]) md << "- " << n.get<std::string>() << "\n";
+  }
+  return md.str();
+}
+
+void write_report(const std::filesystem::path& json_path, const std::filesystem::path& markdown, const json& report) {
+  check_output_path(json_path, "report JSON");
+  check_output_path(markdown, "report Markdown");
+  check_finite(report, "report");
+  const std::string md = report_markdown(report);
+  write_text_atomic(markdown, md);
+  write_summary(json_path, report);  // last: its presence means the report is complete
+}
+
+}  // namespace tbc::post

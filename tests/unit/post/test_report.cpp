@@ -1,0 +1,146 @@
+// post report (issue 7) on a tiny synthetic results file: probe values and counts at A..D from the
+// probe series, per-layer sigma_xx extremes and their locations from the frames (in the frame's
+// labels), null with a note where a probe's set is empty, stage times, FEM differences.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "post_test_util.hpp"
+#include "tbc/core/errors.hpp"
+#include "tbc/post/report.hpp"
+
+namespace {
+using namespace tbc::post::test;
+using nlohmann::json;
+
+const std::vector<double> kTimes = {0, 300, 18300, 36300, 36600};
+
+// A 4 x 3 grid (rows: BC, TGO, TC); sxx = (1 + k) * (i + 1) MPa for particle i at frame k, except
+// that particle 5 (TGO row) carries -50 MPa at frame 4; at frame 3 the TC particle 8 turns to TGO.
+// Probe P1 averages over 3 particles (count 3, mean -2 (k + 1) MPa, scatter 0.5 MPa); P5 (TC)
+// has count 0 at D.
+std::filesystem::path tiny_cycle() {
+  const auto path = scratch("report_cycle.h5");
+  const tbc::ResultsParticles p = grid_particles(4, 3);
+  tbc::ResultsWriter w(path, p, 1.0, {{"solver", "implicit"}});
+  tbc::ProbeSeries p1{"P1", 1, 1e-6, 0.5e-6, {}}, p5{"P5", 9, 1e-6, 2.5e-6, {}};
+  p1.radius = p5.radius = 2.5e-7;
+  p1.layer = 1, p5.layer = 3;
+  for (std::size_t k = 0; k < kTimes.size(); ++k) {
+    const double s = 1.0 + double(k);
+    std::map<std::string, std::vector<double>> f;
+    for (const char* name : {"ux", "uy", "theta", "syy", "sxy"}) f[name].assign(p.size(), 0.0);
+    for (std::size_t i = 0; i < p.size(); ++i) f["sxx"].push_back(s * double(i + 1) * 1e6);
+    if (k == 4) f["sxx"][5] = -50e6;
+    for (double v : f["sxx"]) f["von_mises"].push_back(std::abs(v));
+    std::vector<std::uint8_t> layer;
+    if (k >= 3) {
+      layer = p.layer;
+      layer[8] = 2;
+    }
+    w.write_frame({kTimes[k], 0.0, k == 0 ? 25.0 : 1100.0}, f, layer);
+    p1.series["time"].push_back(kTimes[k]);
+    p5.series["time"].push_back(kTimes[k]);
+    const double c5 = k == 4 ? 0.0 : 2.0;
+    p1.series["count"].push_back(3), p5.series["count"].push_back(c5);
+    for (auto* pr : {&p1, &p5})
+      for (const char* name : {"ux", "uy", "syy", "sxy"}) pr->series[name].push_back(0.0), pr->series[std::string("scatter_") + name].push_back(0.0);
+    p1.series["sxx"].push_back(-2e6 * s), p1.series["scatter_sxx"].push_back(0.5e6);
+    p1.series["von_mises"].push_back(2e6 * s), p1.series["scatter_von_mises"].push_back(0.5e6);
+    p5.series["sxx"].push_back(c5 ? 1e6 : 0.0), p5.series["scatter_sxx"].push_back(0.0);
+    p5.series["von_mises"].push_back(c5 ? 1e6 : 0.0), p5.series["scatter_von_mises"].push_back(0.0);
+  }
+  w.write_probe(p1);
+  w.write_probe(p5);
+  w.commit();
+  return path;
+}
+
+std::filesystem::path write_json(const std::string& name, const json& j) {
+  const auto p = scratch(name);
+  std::ofstream(p) << j.dump();
+  return p;
+}
+
+TEST(Report, ProbesLayersStagesAndFem) {
+  const tbc::ResultsFile r(tiny_cycle());
+  tbc::post::ReportOptions o;
+  o.stages = {{"pack", write_json("pack.json", {{"seconds", 1.5}, {"particles", 12}})},
+              {"simulate", write_json("simulate.json", {{"seconds", 10.0}, {"creep_steps", 7}, {"time_steps", {{"end", {1, 2}}}}})}};
+  json fem = {{"format", "tbc-fem-probes"}, {"model", {{"element_size", 5e-7}, {"plane", "stress"}, {"creep", true}, {"tgo_growth", false}}},
+              {"probes", {{"P1", {{"A", {{"sigma_xx", -3e6}, {"sigma_yy", 0.0}, {"sigma_xy", 0.0}, {"von_mises", 3e6}, {"sigma_zz", 0.0}}}}}}}};
+  o.fem_probes = write_json("fem.json", fem);
+  o.run = {{"name", "tiny"}, {"effects", {"thermal_expansion", "tgo_growth"}}};
+  const json j = tbc::post::report_json(r, o);
+  EXPECT_EQ(j["format"], "tbc-report");
+  // Probes at A..D (frames 1..4).
+  const json& a = j["probes"]["P1"]["A"];
+  EXPECT_DOUBLE_EQ(a["sigma_xx"].get<double>(), -4e6);  // frame 1: s = 2
+  EXPECT_EQ(a["count"], 3);
+  EXPECT_DOUBLE_EQ(a["scatter"]["sigma_xx"].get<double>(), 0.5e6);
+  EXPECT_DOUBLE_EQ(j["probes"]["P1"]["D"]["von_mises"].get<double>(), 10e6);
+  EXPECT_EQ(j["probes"]["P1"]["layer"], "BC");
+  EXPECT_DOUBLE_EQ(j["probes"]["P1"]["radius"].get<double>(), 2.5e-7);
+  // P5 empty at D: null and a note.
+  const json& d5 = j["probes"]["P5"]["D"];
+  EXPECT_EQ(d5["count"], 0);
+  EXPECT_TRUE(d5["sigma_xx"].is_null());
+  EXPECT_TRUE(d5["scatter"]["sigma_xx"].is_null());
+  EXPECT_NE(d5["note"].get<std::string>().find("no TC particle within 0.25 um"), std::string::npos) << d5["note"];
+  EXPECT_DOUBLE_EQ(j["probes"]["P5"]["C"]["sigma_xx"].get<double>(), 1e6);
+  // Layers: BC = particles 0..3, TGO 4..7 (+ 8 from frame 3), TC 8..11 (9..11 from frame 3).
+  const json& bc_a = j["layers"]["BC"]["A"];
+  EXPECT_EQ(bc_a["count"], 4);
+  EXPECT_DOUBLE_EQ(bc_a["sigma_xx_min"].get<double>(), 2e6);
+  EXPECT_DOUBLE_EQ(bc_a["sigma_xx_max"].get<double>(), 8e6);
+  EXPECT_DOUBLE_EQ(bc_a["sigma_xx_max_at"]["x"].get<double>(), 3.5e-6);
+  EXPECT_DOUBLE_EQ(bc_a["sigma_xx_max_at"]["y"].get<double>(), 0.5e-6);
+  EXPECT_DOUBLE_EQ(bc_a["sigma_xx_mean"].get<double>(), 5e6);
+  const json& tgo_d = j["layers"]["TGO"]["D"];  // frame 4, s = 5: TGO 4..8, particle 5 at -50 MPa
+  EXPECT_EQ(tgo_d["count"], 5);
+  EXPECT_DOUBLE_EQ(tgo_d["sigma_xx_min"].get<double>(), -50e6);
+  EXPECT_DOUBLE_EQ(tgo_d["sigma_xx_min_at"]["x"].get<double>(), 1.5e-6);
+  EXPECT_DOUBLE_EQ(tgo_d["sigma_xx_max"].get<double>(), 45e6);  // particle 8, now TGO
+  EXPECT_EQ(j["layers"]["TC"]["C"]["count"], 3);
+  EXPECT_DOUBLE_EQ(j["layers"]["TC"]["B"]["sigma_xx_min"].get<double>(), 27e6);  // frame 2, s = 3, particle 8
+  // Stages.
+  EXPECT_DOUBLE_EQ(j["stages"]["pack"]["seconds"].get<double>(), 1.5);
+  EXPECT_EQ(j["stages"]["simulate"]["creep_steps"], 7);
+  EXPECT_FALSE(j["stages"]["simulate"].contains("time_steps"));  // arrays are not copied
+  EXPECT_DOUBLE_EQ(j["stages"]["total_seconds"].get<double>(), 11.5);
+  // Paper beside ours: the A minimum over BC and TGO is the BC's 2 MPa (TGO 10..16 MPa).
+  ASSERT_TRUE(j["comparison"].is_array());
+  EXPECT_DOUBLE_EQ(j["comparison"][0]["paper"].get<double>(), -181e6);
+  EXPECT_DOUBLE_EQ(j["comparison"][0]["ours"].get<double>(), 2e6);
+  // FEM: ours - FEM.
+  EXPECT_DOUBLE_EQ(j["fem"]["probes"]["P1"]["A"]["fem"]["sigma_xx"].get<double>(), -3e6);
+  EXPECT_DOUBLE_EQ(j["fem"]["probes"]["P1"]["A"]["diff"]["sigma_xx"].get<double>(), -1e6);
+  bool growth_note = false;
+  for (const auto& n : j["notes"]) growth_note = growth_note || n.get<std::string>().find("no-growth variant") != std::string::npos;
+  EXPECT_TRUE(growth_note);
+  // Both files, the Markdown with the tables.
+  const auto jp = scratch("report.json"), mp = scratch("report.md");
+  tbc::post::write_report(jp, mp, j);
+  std::ifstream in(mp);
+  const std::string md((std::istreambuf_iterator<char>(in)), {});
+  for (const char* s : {"## Probes", "| P1 | BC |", "-4.0 / 0 / 0 / 4.0 (n = 3, +-0.5)", "null (n = 0)", "| BC | A | 4 | 2.0 |",
+                        "-181", "## Beside the finite-element reference", "| total | 11.5 |"})
+    EXPECT_NE(md.find(s), std::string::npos) << s << "\n" << md;
+  std::ifstream jin(jp);
+  EXPECT_EQ(json::parse(jin)["probes"]["P1"]["A"]["count"], 3);
+}
+
+TEST(Report, PointOutsideTheRunIsAnError) {
+  const auto path = scratch("report_short.h5");
+  write_grid_results(path, 3, 3, {0, 300});
+  const tbc::ResultsFile r(path);
+  tbc::post::ReportOptions o;
+  EXPECT_NE(message_of([&] { tbc::post::report_json(r, o); }).find("cycle point B = 18300 s: outside the run's frames"), std::string::npos);
+  o.points = {{"A", 300}};
+  const json j = tbc::post::report_json(r, o);  // old-style probes (no count): count 1, scatter null, a note
+  EXPECT_EQ(j["probes"]["P1"]["A"]["count"], 1);
+  EXPECT_TRUE(j["probes"]["P1"]["A"]["scatter"]["sigma_xx"].is_null());
+  EXPECT_FALSE(j["notes"].empty());
+}
+
+}  // namespace
