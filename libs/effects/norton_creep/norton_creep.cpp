@@ -71,11 +71,19 @@ void NortonCreep::init(EffectContext& ctx) {
 void NortonCreep::set_state(EffectContext& ctx, const std::vector<double>& s) {
   strain_ = s;
   Lattice& lat = *ctx.lattice;
+  const std::vector<double> zero(lat.dofs(), 0.0);
   for (BeamBond& b : lat.bonds) {
+    // A mirror bond's far end is the image of j: its creep strain is j's mirrored (exy flips).
+    const double flip = b.mirror >= 0 ? -1.0 : 1.0;
     const double exx = 0.5 * (s[3 * b.i] + s[3 * b.j]);
     const double eyy = 0.5 * (s[3 * b.i + 1] + s[3 * b.j + 1]);
-    const double exy = 0.5 * (s[3 * b.i + 2] + s[3 * b.j + 2]);
-    const double dx = lat.x0[b.j] - lat.x0[b.i], dy = lat.y0[b.j] - lat.y0[b.i];
+    const double exy = 0.5 * (s[3 * b.i + 2] + flip * s[3 * b.j + 2]);
+    double xj = lat.x0[b.j], yj = lat.y0[b.j];
+    if (b.mirror >= 0) {
+      const GhostEnd g = ghost_end(lat, b, zero);
+      xj = g.x0, yj = g.y0;
+    }
+    const double dx = xj - lat.x0[b.i], dy = yj - lat.y0[b.i];
     const double Ux = exx * dx + exy * dy, Uy = exy * dx + eyy * dy;  // U^c = eps_c . d (eq. 8)
     const double c = std::cos(b.angle0), sn = std::sin(b.angle0);
     b.eigen_axial = c * Ux + sn * Uy;

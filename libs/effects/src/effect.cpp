@@ -22,8 +22,10 @@ void update_bond_section(EffectContext& ctx, std::size_t k, double T) {
   const std::uint8_t li = lat.layer[std::size_t(b.i)], lj = lat.layer[std::size_t(b.j)];
   const double Ei = layer_beam_modulus(ctx, li, T), Ej = layer_beam_modulus(ctx, lj, T);
   const double r_mu = 0.5 * (ctx.micro.at(li).r_mu + ctx.micro.at(lj).r_mu);
-  const BeamSection s = beam_section(series_modulus(Ei, Ej), r_mu, lat.radius[std::size_t(b.i)],
-                                     lat.radius[std::size_t(b.j)], lat.thickness);
+  BeamSection s = beam_section(series_modulus(Ei, Ej), r_mu, lat.radius[std::size_t(b.i)],
+                               lat.radius[std::size_t(b.j)], lat.thickness);
+  s.A *= b.section_share;  // a disc bonded to its own mirror image carries half a beam
+  s.I *= b.section_share;
   if (s.E != b.section.E || s.A != b.section.A || s.I != b.section.I) {
     b.section = s;
     ctx.sections_changed = true;

@@ -54,10 +54,16 @@ void TgoGrowth::init(EffectContext& ctx) {
   for (std::size_t k = 0; k < lat.bonds.size(); ++k) {
     const BeamBond& b = lat.bonds[k];
     bonds_of_[std::size_t(b.i)].push_back(k);
-    bonds_of_[std::size_t(b.j)].push_back(k);
+    if (b.j != b.i) bonds_of_[std::size_t(b.j)].push_back(k);  // a disc bonded to its own image: once
     const auto li = lat.layer[std::size_t(b.i)], lj = lat.layer[std::size_t(b.j)];
-    if ((li == kOxide && lj == kTopCoat) || (li == kTopCoat && lj == kOxide))
-      pts.emplace_back(0.5 * (lat.x0[b.i] + lat.x0[b.j]), 0.5 * (lat.y0[b.i] + lat.y0[b.j]));
+    if ((li == kOxide && lj == kTopCoat) || (li == kTopCoat && lj == kOxide)) {
+      double xj = lat.x0[b.j], yj = lat.y0[b.j];
+      if (b.mirror >= 0) {  // the far end is the image of j
+        const GhostEnd g = ghost_end(lat, b, std::vector<double>(lat.dofs(), 0.0));
+        xj = g.x0, yj = g.y0;
+      }
+      pts.emplace_back(0.5 * (lat.x0[b.i] + xj), 0.5 * (lat.y0[b.i] + yj));
+    }
   }
   if (pts.empty()) throw InputError("tgo_growth: the lattice has no TGO/TC interface (no TGO-TC bond)");
   std::sort(pts.begin(), pts.end());
@@ -104,9 +110,11 @@ void TgoGrowth::end_increment(EffectContext& ctx, double t0, double t1) {
     const MaterialTable& ox = ctx.materials->by_label(kOxide);
     for (std::size_t k : bonds_of_[p]) {
       // Keep the half's current stress-free length: ref' (1 + eps_ox(T)) = ref (1 + eps_tc(T)).
-      const int end = lat.bonds[k].i == int(p) ? 0 : 1;
+      const BeamBond& b = lat.bonds[k];
+      const double f = (1.0 + tc.thermal_strain(T)) / (1.0 + ox.thermal_strain(T));
       if (ctx.thermal_expansion && !ctx.half_reference.empty())
-        ctx.half_reference[k][std::size_t(end)] *= (1.0 + tc.thermal_strain(T)) / (1.0 + ox.thermal_strain(T));
+        for (int end = 0; end < 2; ++end)
+          if ((end == 0 ? b.i : b.j) == int(p)) ctx.half_reference[k][std::size_t(end)] *= f;
     }
     lat.layer[p] = kOxide;
     for (std::size_t k : bonds_of_[p]) update_bond_section(ctx, k, T);

@@ -67,15 +67,107 @@ Lattice build_lattice(const Packing& packing, const std::map<std::uint8_t, Micro
   return lat;
 }
 
+GhostEnd ghost_end(const Lattice& lat, const BeamBond& b, const std::vector<double>& u) {
+  const MirrorLine& m = lat.mirrors[std::size_t(b.mirror)];
+  const double* uj = &u[3 * std::size_t(b.j)];
+  GhostEnd g;
+  g.x0 = lat.x0[b.j];
+  g.y0 = lat.y0[b.j];
+  g.u[0] = uj[0];
+  g.u[1] = uj[1];
+  g.u[2] = -uj[2];  // a rotation changes sense in a mirror
+  const int a = m.axis;
+  (a == 0 ? g.x0 : g.y0) = 2 * m.coord - (a == 0 ? g.x0 : g.y0);
+  g.u[a] = -g.u[a] + (m.line_dof >= 0 ? 2 * u[std::size_t(m.line_dof)] : 0.0);
+  return g;
+}
+
+BondDofs bond_dofs(const Lattice& lat, const BeamBond& b) {
+  BondDofs d;
+  for (int c = 0; c < 3; ++c) {
+    d.dof[c][0] = 3 * std::int64_t(b.i) + c;
+    d.coef[c][0] = 1;
+    d.terms[c] = 1;
+    d.dof[3 + c][0] = 3 * std::int64_t(b.j) + c;
+    d.coef[3 + c][0] = 1;
+    d.terms[3 + c] = 1;
+  }
+  if (b.mirror >= 0) {
+    const MirrorLine& m = lat.mirrors[std::size_t(b.mirror)];
+    d.coef[3 + m.axis][0] = -1;
+    d.coef[5][0] = -1;
+    if (m.line_dof >= 0) {
+      d.dof[3 + m.axis][1] = m.line_dof;
+      d.coef[3 + m.axis][1] = 2;
+      d.terms[3 + m.axis] = 2;
+    }
+  }
+  return d;
+}
+
+int add_mirror_bonds(Lattice& lat, const std::map<std::uint8_t, MicroMaterial>& materials,
+                     const std::string& set, bool moving,
+                     const std::vector<std::pair<std::int32_t, std::int32_t>>& pairs) {
+  MirrorLine m;
+  m.set = set;
+  if (set == "left" || set == "right") m.axis = 0, m.coord = set == "left" ? lat.x_min : lat.x_max;
+  else if (set == "bottom" || set == "top") m.axis = 1, m.coord = set == "bottom" ? lat.y_min : lat.y_max;
+  else throw InputError("mirror condition on \"" + set + "\": only on the edges left, right, bottom, top");
+  if (lat.mirrors.size() >= 127) throw InputError("too many mirror lines");
+  if (moving) m.line_dof = std::int64_t(lat.dofs()), ++lat.extra_dofs;
+  const int line = int(lat.mirrors.size());
+  lat.mirrors.push_back(m);
+  for (const auto& [i, j] : pairs) {
+    BeamBond b;
+    b.i = i;
+    b.j = j;
+    b.mirror = std::int8_t(line);
+    const double gx = m.axis == 0 ? 2 * m.coord - lat.x0[j] : lat.x0[j];
+    const double gy = m.axis == 1 ? 2 * m.coord - lat.y0[j] : lat.y0[j];
+    const double dx = gx - lat.x0[i], dy = gy - lat.y0[i];
+    b.length0 = std::sqrt(dx * dx + dy * dy);
+    if (!(b.length0 > 0)) throw InputError("mirror bond of particle " + std::to_string(i) + " has zero length");
+    b.angle0 = std::atan2(dy, dx);
+    b.rest_length = b.length0;
+    b.section_share = i == j ? 0.5f : 1.0f;
+    const MicroMaterial& mi = materials.at(lat.layer[i]);
+    const MicroMaterial& mj = materials.at(lat.layer[j]);
+    b.section = beam_section(series_modulus(mi.E_mu, mj.E_mu), 0.5 * (mi.r_mu + mj.r_mu), lat.radius[i],
+                             lat.radius[j], lat.thickness);
+    b.section.A *= b.section_share;
+    b.section.I *= b.section_share;
+    lat.bonds.push_back(b);
+  }
+  return line;
+}
+
 namespace {
-BondForces bond_force(const Lattice& lat, const BeamBond& b, const std::vector<double>& u, Kinematics kin) {
-  const double* ui = &u[3 * b.i];
-  const double* uj = &u[3 * b.j];
+BondForces bond_force_ends(const Lattice& lat, const BeamBond& b, const double* ui, const double* uj,
+                           double xj0, double yj0, Kinematics kin) {
   if (kin == Kinematics::kLinear) return beam_forces_linear(b, ui, uj);
   // relative coordinates: the kernel is translation invariant, and this keeps the round-off of
   // L - rest_length at the size of the bond, not of the domain
-  return beam_forces_corotational(b, 0.0, 0.0, ui[2], (lat.x0[b.j] - lat.x0[b.i]) + (uj[0] - ui[0]),
-                                  (lat.y0[b.j] - lat.y0[b.i]) + (uj[1] - ui[1]), uj[2]);
+  return beam_forces_corotational(b, 0.0, 0.0, ui[2], (xj0 - lat.x0[b.i]) + (uj[0] - ui[0]),
+                                  (yj0 - lat.y0[b.i]) + (uj[1] - ui[1]), uj[2]);
+}
+
+/// Forces of bond b; a mirror bond's j-end forces are those on the image (mirror_back maps them).
+BondForces bond_force(const Lattice& lat, const BeamBond& b, const std::vector<double>& u, Kinematics kin) {
+  if (b.mirror < 0)
+    return bond_force_ends(lat, b, &u[3 * b.i], &u[3 * b.j], lat.x0[b.j], lat.y0[b.j], kin);
+  const GhostEnd g = ghost_end(lat, b, u);
+  return bond_force_ends(lat, b, &u[3 * b.i], g.u, g.x0, g.y0, kin);
+}
+
+/// Adds the image's end forces (fe[3..5]) of mirror bond b to particle j and the line DOF: the
+/// transpose of the map in ghost_end.
+void mirror_back(const Lattice& lat, const BeamBond& b, const BondForces& fe, std::vector<double>& f) {
+  const MirrorLine& m = lat.mirrors[std::size_t(b.mirror)];
+  double* fj = &f[3 * std::size_t(b.j)];
+  fj[0] += m.axis == 0 ? -fe[3] : fe[3];
+  fj[1] += m.axis == 1 ? -fe[4] : fe[4];
+  fj[2] -= fe[5];
+  if (m.line_dof >= 0) f[std::size_t(m.line_dof)] += 2 * fe[3 + m.axis];
 }
 [[noreturn]] void throw_bad_bond(const Lattice& lat, std::size_t k) {
   std::ostringstream os;
@@ -94,9 +186,13 @@ void internal_forces(const Lattice& lat, const std::vector<double>& u, Kinematic
     const BeamBond& b = lat.bonds[k];
     const BondForces fe = bond_force(lat, b, u, kin);
     double* fi = &f[3 * b.i];
-    double* fj = &f[3 * b.j];
     fi[0] += fe[0]; fi[1] += fe[1]; fi[2] += fe[2];
-    fj[0] += fe[3]; fj[1] += fe[4]; fj[2] += fe[5];
+    if (b.mirror < 0) {
+      double* fj = &f[3 * b.j];
+      fj[0] += fe[3]; fj[1] += fe[4]; fj[2] += fe[5];
+    } else {
+      mirror_back(lat, b, fe, f);
+    }
     if (bond_forces) (*bond_forces)[k] = fe;
     if (!bad && !std::isfinite(fe[0] + fe[1] + fe[2] + fe[3] + fe[4] + fe[5])) {
       bad = true;
@@ -110,10 +206,13 @@ double elastic_energy(const Lattice& lat, const std::vector<double>& u, Kinemati
   double e = 0;
   for (const BeamBond& b : lat.bonds) {
     const double* ui = &u[3 * b.i];
-    const double* uj = &u[3 * b.j];
+    GhostEnd g;
+    if (b.mirror >= 0) g = ghost_end(lat, b, u);
+    else g = {lat.x0[b.j], lat.y0[b.j], {u[3 * b.j], u[3 * b.j + 1], u[3 * b.j + 2]}};
+    const double* uj = g.u;
     if (kin == Kinematics::kCorotational) {
       e += beam_energy_corotational(b, lat.x0[b.i] + ui[0], lat.y0[b.i] + ui[1], ui[2],
-                                    lat.x0[b.j] + uj[0], lat.y0[b.j] + uj[1], uj[2]);
+                                    g.x0 + uj[0], g.y0 + uj[1], uj[2]);
     } else {
       BeamBond z = b;  // energy 1/2 u_e.K_e u_e of the elastic part (eigen-elongation left out)
       z.rest_length = z.length0;

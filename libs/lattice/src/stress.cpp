@@ -20,15 +20,25 @@ ParticleStress zhou_stress(const Lattice& lat, const std::vector<double>& u,
   for (std::size_t k = 0; k < lat.bonds.size(); ++k) {
     const BeamBond& b = lat.bonds[k];
     const BondForces& f = bond_forces[k];
-    const double dx = lat.x0[b.j] + u[3 * b.j] - lat.x0[b.i] - u[3 * b.i];
-    const double dy = lat.y0[b.j] + u[3 * b.j + 1] - lat.y0[b.i] - u[3 * b.i + 1];
+    double xj = lat.x0[b.j] + u[3 * b.j], yj = lat.y0[b.j] + u[3 * b.j + 1];
+    // A mirror bond's end j is the image of j: its share of j's stress is the image of the share
+    // the image would get (xx, yy unchanged, xy changes sign in a mirror).
+    double sign_xy = -1;
+    if (b.mirror >= 0) {
+      const GhostEnd g = ghost_end(lat, b, u);
+      xj = g.x0 + g.u[0];
+      yj = g.y0 + g.u[1];
+      sign_xy = 1;
+    }
+    const double dx = xj - lat.x0[b.i] - u[3 * b.i];
+    const double dy = yj - lat.y0[b.i] - u[3 * b.i + 1];
     // on i: f_i (x) d_ij; on j: f_j (x) d_ji = f_j (x) (-d)
     s.xx[b.i] += f[0] * dx;
     s.yy[b.i] += f[1] * dy;
     s.xy[b.i] += 0.5 * (f[0] * dy + f[1] * dx);
     s.xx[b.j] -= f[3] * dx;
     s.yy[b.j] -= f[4] * dy;
-    s.xy[b.j] -= 0.5 * (f[3] * dy + f[4] * dx);
+    s.xy[b.j] += sign_xy * 0.5 * (f[3] * dy + f[4] * dx);
   }
   for (std::size_t p = 0; p < n; ++p) {
     const double omega = std::numbers::pi * lat.radius[p] * lat.radius[p] / lat.packing_fraction;

@@ -135,4 +135,41 @@ BondNetwork build_bond_network(const std::vector<double>& x, const std::vector<d
   return net;
 }
 
+std::vector<std::pair<std::int32_t, std::int32_t>> mirror_bond_pairs(const std::vector<double>& x,
+                                                                     const std::vector<double>& y,
+                                                                     const std::vector<double>& r, int axis,
+                                                                     double coord, double gap_tolerance) {
+  const std::vector<double>& normal = axis == 0 ? x : y;
+  double r_max = 0;
+  for (double ri : r) r_max = std::max(r_max, ri);
+  // Discs within three of the largest diameters of the line: the Delaunay edges that cross the
+  // line between the discs and their images involve only these.
+  std::vector<std::pair<Delaunay::Point, std::int32_t>> pts;  // info k >= 0: disc k; -1 - k: its image
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    const double off = normal[k] - coord;
+    if (std::abs(off) > 6 * r_max) continue;
+    pts.emplace_back(Delaunay::Point(x[k], y[k]), std::int32_t(k));
+    const double xm = axis == 0 ? 2 * coord - x[k] : x[k], ym = axis == 1 ? 2 * coord - y[k] : y[k];
+    pts.emplace_back(Delaunay::Point(xm, ym), -1 - std::int32_t(k));
+  }
+  std::vector<std::pair<std::int32_t, std::int32_t>> pairs;
+  if (pts.size() < 2) return pairs;
+  Delaunay dt;
+  dt.insert(pts.begin(), pts.end());
+  for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
+    auto a = e->first->vertex(Delaunay::cw(e->second))->info();
+    auto b = e->first->vertex(Delaunay::ccw(e->second))->info();
+    if ((a >= 0) == (b >= 0)) continue;  // both real or both images: not across the line
+    if (a < 0) std::swap(a, b);
+    const std::int32_t j = -1 - b;
+    const double xm = axis == 0 ? 2 * coord - x[j] : x[j], ym = axis == 1 ? 2 * coord - y[j] : y[j];
+    const double d = std::hypot(xm - x[a], ym - y[a]);
+    const double gap = (d - r[a] - r[j]) / std::min(r[a], r[j]);
+    if (gap <= gap_tolerance) pairs.emplace_back(std::min(a, j), std::max(a, j));
+  }
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  return pairs;
+}
+
 }  // namespace tbc

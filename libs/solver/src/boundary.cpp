@@ -104,8 +104,24 @@ DofMap make_dof_map(const Lattice& lat, const std::vector<BoundaryCondition>& bc
         break;
       }
       case BcKind::kMirror:
-      case BcKind::kMirrorCoupled:
-        throw InputError("boundary condition on \"" + bc.set + "\": mirror conditions are not available yet");
+      case BcKind::kMirrorCoupled: {
+        const MirrorLine* line = nullptr;
+        for (const MirrorLine& l : lat.mirrors)
+          if (l.set == bc.set) line = &l;
+        if (!line || (line->line_dof >= 0) != (bc.kind == BcKind::kMirrorCoupled))
+          throw InputError("boundary condition on \"" + bc.set + "\": the lattice has no " +
+                           (bc.kind == BcKind::kMirror ? "fixed" : "moving") +
+                           " mirror line for this set (add_mirror_bonds makes it)");
+        const int c = line->axis;
+        std::int64_t prev = -1;
+        for (auto p : ids) {  // held like a symmetry (kMirror) or a coupled set (kMirrorCoupled)
+          const std::int64_t d = 3 * std::int64_t(p) + c;
+          if (bc.kind == BcKind::kMirror) m.rigid_rows.push_back({d, -1});
+          else if (prev >= 0) m.rigid_rows.push_back({d, prev});
+          prev = d;
+        }
+        break;
+      }
     }
   }
   m.index.assign(nd, -1);
@@ -142,7 +158,13 @@ void check_rigid_body_modes(const Lattice& lat, const DofMap& map) {
   };
   Eigen::Matrix3d N = Eigen::Matrix3d::Zero();
   std::vector<std::int64_t> first(map.reduced, -1);
-  for (std::size_t d = 0; d < map.index.size(); ++d) {
+  const std::size_t particle_dofs = 3 * n;  // extra DOFs (mirror lines) follow the body
+  for (const auto& [d1, d2] : map.rigid_rows) {
+    Eigen::RowVector3d r = mode_row(std::size_t(d1));
+    if (d2 >= 0) r -= mode_row(std::size_t(d2));
+    N += r.transpose() * r;
+  }
+  for (std::size_t d = 0; d < particle_dofs; ++d) {
     Eigen::RowVector3d r;
     if (map.index[d] < 0) {
       r = mode_row(d);

@@ -20,14 +20,26 @@ ExplicitSolver::ExplicitSolver(const Lattice& lattice, DofMap map, ExplicitOptio
   rot_weight_.assign(nr, 1.0);
   row_.assign(nr, 0.0);
   std::vector<double>& row = row_;
-  for (std::size_t d = 0; d < map_.index.size(); ++d) {
+  const std::size_t particle_dofs = 3 * lat_.particles();
+  for (std::size_t d = 0; d < particle_dofs; ++d) {
     const auto k = map_.index[d];
     if (k < 0) continue;
     const std::size_t p = d / 3;
     mass_[k] += d % 3 == 2 ? lat_.inertia[p] : lat_.mass[p];
     if (d % 3 == 2) rot_weight_[k] = 1.0 / lat_.mean_radius;
   }
+  for (const MirrorLine& m : lat_.mirrors) {
+    // A moving mirror line has no mass of its own; it moves with the edge it mirrors, so it gets
+    // that edge's mass (only the dynamic mode uses masses; relaxation uses stiffness masses).
+    if (m.line_dof < 0 || map_.index[std::size_t(m.line_dof)] < 0) continue;
+    const auto k = map_.index[std::size_t(m.line_dof)];
+    for (auto p : lat_.sets.at(m.set)) mass_[k] += lat_.mass[std::size_t(p)];
+  }
   for (const BeamBond& b : lat_.bonds) {
+    if (b.mirror >= 0) {
+      add_mirror_bond_rows(b, row);
+      continue;
+    }
     const auto s = beam_row_abs_sums(b);
     const std::size_t dof[6] = {3u * b.i, 3u * b.i + 1, 3u * b.i + 2, 3u * b.j, 3u * b.j + 1, 3u * b.j + 2};
     for (int r = 0; r < 6; ++r)
@@ -45,6 +57,35 @@ ExplicitSolver::ExplicitSolver(const Lattice& lattice, DofMap map, ExplicitOptio
   u_red_.assign(nr, 0.0);
   v_red_.assign(nr, 0.0);
   expand(map_, u_red_, 0.0, u_);
+}
+
+void ExplicitSolver::add_mirror_bond_rows(const BeamBond& b, std::vector<double>& row) const {
+  // Row sums of |T^T K_e T| itself, not of |K_e|: a disc bonded to its own image has both ends on
+  // its own DOFs, where the beam's shear terms (12 EI / L^3, large for the short bond of a disc
+  // near the line) cancel; bounding with |K_e| would make those DOFs needlessly heavy and slow.
+  const auto Ke = beam_stiffness(b);
+  const BondDofs T = bond_dofs(lat_, b);
+  std::int64_t dofs[12];
+  int m = 0;
+  auto slot = [&](std::int64_t d) {
+    for (int q = 0; q < m; ++q)
+      if (dofs[q] == d) return q;
+    dofs[m] = d;
+    return m++;
+  };
+  double K[12][12] = {};
+  for (int r = 0; r < 6; ++r)
+    for (int tr = 0; tr < T.terms[r]; ++tr) {
+      const int R = slot(T.dof[r][tr]);
+      for (int c = 0; c < 6; ++c)
+        for (int tc = 0; tc < T.terms[c]; ++tc)
+          K[R][slot(T.dof[c][tc])] += T.coef[r][tr] * Ke[r * 6 + c] * T.coef[c][tc];
+    }
+  for (int R = 0; R < m; ++R) {
+    const auto k = map_.index[std::size_t(dofs[R])];
+    if (k < 0) continue;
+    for (int C = 0; C < m; ++C) row[std::size_t(k)] += std::abs(K[R][C]);
+  }
 }
 
 void ExplicitSolver::set_displacement(const std::vector<double>& u_full) {
@@ -66,7 +107,7 @@ RelaxResult ExplicitSolver::relax(const std::vector<double>& f_ext, double facto
   internal_forces(lat_, u_, opt_.kinematics, fint);
   double react = 0, fext = 0;
   for (std::size_t d = 0; d < f_ext.size(); ++d) {
-    const double w = d % 3 == 2 ? 1.0 / lat_.mean_radius : 1.0;
+    const double w = d % 3 == 2 && d < 3 * lat_.particles() ? 1.0 / lat_.mean_radius : 1.0;
     if (map_.index[d] < 0) react += (w * fint[d]) * (w * fint[d]);
     else fext += (w * f_ext[d]) * (w * f_ext[d]);
     r_full[d] = fint[d] + f_ext[d];

@@ -58,15 +58,18 @@ void ImplicitSolver::refactorise() {
   trip.reserve(lat_.bonds.size() * 36);
   for (const BeamBond& b : lat_.bonds) {
     const auto Ke = beam_stiffness(b);
-    const std::size_t dof[6] = {3u * b.i, 3u * b.i + 1, 3u * b.i + 2, 3u * b.j, 3u * b.j + 1, 3u * b.j + 2};
-    for (int r = 0; r < 6; ++r) {
-      const auto ri = map_.index[dof[r]];
-      if (ri < 0) continue;
-      for (int c = 0; c < 6; ++c) {
-        const auto ci = map_.index[dof[c]];
-        if (ci >= 0 && Ke[r * 6 + c] != 0.0) trip.emplace_back(int(ri), int(ci), Ke[r * 6 + c]);
+    const BondDofs T = bond_dofs(lat_, b);  // K += T^T K_e T (mirror bonds map their image end)
+    for (int r = 0; r < 6; ++r)
+      for (int tr = 0; tr < T.terms[r]; ++tr) {
+        const auto ri = map_.index[std::size_t(T.dof[r][tr])];
+        if (ri < 0) continue;
+        for (int c = 0; c < 6; ++c)
+          for (int tc = 0; tc < T.terms[c]; ++tc) {
+            const auto ci = map_.index[std::size_t(T.dof[c][tc])];
+            const double k = T.coef[r][tr] * Ke[r * 6 + c] * T.coef[c][tc];
+            if (ci >= 0 && k != 0.0) trip.emplace_back(int(ri), int(ci), k);
+          }
       }
-    }
   }
   SpMat K(nr, nr);
   K.setFromTriplets(trip.begin(), trip.end());

@@ -7,6 +7,7 @@
 // and a bond between two materials is two half-beams of length L/2 in series (E_eff = harmonic mean).
 #pragma once
 #include <array>
+#include <cstdint>
 
 namespace tbc {
 
@@ -38,6 +39,12 @@ struct BeamBond {
   double eigen_transverse = 0;  ///< stress-free transverse displacement of j relative to i, along
                                 ///< the reference normal (angle0 + 90 deg), set by effects [m]
   BeamSection section;
+  /// Mirror-image bond: -1 for an ordinary bond; else the index of the Lattice::mirrors line
+  /// across which end j is the mirror image of particle j (the ghost end; docs/beam_model.md).
+  std::int8_t mirror = -1;
+  /// Share of the beam's section the bond carries (0.5 for a disc bonded to its own image, which
+  /// the mirrored half and the real half share); effects that rebuild sections keep it.
+  float section_share = 1.0f;
 };
 
 /// End forces of one bond: on i (fx, fy, moment) then on j, as exerted by the beam on the particles.

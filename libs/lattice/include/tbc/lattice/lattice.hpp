@@ -21,6 +21,18 @@ struct MicroMaterial {
   double density = 1;   ///< [kg/m^3], for the explicit solver's masses
 };
 
+/// A symmetry line realised by mirror images (exact symmetry of a lattice whose discs do not sit
+/// on the line): bonds whose end j is the image of particle j across the line. Normal axis 0 is
+/// the line x = coord, 1 the line y = coord. A moving line (mirror_coupled) has its own normal
+/// displacement U as the extra DOF line_dof, so the image of j is displaced by 2 U - u_j along the
+/// normal; a fixed line has line_dof = -1.
+struct MirrorLine {
+  int axis = 0;
+  double coord = 0;              ///< [m]
+  std::int64_t line_dof = -1;    ///< full DOF index (>= 3 particles) or -1
+  std::string set;               ///< the boundary set it was made for (messages)
+};
+
 /// Which bond kernel a solver uses.
 enum class Kinematics { kLinear, kCorotational };
 
@@ -36,9 +48,39 @@ struct Lattice {
   double mean_radius = 0;              ///< [m]
   double x_min = 0, x_max = 0, y_min = 0, y_max = 0;  ///< domain box of the packing [m]
 
+  std::vector<MirrorLine> mirrors;     ///< symmetry lines of the mirror-image bonds
+  std::size_t extra_dofs = 0;          ///< DOFs after the particles' (moving mirror lines)
+
   std::size_t particles() const { return x0.size(); }
-  std::size_t dofs() const { return 3 * x0.size(); }
+  std::size_t dofs() const { return 3 * x0.size() + extra_dofs; }
 };
+
+/// End j of a mirror bond as the kernel sees it: reference position and (ux, uy, theta) of the
+/// image of particle j across the bond's line, from the full DOF vector u.
+struct GhostEnd {
+  double x0 = 0, y0 = 0;
+  double u[3] = {0, 0, 0};
+};
+GhostEnd ghost_end(const Lattice& lat, const BeamBond& b, const std::vector<double>& u);
+
+/// The element DOFs of bond b (ux_i, uy_i, t_i, ux_j, uy_j, t_j) as combinations of full DOFs:
+/// element DOF e = sum over t < terms[e] of coef[e][t] * u[dof[e][t]]. An ordinary bond has one
+/// term of coefficient 1 each; a mirror bond's image end has -1 on the normal and the rotation,
+/// plus 2 times the line DOF on the normal of a moving line. Assembly: K += T^T K_e T.
+struct BondDofs {
+  std::int64_t dof[6][2] = {};
+  double coef[6][2] = {};
+  int terms[6] = {};
+};
+BondDofs bond_dofs(const Lattice& lat, const BeamBond& b);
+
+/// Adds the mirror line across `set`'s edge of the domain box (left/right: x, bottom/top: y) and
+/// one bond per pair (i, j): from particle i to the image of particle j; a pair with i == j gets
+/// section_share 0.5. `moving`: the line gets its own free normal displacement (an extra DOF).
+/// Sections from the materials as build_lattice makes them. Returns the line's index.
+int add_mirror_bonds(Lattice& lat, const std::map<std::uint8_t, MicroMaterial>& materials,
+                     const std::string& set, bool moving,
+                     const std::vector<std::pair<std::int32_t, std::int32_t>>& pairs);
 
 /// Builds the lattice: one beam per packing bond, E per bond end from the layer's material (two
 /// half-beams in series across an interface), r_mu the mean of the two ends' r_mu.

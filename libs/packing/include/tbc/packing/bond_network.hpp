@@ -10,6 +10,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace tbc {
@@ -33,5 +34,15 @@ struct BondNetwork {
 BondNetwork build_bond_network(const std::vector<double>& x, const std::vector<double>& y,
                                const std::vector<double>& r, const BondNetworkOptions& options,
                                const std::vector<char>& on_edge = {});
+
+/// Bonds across a symmetry line to the mirror images of the discs: the Delaunay edges between
+/// the discs near the line x = coord (axis 0) or y = coord (axis 1) and their images across it,
+/// kept where the normalised gap is at most gap_tolerance (the packing's own bond rule). Each
+/// pair (i, j), i <= j, stands for the bond from disc i to the image of disc j and, by symmetry,
+/// from j to the image of i; i == j is a disc bonded to its own image. Sorted, no repeats.
+std::vector<std::pair<std::int32_t, std::int32_t>> mirror_bond_pairs(const std::vector<double>& x,
+                                                                     const std::vector<double>& y,
+                                                                     const std::vector<double>& r, int axis,
+                                                                     double coord, double gap_tolerance);
 
 }  // namespace tbc

@@ -1,8 +1,11 @@
 // Boundary conditions and loads on the named sets of a lattice, resolved into a DOF map.
 // Sets: the packing's "left", "right", "bottom", "top", or "nearest:X,Y" (the particle nearest
 // to the point (X, Y) in metres). A DofMap sends each full DOF (ux, uy, theta per particle) to a
-// reduced unknown, several DOFs to one ("coupled"), or to a prescribed value (-1).
+// reduced unknown, several DOFs to one ("coupled"), or to a prescribed value (-1). Mirror
+// conditions hold no DOF: the lattice's mirror-image bonds (add_mirror_bonds) carry them, and a
+// moving mirror line's extra DOF is an unknown like any other.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -40,6 +43,9 @@ struct DofMap {
   std::vector<std::int64_t> index;  ///< full DOF -> reduced unknown, or -1 if prescribed
   std::vector<double> prescribed;   ///< value of prescribed DOFs at load factor 1 (0 elsewhere)
   std::int64_t reduced = 0;         ///< number of unknowns
+  /// Rows of the rigid-body check that no DOF constraint carries (mirror conditions): full DOF
+  /// d1, optionally minus full DOF d2 (-1: none), as if that motion were held.
+  std::vector<std::array<std::int64_t, 2>> rigid_rows;
 };
 
 /// Particle ids of a set name; InputError listing the valid names if unknown or empty.

@@ -51,6 +51,7 @@ class ExplicitSolver {
   double total_energy(const std::vector<double>& f_ext) const;
 
  private:
+  void add_mirror_bond_rows(const BeamBond& b, std::vector<double>& row) const;
   const Lattice& lat_;
   DofMap map_;
   ExplicitOptions opt_;
