@@ -14,6 +14,7 @@
 #include "tbc/effects/registry.hpp"
 #include "tbc/effects/time_loop.hpp"
 #include "tbc/io/results_io.hpp"
+#include "tbc/scene/mirror_conditions.hpp"
 #include "tbc/materials/material_file.hpp"
 #include "tbc/io/packing_io.hpp"
 #include "tbc/lattice/stress.hpp"
@@ -43,7 +44,9 @@ Lattice scene_lattice(const Scene& scene, const Packing& packing, std::map<std::
     log_info(os.str());
   }
   if (micro_out) *micro_out = micro;
-  return build_lattice(packing, micro, scene.thickness);
+  Lattice lat = build_lattice(packing, micro, scene.thickness);
+  add_mirror_conditions(lat, packing, scene.bcs, micro);
+  return lat;
 }
 
 namespace {
