@@ -96,6 +96,7 @@ struct ResultsCommands::Args {
            *report = nullptr;
   std::vector<std::string> stages;
   std::string fem, run_file, markdown, title = "TBC thermal cycle";
+  double edge_margin = -1;
   std::string results, output, packing, frames = "all", frame = "last", field = "sxx", zoom, range, probes,
       cycle = "reference", times = "reference", region;
   double halo_radius = 0;
@@ -160,6 +161,7 @@ ResultsCommands::ResultsCommands(CLI::App& app) : a_(std::make_unique<Args>()) {
   a.report->add_option("--times", a.times, "reference (A=300,B=18300,C=36300,D=36600) or NAME=T,...")->capture_default_str();
   a.report->add_option("--probes", a.probes, "probes, comma-separated (default P1..P6 where present, else all)");
   a.report->add_option("--title", a.title, "title of report.md")->capture_default_str();
+  a.report->add_option("--edge-margin", a.edge_margin, "interior layer extremes: farther than this from the left, right, bottom edges [m]; default 6 mean radii");
   a.report->add_option("-o,--output", a.output, "report JSON")->required();
   a.report->add_option("--markdown", a.markdown, "report Markdown (default: the JSON's name with .md)");
 }
@@ -237,6 +239,7 @@ int ResultsCommands::run() const {
     o.points = cycle_points(a.times, "--times");
     o.probes = split(a.probes);
     o.title = a.title;
+    o.edge_margin = a.edge_margin;
     for (const auto& st : a.stages) {
       const auto eq = st.find('=');
       if (eq == std::string::npos || eq == 0 || eq + 1 == st.size())

@@ -1,46 +1,141 @@
-# The main job: the TBC thermal cycle, chained by Make (files are the interfaces).
+# The main job: the TBC thermal cycle, chained by Make (files are the interfaces; issue 7).
 #
-# Two entry geometries:
-#   make sem              the default SEM image (data/sem) -> sem2mesh -> pack
-#   make reference-cell   the analytic reference cell (conventions.md, reference case 3) -> pack
-# `make` (all) runs both. Today the chain stops after pack: simulate and post join it as they land
-# (issues 3, 4, 6, 7).
+# Two entry geometries, each through pack -> simulate -> post into out/<name>/:
+#   make sem              the default SEM image (data/sem) -> sem2mesh -> pack -> ...
+#   make reference-cell   the analytic reference cell (conventions.md, reference case 3) -> pack -> ...
+#   make fem-compare      reference-cell, then the FEM probes (pipelines/fem, `make -C ../fem creep`,
+#                         about 3 min at its default mesh; an existing fem_probes.json is used as is)
+#                         beside ours in report.json / report.md
+# `make` (all) runs sem and reference-cell.
 #
-# Variables: PARTICLES (discs), SEED, IMAGE and PIXEL_SIZE (sem entry), OUT (output folder name;
-# defaults sem and reference-cell), BIN (the tools).
-#   make sem PARTICLES=4000 OUT=small
+# Variables:
+#   PARTICLES (45000), SEED (1), EDGES (cut | walls: pack --edges), OUT (output folder name;
+#   defaults sem and reference-cell), BIN (the tools), IMAGE and PIXEL_SIZE (sem entry)
+#   EFFECTS   comma list (docs/effects.md), default all four; EFFECTS=thermal_expansion is the
+#             elastic-thermal variant (constant moduli); EFFECTS= (empty) no effect (no thermal load)
+#   PLANE     stress | strain (strain: refused today, the DEM has no plane-strain model)
+#   SOLVER    implicit | explicit (the effects run with the implicit solver only)
+#   SYMMETRY  bc type of the bottom and left edges: symmetry | mirror; RIGHT: the right edge's,
+#             default coupled (mirror_coupled with SYMMETRY=mirror)
+#   DWELL     dwell [s] (36000 = the reference cycle); PROBE_RADIUS [m] (2.5e-7); STEP_TOLERANCE
+#             (1e-3, the time loop's error per creep step); HEAT_FRAMES (10 per ramp), DWELL_FRAMES (20)
+#   FEM_PROBES the FEM probe JSON of fem-compare (default ../fem/out/creep[-strain]/fem_probes.json)
+#   make reference-cell PARTICLES=3000 OUT=small
+#   make reference-cell EFFECTS=thermal_expansion,temperature_dependent_elasticity,norton_creep OUT=nogrowth
 #
-# Outputs in out/<name>/: labels.png + labels.json + labels_overlay.png (sem), packing.h5
-# (docs/formats.md), packing.vtp (ParaView), one summary JSON and one log per stage.
+# Outputs in out/<name>/: packing.h5 + packing.vtp + pack.json (pack), scene.toml + run.json (the
+# scene written by make_scene.sh from data/scenes/tbc_cycle.toml.in), results.h5 + simulate.json
+# (simulate), vtk/run.pvd (ParaView, one .vtp per frame), sxx_{A,B,C,D}.png and
+# sxx_{A,B,C,D}_tc.png (maps of sigma_xx, whole cell and top-coat zoom), sxx_probes.png,
+# sxx_probes_tc.png, temperature.png (histories), post.json (post's time), report.json and
+# report.md (post report; docs/formats.md "Report"), one log per stage. sem also labels.png,
+# labels.json, labels_interfaces.csv, labels_overlay.png.
 BIN        ?= ../../build/bin
 PARTICLES  ?= 45000
 SEED       ?= 1
+EDGES      ?= cut
 IMAGE      ?= ../../data/sem/synthetic_tbc.png
 PIXEL_SIZE ?= 5e-8
 OUT        ?=
-SEM_DIR    := out/$(or $(OUT),sem)
-CELL_DIR   := out/$(or $(OUT),reference-cell)
+EFFECTS    ?= thermal_expansion,temperature_dependent_elasticity,norton_creep,tgo_growth
+PLANE      ?= stress
+SOLVER     ?= implicit
+SYMMETRY   ?= symmetry
+RIGHT      ?= $(if $(filter mirror,$(SYMMETRY)),mirror_coupled,coupled)
+DWELL      ?= 36000
+PROBE_RADIUS   ?= 2.5e-7
+STEP_TOLERANCE ?= 1e-3
+HEAT_FRAMES    ?= 10
+DWELL_FRAMES   ?= 20
+FEM_PROBES ?= ../fem/out/creep$(if $(filter strain,$(PLANE)),-strain,)/fem_probes.json
+# OUT names the folder of the one geometry asked for (sem or reference-cell / fem-compare).
+SEM_DIR    := out/sem
+CELL_DIR   := out/reference-cell
+ifneq ($(OUT),)
+  ifneq ($(filter sem,$(MAKECMDGOALS)),)
+    ifneq ($(filter-out sem clean,$(MAKECMDGOALS)),)
+      $(error OUT=$(OUT) names one run's folder: make sem and the reference cell in two calls)
+    endif
+    SEM_DIR := out/$(OUT)
+  else
+    CELL_DIR := out/$(OUT)
+  endif
+endif
+ALL_PROBES := P1,P2,P3,P4,P5,P6
+TC_PROBES  := P5,P6
+ROOT       := $(abspath ../..)
 
-# Run a tool with its stderr kept in a log, shown on failure.
-run = $(1) 2> $(2) || (cat $(2); exit 1); cat $(2)
+# Run a tool with its stderr kept in a log, shown (and the recipe failed) on failure.
+run = $(1) 2> $(2) || { cat $(2); exit 1; }; cat $(2)
+# Seconds since the epoch, to the nanosecond.
+now = $$(date +%s.%N)
 
-.PHONY: all sem reference-cell clean
+.PHONY: all sem reference-cell fem-compare clean FORCE
 all: sem reference-cell
-sem: $(SEM_DIR)/packing.h5
-reference-cell: $(CELL_DIR)/packing.h5
+sem: $(SEM_DIR)/report.json
+reference-cell: $(CELL_DIR)/report.json
 
+# --- geometry and packing
 $(SEM_DIR)/labels.png: $(IMAGE) $(BIN)/sem2mesh
 	@mkdir -p $(@D)
 	@$(call run,$(BIN)/sem2mesh $(IMAGE) --pixel-size $(PIXEL_SIZE) -o $@,$(@D)/log.sem2mesh)
 
 $(SEM_DIR)/packing.h5: $(SEM_DIR)/labels.png $(BIN)/pack
-	@$(call run,$(BIN)/pack --mask-meta $(SEM_DIR)/labels.json --particles $(PARTICLES) --seed $(SEED) -o $@ \
+	@$(call run,$(BIN)/pack --mask-meta $(SEM_DIR)/labels.json --particles $(PARTICLES) --seed $(SEED) --edges $(EDGES) -o $@ \
 	  --vtp $(@D)/packing.vtp --summary $(@D)/pack.json,$(@D)/log.pack)
 
 $(CELL_DIR)/packing.h5: $(BIN)/pack
 	@mkdir -p $(@D)
-	@$(call run,$(BIN)/pack --reference-cell --particles $(PARTICLES) --seed $(SEED) -o $@ \
+	@$(call run,$(BIN)/pack --reference-cell --particles $(PARTICLES) --seed $(SEED) --edges $(EDGES) -o $@ \
 	  --vtp $(@D)/packing.vtp --summary $(@D)/pack.json,$(@D)/log.pack)
+
+# --- scene: rewritten on every make, replaced only when its text changes (a variable changed)
+SCENE_ENV = ROOT=$(ROOT) EFFECTS=$(EFFECTS) PLANE=$(PLANE) SOLVER=$(SOLVER) SYMMETRY=$(SYMMETRY) RIGHT=$(RIGHT) \
+            DWELL=$(DWELL) PROBE_RADIUS=$(PROBE_RADIUS) STEP_TOLERANCE=$(STEP_TOLERANCE) HEAT_FRAMES=$(HEAT_FRAMES) \
+            DWELL_FRAMES=$(DWELL_FRAMES) PARTICLES=$(PARTICLES) SEED=$(SEED) EDGES=$(EDGES)
+$(CELL_DIR)/scene.toml: $(CELL_DIR)/packing.h5 FORCE
+	@$(SCENE_ENV) DIR=$(@D) GEOMETRY=reference-cell NAME=$(notdir $(@D)) bash make_scene.sh
+$(SEM_DIR)/scene.toml: $(SEM_DIR)/packing.h5 FORCE
+	@$(SCENE_ENV) DIR=$(@D) GEOMETRY=sem NAME=$(notdir $(@D)) bash make_scene.sh
+
+# --- simulate (make_scene.sh touches scene.toml only when it changed)
+%/results.h5: %/scene.toml %/packing.h5 $(BIN)/simulate
+	@echo "simulate: $*/scene.toml (log: $*/log.simulate)"
+	@$(call run,$(BIN)/simulate $*/scene.toml -o $@ --summary $*/simulate.json,$*/log.simulate)
+
+# --- post: ParaView series, maps at A..D (whole and top-coat zoom), probe histories, the report
+%/post.json: %/results.h5 $(BIN)/post
+	@rm -f $*/report.json
+	@mkdir -p $*/vtk
+	@t0=$(now); \
+	 $(call run,$(BIN)/post vtk $< --packing $*/packing.h5 -o $*/vtk/run.pvd,$*/log.post-vtk) && \
+	 for p in $$(tr ',' ' ' < $*/points); do n=$${p%%=*}; t=$${p#*=}; \
+	   $(call run,$(BIN)/post -q map $< --field sxx --frame time=$$t -o $*/sxx_$$n.png,$*/log.post-map) && \
+	   $(call run,$(BIN)/post -q map $< --field sxx --frame time=$$t --zoom $$(cat $*/zoom) -o $*/sxx_$${n}_tc.png,$*/log.post-map) || exit 1; \
+	 done && \
+	 $(call run,$(BIN)/post plot $< --probes $(ALL_PROBES) --field sxx --cycle $$(cat $*/points) -o $*/sxx_probes.png,$*/log.post-plot) && \
+	 $(call run,$(BIN)/post plot $< --probes $(TC_PROBES) --field sxx --cycle $$(cat $*/points) -o $*/sxx_probes_tc.png,$*/log.post-plot) && \
+	 { if $(BIN)/post -q plot $< --temperature --cycle $$(cat $*/points) -o $*/temperature.png 2> $*/log.post-temperature; then :; \
+	   else echo "post: no temperature plot (the run has no temperature)"; fi; } && \
+	 awk -v a=$$t0 -v b=$(now) 'BEGIN { printf "{\"seconds\": %.3f}\n", b - a }' > $@
+
+REPORT = $(BIN)/post report $(1)/results.h5 $(if $(filter $(SEM_DIR),$(1)),--stage sem2mesh=$(1)/labels.json,) \
+         --stage pack=$(1)/pack.json --stage simulate=$(1)/simulate.json --stage post=$(1)/post.json \
+         --run $(1)/run.json --times $$(cat $(1)/points) --title "TBC thermal cycle: $(notdir $(1))" $(2) -o $(1)/report.json
+%/report.json: %/post.json
+	@$(call run,$(call REPORT,$*),$*/log.post-report)
+	@echo "report: $*/report.md"
+
+# --- the finite-element reference beside ours
+$(FEM_PROBES):
+	$(MAKE) -C ../fem creep PLANE=$(PLANE)
+fem-compare: $(CELL_DIR)/post.json $(FEM_PROBES)
+	@$(call run,$(call REPORT,$(CELL_DIR),--fem $(FEM_PROBES)),$(CELL_DIR)/log.post-report)
+	@echo "report with the FEM beside: $(CELL_DIR)/report.md"
+
+FORCE:
+# Keep the results and the scene (intermediate files of pattern chains would be deleted).
+.SECONDARY:
 
 clean:
 	rm -rf out

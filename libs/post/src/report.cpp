@@ -143,31 +143,48 @@ json report_json(const ResultsFile& res, const ReportOptions& o) {
   }
   // Layer extremes of sigma_xx (the frame's labels).
   const auto& part = res.particles();
+  double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo, y_lo = x_lo, r_mean = 0;
+  for (std::size_t p = 0; p < part.size(); ++p)
+    x_lo = std::min(x_lo, part.x[p] - part.radius[p]), x_hi = std::max(x_hi, part.x[p] + part.radius[p]),
+    y_lo = std::min(y_lo, part.y[p] - part.radius[p]), r_mean += part.radius[p] / double(part.size());
+  const double margin = o.edge_margin >= 0 ? o.edge_margin : 6 * r_mean;
+  std::vector<char> interior(part.size());
+  for (std::size_t p = 0; p < part.size(); ++p)
+    interior[p] = part.x[p] - x_lo > margin && x_hi - part.x[p] > margin && part.y[p] - y_lo > margin;
   json layers = json::object();
   for (std::size_t i = 0; i < o.points.size(); ++i) {
     const std::size_t k = frame_of[i];
     const auto sxx = res.read_field(k, "sxx");
     const auto lab = res.layer(k);
     for (std::uint8_t l : {kBondCoat, kOxide, kTopCoat}) {
-      std::size_t n = 0, imin = 0, imax = 0;
-      double sum = 0;
-      for (std::size_t p = 0; p < lab.size(); ++p) {
-        if (lab[p] != l) continue;
-        if (n == 0 || sxx[p] < sxx[imin]) imin = p;
-        if (n == 0 || sxx[p] > sxx[imax]) imax = p;
-        sum += sxx[p];
-        ++n;
-      }
-      json lj = {{"frame", k}, {"time", res.frame_info(k).time}, {"count", n}};
-      if (n) {
-        lj["sigma_xx_min"] = sxx[imin];
-        lj["sigma_xx_min_at"] = {{"x", part.x[imin]}, {"y", part.y[imin]}, {"particle", imin}};
-        lj["sigma_xx_max"] = sxx[imax];
-        lj["sigma_xx_max_at"] = {{"x", part.x[imax]}, {"y", part.y[imax]}, {"particle", imax}};
-        lj["sigma_xx_mean"] = sum / double(n);
-      } else {
-        for (const char* key : {"sigma_xx_min", "sigma_xx_min_at", "sigma_xx_max", "sigma_xx_max_at", "sigma_xx_mean"}) lj[key] = nullptr;
-      }
+      // Extremes over the layer's particles (all, or the interior ones only).
+      auto extremes = [&](bool inner) {
+        std::size_t n = 0, imin = 0, imax = 0;
+        double sum = 0;
+        for (std::size_t p = 0; p < lab.size(); ++p) {
+          if (lab[p] != l || (inner && !interior[p])) continue;
+          if (n == 0 || sxx[p] < sxx[imin]) imin = p;
+          if (n == 0 || sxx[p] > sxx[imax]) imax = p;
+          sum += sxx[p];
+          ++n;
+        }
+        json lj = {{"count", n}};
+        if (n) {
+          lj["sigma_xx_min"] = sxx[imin];
+          lj["sigma_xx_min_at"] = {{"x", part.x[imin]}, {"y", part.y[imin]}, {"particle", imin}};
+          lj["sigma_xx_max"] = sxx[imax];
+          lj["sigma_xx_max_at"] = {{"x", part.x[imax]}, {"y", part.y[imax]}, {"particle", imax}};
+          lj["sigma_xx_mean"] = sum / double(n);
+        } else {
+          for (const char* key : {"sigma_xx_min", "sigma_xx_min_at", "sigma_xx_max", "sigma_xx_max_at", "sigma_xx_mean"}) lj[key] = nullptr;
+        }
+        return lj;
+      };
+      json lj = extremes(false);
+      lj["frame"] = k;
+      lj["time"] = res.frame_info(k).time;
+      lj["interior"] = extremes(true);
+      lj["interior"]["edge_margin"] = margin;
       layers[label_name(l)][o.points[i].name] = lj;
     }
   }
@@ -207,22 +224,34 @@ json report_json(const ResultsFile& res, const ReportOptions& o) {
           best = v, at = (*lj)[std::string("sigma_xx_") + which + "_at"], in = l;
       }
       const std::string key = std::string("A_sigma_xx_") + which;
+      json ib = nullptr, iat = nullptr;
+      for (const char* l : {"BC", "TGO"}) {
+        const json* lj = layer_at(l, "A");
+        if (!lj || (*lj)["interior"][std::string("sigma_xx_") + which].is_null()) continue;
+        const double v = (*lj)["interior"][std::string("sigma_xx_") + which];
+        if (ib.is_null() || (std::string(which) == "min" ? v < ib.get<double>() : v > ib.get<double>()))
+          ib = v, iat = (*lj)["interior"][std::string("sigma_xx_") + which + "_at"];
+      }
       comparison.push_back({{"quantity", std::string("sigma_xx ") + which + " in BC and TGO at A"}, {"paper", paper[key]["value"]},
-                            {"paper_where", paper[key]["where"]}, {"ours", best}, {"ours_at", at}, {"ours_layer", in}});
+                            {"paper_where", paper[key]["where"]}, {"ours", best}, {"ours_at", at}, {"ours_layer", in},
+                            {"ours_interior", ib}, {"ours_interior_at", iat}});
     }
   }
   if (has_point("D"))
     if (const json* lj = layer_at("BC", "D"))
       comparison.push_back({{"quantity", "sigma_xx max in the BC at D"}, {"paper", paper["D_BC_sigma_xx_max"]["value"]},
                             {"paper_where", paper["D_BC_sigma_xx_max"]["where"]}, {"ours", (*lj)["sigma_xx_max"]},
-                            {"ours_at", (*lj)["sigma_xx_max_at"]}, {"ours_layer", "BC"}});
+                            {"ours_at", (*lj)["sigma_xx_max_at"]}, {"ours_layer", "BC"},
+                            {"ours_interior", (*lj)["interior"]["sigma_xx_max"]}, {"ours_interior_at", (*lj)["interior"]["sigma_xx_max_at"]}});
   for (const char* p : {"A", "B"})
     if (has_point(p))
       if (const json* lj = layer_at("TC", p)) {
         const std::string key = std::string(p) + "_TC_max";
         comparison.push_back({{"quantity", std::string("sigma_xx max in the TC at ") + p}, {"paper", paper[key]["value"]},
                               {"paper_where", paper[key]["where"]}, {"ours", (*lj)["sigma_xx_max"]},
-                              {"ours_at", (*lj)["sigma_xx_max_at"]}, {"ours_layer", "TC"}});
+                              {"ours_at", (*lj)["sigma_xx_max_at"]}, {"ours_layer", "TC"},
+                              {"ours_interior", (*lj)["interior"]["sigma_xx_max"]},
+                              {"ours_interior_at", (*lj)["interior"]["sigma_xx_max_at"]}});
       }
   if (has_point("C")) {
     json best = nullptr;
@@ -234,7 +263,8 @@ json report_json(const ResultsFile& res, const ReportOptions& o) {
           best = std::abs(v[c].get<double>()), who = n + " " + c;
     }
     comparison.push_back({{"quantity", "largest |stress component| at the probes at C"}, {"paper", paper["C_interface"]["value"]},
-                          {"paper_where", paper["C_interface"]["where"]}, {"ours", best}, {"ours_at", nullptr}, {"ours_layer", who}});
+                          {"paper_where", paper["C_interface"]["where"]}, {"ours", best}, {"ours_at", nullptr}, {"ours_layer", who},
+                          {"ours_interior", nullptr}, {"ours_interior_at", nullptr}});
   }
   json out = {{"format", "tbc-report"}, {"version", 1}, {"title", o.title}, {"source", res.path().string()},
               {"post_version", version()}, {"units", "Pa, m, s, degC"}, {"run", o.run}, {"points", points},
@@ -331,21 +361,31 @@ std::string report_markdown(const json& r) {
     }
     md << "\n";
   }
-  md << "\n## sigma_xx extremes per layer (MPa, at (x, y) um; the frame's layer labels)\n\n";
-  md << "| layer | point | n | min | at | max | at | mean |\n|---|---|---|---|---|---|---|---|\n";
+  double margin = 0;
+  for (const auto& [l, lv] : r["layers"].items())
+    for (const auto& [p, v] : lv.items()) margin = v["interior"].value("edge_margin", 0.0);
+  md << "\n## sigma_xx extremes per layer (MPa, at (x, y) um; the frame's layer labels)\n\n"
+     << "All particles, and the interior: farther than " << num(margin * 1e6, 3)
+     << " um from the left, right and bottom edges (the constrained edges).\n\n";
+  md << "| layer | point | n | min | at | max | at | mean | interior min | at | interior max | at |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const char* l : {"BC", "TGO", "TC"}) {
     if (!r["layers"].contains(l)) continue;
     for (const auto& p : pts) {
       const json& v = r["layers"][l][p];
+      const json& in = v["interior"];
       md << "| " << l << " | " << p << " | " << v["count"] << " | " << mpa(v["sigma_xx_min"]) << " | " << um(v["sigma_xx_min_at"])
-         << " | " << mpa(v["sigma_xx_max"]) << " | " << um(v["sigma_xx_max_at"]) << " | " << mpa(v["sigma_xx_mean"]) << " |\n";
+         << " | " << mpa(v["sigma_xx_max"]) << " | " << um(v["sigma_xx_max_at"]) << " | " << mpa(v["sigma_xx_mean"]) << " | "
+         << mpa(in["sigma_xx_min"]) << " | " << um(in["sigma_xx_min_at"]) << " | " << mpa(in["sigma_xx_max"]) << " | "
+         << um(in["sigma_xx_max_at"]) << " |\n";
     }
   }
-  md << "\n## Beside the paper (its SEM-derived cell; conventions.md)\n\n| quantity | paper | ours | ours at (x, y) um |\n|---|---|---|---|\n";
+  md << "\n## Beside the paper (its SEM-derived cell; conventions.md)\n\n"
+        "| quantity | paper | ours | ours at (x, y) um | ours, interior | at (x, y) um |\n|---|---|---|---|---|---|\n";
   for (const auto& c : r["comparison"]) {
     md << "| " << c["quantity"].get<std::string>() << " | " << mpa(c["paper"]) << " (" << c["paper_where"].get<std::string>() << ") | "
        << mpa(c["ours"]) << " | " << um(c["ours_at"]) << (c["ours_layer"].get<std::string>().empty() ? "" : " " + c["ours_layer"].get<std::string>())
-       << " |\n";
+       << " | " << mpa(c.value("ours_interior", json(nullptr))) << " | " << um(c.value("ours_interior_at", json(nullptr))) << " |\n";
   }
   md << "\nThe paper also reports DEM against FEM within 4.2 % during heating.\n";
   if (r.contains("fem")) {

@@ -70,6 +70,7 @@ TEST(Report, ProbesLayersStagesAndFem) {
   json fem = {{"format", "tbc-fem-probes"}, {"model", {{"element_size", 5e-7}, {"plane", "stress"}, {"creep", true}, {"tgo_growth", false}}},
               {"probes", {{"P1", {{"A", {{"sigma_xx", -3e6}, {"sigma_yy", 0.0}, {"sigma_xy", 0.0}, {"von_mises", 3e6}, {"sigma_zz", 0.0}}}}}}}};
   o.fem_probes = write_json("fem.json", fem);
+  o.edge_margin = 0.6e-6;
   o.run = {{"name", "tiny"}, {"effects", {"thermal_expansion", "tgo_growth"}}};
   const json j = tbc::post::report_json(r, o);
   EXPECT_EQ(j["format"], "tbc-report");
@@ -102,6 +103,14 @@ TEST(Report, ProbesLayersStagesAndFem) {
   EXPECT_DOUBLE_EQ(tgo_d["sigma_xx_min_at"]["x"].get<double>(), 1.5e-6);
   EXPECT_DOUBLE_EQ(tgo_d["sigma_xx_max"].get<double>(), 45e6);  // particle 8, now TGO
   EXPECT_EQ(j["layers"]["TC"]["C"]["count"], 3);
+  // Interior (margin 0.6 um from the left, right and bottom edges): x = 1.5, 2.5 um, y >= 1.5 um.
+  EXPECT_EQ(j["layers"]["BC"]["A"]["interior"]["count"], 0);
+  EXPECT_TRUE(j["layers"]["BC"]["A"]["interior"]["sigma_xx_min"].is_null());
+  const json& tgo_in = j["layers"]["TGO"]["D"]["interior"];
+  EXPECT_EQ(tgo_in["count"], 2);
+  EXPECT_DOUBLE_EQ(tgo_in["sigma_xx_min"].get<double>(), -50e6);
+  EXPECT_DOUBLE_EQ(tgo_in["sigma_xx_max"].get<double>(), 35e6);
+  EXPECT_DOUBLE_EQ(tgo_in["edge_margin"].get<double>(), 0.6e-6);
   EXPECT_DOUBLE_EQ(j["layers"]["TC"]["B"]["sigma_xx_min"].get<double>(), 27e6);  // frame 2, s = 3, particle 8
   // Stages.
   EXPECT_DOUBLE_EQ(j["stages"]["pack"]["seconds"].get<double>(), 1.5);

@@ -24,6 +24,10 @@ struct ReportOptions {
   std::optional<std::filesystem::path> fem_probes;  ///< a `post fem-probes` JSON
   nlohmann::json run = nlohmann::json::object();   ///< free description of the run (name, effects, ...)
   std::string title = "TBC thermal cycle";
+  /// Layer extremes are also given over the "interior": the particles farther than this from the
+  /// left, right and bottom edges of the packing's bounding box (the constrained edges, where
+  /// symmetry on a cut edge stresses the edge discs). < 0: 6 mean radii.
+  double edge_margin = -1;
 };
 
 /// The paper's reported values (conventions.md, reference case 3) as JSON (Pa).

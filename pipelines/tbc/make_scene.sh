@@ -1,0 +1,131 @@
+#!/usr/bin/env bash
+# Writes the scene of a main-job run (issue 7) from data/scenes/tbc_cycle.toml.in, and run.json (the
+# run in words, for post report). Called by pipelines/tbc/Makefile; every input is an environment
+# variable (the Makefile's of the same name):
+#   DIR         output folder (holds packing.h5; scene.toml and run.json are written there)
+#   GEOMETRY    reference-cell | sem (sem: probes from DIR/labels_interfaces.csv, see below)
+#   EFFECTS     comma list of effects (docs/effects.md); empty: elastic, no thermal load
+#   PLANE       stress | strain (strain: norton_creep's plane key; the DEM has no plane strain yet)
+#   SOLVER      implicit | explicit;  SYMMETRY (bottom, left) and RIGHT: bc types
+#   DWELL       dwell [s] (36000 = the reference cycle preset; else a temperature table)
+#   PROBE_RADIUS averaging radius [m] of P1..P6;  STEP_TOLERANCE time-loop error per step
+#   HEAT_FRAMES frames per ramp;  DWELL_FRAMES uniform frames in the dwell (plus early log-spaced)
+#   ROOT        the repository root;  NAME, PARTICLES, SEED, EDGES (copied into run.json)
+# Output: DIR/scene.toml (rewritten only when it changes, so an unchanged scene does not rerun
+# simulate), DIR/run.json, DIR/points (the cycle points A..D as A=T,B=T,...), DIR/zoom (x0,y0,x1,y1
+# in um of the top-coat zoom).
+set -euo pipefail
+: "${DIR:?}" "${GEOMETRY:?}" "${ROOT:?}"
+EFFECTS=${EFFECTS-thermal_expansion,temperature_dependent_elasticity,norton_creep,tgo_growth}
+PLANE=${PLANE:-stress} SOLVER=${SOLVER:-implicit} SYMMETRY=${SYMMETRY:-symmetry} RIGHT=${RIGHT:-coupled}
+DWELL=${DWELL:-36000} PROBE_RADIUS=${PROBE_RADIUS:-2.5e-7} STEP_TOLERANCE=${STEP_TOLERANCE:-1e-3}
+HEAT_FRAMES=${HEAT_FRAMES:-10} DWELL_FRAMES=${DWELL_FRAMES:-20}
+die() { echo "make_scene.sh: $*" >&2; exit 2; }
+
+case $PLANE in stress | strain) ;; *) die "PLANE=$PLANE: expected stress or strain" ;; esac
+case $SOLVER in implicit | explicit) ;; *) die "SOLVER=$SOLVER: expected implicit or explicit" ;; esac
+IFS=, read -r -a effects <<< "$EFFECTS"
+has() { local e; for e in "${effects[@]}"; do [[ $e == "$1" ]] && return 0; done; return 1; }
+if [[ $PLANE == strain ]] && ! has norton_creep; then
+  die "PLANE=strain: the DEM has no plane-strain model yet (conventions.md: (E', nu') calibration, sigma_zz); only norton_creep has a plane key (and refuses strain). Use PLANE=stress"
+fi
+awk -v d="$DWELL" 'BEGIN { exit !(d + 0 > 0) }' || die "DWELL=$DWELL: expected a dwell > 0 s"
+
+rel() { realpath --relative-to="$DIR" "$1"; }
+# A top-level scalar of a JSON file (no jq on a fresh machine): jget KEY FILE.
+jget() { grep -o "\"$1\": *[^,}]*" "$2" | head -1 | sed -e 's/^[^:]*: *//' -e 's/^"//' -e 's/"$//'; }
+# Cycle: heat 25 -> 1100 degC in 300 s, dwell, cool in 300 s (conventions.md).
+read -r A B C D < <(awk -v d="$DWELL" 'BEGIN { printf "%.10g %.10g %.10g %.10g\n", 300, 300 + d / 2, 300 + d, 600 + d }')
+if awk -v d="$DWELL" 'BEGIN { exit !(d == 36000) }'; then
+  temperature='preset = "reference_cycle"      # 25 -> 1100 degC in 300 s, 10 h dwell, 1100 -> 25 degC in 300 s'
+else
+  temperature="times = [0, 300, $C, $D]       # shortened dwell (DWELL = $DWELL s)
+values = [25, 1100, 1100, 25]"
+fi
+# Output times: every 300/HEAT_FRAMES s on the ramps; in the dwell log-spaced from 30 s (creep
+# relaxes within minutes) plus DWELL_FRAMES uniform ones; A, B, C, D exactly.
+times=$(awk -v d="$DWELL" -v nh="$HEAT_FRAMES" -v nd="$DWELL_FRAMES" -v B="$B" 'BEGIN {
+  n = 0; t[n++] = 0
+  for (i = 1; i <= nh; ++i) { t[n++] = 300 * i / nh; t[n++] = 300 + d + 300 * i / nh }
+  for (s = 30; s < d; s *= 2) t[n++] = 300 + s
+  for (i = 1; i <= nd; ++i) t[n++] = 300 + d * i / nd
+  t[n++] = B
+  for (i = 0; i < n; ++i) printf "%.10g\n", t[i] }' | sort -g -u | paste -sd, | sed 's/,/, /g')
+
+# Probes P1..P6 (conventions.md, case 3): BC 0.3 um below the BC/TGO interface, TGO mid-thickness,
+# TC 0.3 um above the TGO/TC interface, at the peak (x = 0) and the valley (x = 6 um). For an SEM
+# cell the same at the columns where the BC/TGO interface is highest (peak) and lowest (valley),
+# from sem2mesh's labels_interfaces.csv.
+if [[ $GEOMETRY == reference-cell ]]; then
+  probes="P1 BC 0 20.7e-6
+P2 BC 6e-6 10.7e-6
+P3 TGO 0 23.5e-6
+P4 TGO 6e-6 13.5e-6
+P5 TC 0 26.3e-6
+P6 TC 6e-6 16.3e-6"
+  zoom="0,26.5,12,36"
+  geometry_words="analytic reference cell, 12 x 36 um (conventions.md case 3)"
+elif [[ $GEOMETRY == sem ]]; then
+  csv="$DIR/labels_interfaces.csv"
+  [[ -f $csv ]] || die "$csv: missing (sem2mesh writes it)"
+  probes=$(awk -F, 'NR > 1 { if (!seen || $2 > pb) { pb = $2; xp = $1; tp = $3 } if (!seen || $2 < vb) { vb = $2; xv = $1; tv = $3 } seen = 1 }
+    END { if (!seen) exit 1
+          printf "P1 BC %.6g %.6g\nP2 BC %.6g %.6g\n", xp, pb - 3e-7, xv, vb - 3e-7
+          printf "P3 TGO %.6g %.6g\nP4 TGO %.6g %.6g\n", xp, (pb + tp) / 2, xv, (vb + tv) / 2
+          printf "P5 TC %.6g %.6g\nP6 TC %.6g %.6g\n", xp, tp + 3e-7, xv, tv + 3e-7 }' "$csv") || die "$csv: no interface rows"
+  meta="$DIR/labels.json"
+  [[ -f $meta ]] || die "$meta: missing (sem2mesh writes it)"
+  zoom=$(awk -F, -v w="$(jget width_px "$meta")" -v h="$(jget height_px "$meta")" -v px="$(jget pixel_size "$meta")" \
+    'NR > 1 && $3 > m { m = $3 } END { printf "0,%.3f,%.3f,%.3f", (m + 5e-7) * 1e6, w * px * 1e6, h * px * 1e6 }' "$csv")
+  geometry_words="SEM image through sem2mesh: $(jget source "$meta"), $(jget width_px "$meta") x $(jget height_px "$meta") px of $(jget pixel_size "$meta") m"
+else
+  die "GEOMETRY=$GEOMETRY: expected reference-cell or sem"
+fi
+
+tmp=$(mktemp "$DIR/.scene.XXXXXX")
+trap 'rm -f "$tmp"' EXIT
+sed -e "s|@PACKING@|packing.h5|" -e "s|@CALIBRATION@|$(rel "$ROOT/data/calibration/rcp_s0.3.json")|" \
+    -e "s|@MATERIALS@|$(rel "$ROOT/data/materials/tbc_paper.toml")|" -e "s|@SYMMETRY@|$SYMMETRY|g" -e "s|@RIGHT@|$RIGHT|" \
+    -e "s|@SOLVER@|$SOLVER|" -e "s|@STEP_TOLERANCE@|$STEP_TOLERANCE|" "$ROOT/data/scenes/tbc_cycle.toml.in" |
+  awk -v t="$temperature" '$0 == "@TEMPERATURE@" { print t; next } { print }' > "$tmp"
+{
+  echo
+  echo "[output]"
+  echo "times = [$times]"
+  echo
+  echo "# Effects (EFFECTS = $EFFECTS; docs/effects.md)"
+  for e in "${effects[@]}"; do
+    [[ -z $e ]] && continue
+    echo "[effects.$e]"
+    [[ $e == norton_creep ]] && echo "plane = \"$PLANE\""
+  done
+  echo
+  echo "# Probes: the mean over the particles of the layer within the radius (docs/formats.md)"
+  while read -r name layer x y; do
+    printf '[[probe]]\nname = "%s"\nx = %s\ny = %s\nlayer = "%s"\nradius = %s\n' "$name" "$x" "$y" "$layer" "$PROBE_RADIUS"
+  done <<< "$probes"
+} >> "$tmp"
+if ! cmp -s "$tmp" "$DIR/scene.toml"; then mv "$tmp" "$DIR/scene.toml"; fi
+echo "A=$A,B=$B,C=$C,D=$D" > "$DIR/points"
+echo "$zoom" > "$DIR/zoom"
+
+# run.json: the run in words (copied into report.json's `run`).
+json_list() { local s="" e; for e in "$@"; do [[ -n $e ]] && s+="${s:+, }\"$e\""; done; echo "[$s]"; }
+cat > "$DIR/run.json" <<EOF
+{
+  "name": "${NAME:-$(basename "$DIR")}",
+  "geometry": "$geometry_words",
+  "particles_requested": ${PARTICLES:-0},
+  "seed": ${SEED:-1},
+  "packing_edges": "${EDGES:-cut}",
+  "effects": $(json_list "${effects[@]}"),
+  "plane": "$PLANE",
+  "solver": "$SOLVER",
+  "bc": "bottom, left: $SYMMETRY; right: $RIGHT; top free",
+  "dwell_seconds": $DWELL,
+  "cycle_points": "A=$A, B=$B, C=$C, D=$D s",
+  "probe_radius": $PROBE_RADIUS,
+  "step_tolerance": $STEP_TOLERANCE,
+  "output_times": $(echo "$times" | awk -F, '{ print NF }')
+}
+EOF
