@@ -1,8 +1,9 @@
 // The quasi-static time loop: hook lists built once, equilibrium by the implicit solver, Heun's
 // method with an embedded Euler error estimate for the rate states (creep), automatic splitting
-// of every output interval under the effects' stable-step bounds. Section changes below the
-// refactorisation threshold reuse the old factor with iterative refinement
-// (u <- u + K_old^-1 r, r = f_ext + f_int(u) with the new sections).
+// of every output interval under the effects' stable-step bounds, the error tolerance and a
+// largest temperature change per step.
+// Section changes below the refactorisation threshold (moduli with temperature) reuse the old
+// factor as the preconditioner of conjugate gradients, until that costs more than refactorising.
 #include "tbc/effects/time_loop.hpp"
 
 #include <algorithm>
@@ -33,23 +34,30 @@ class Equilibrium {
     if (ctx_.sections_changed) {
       ctx_.sections_changed = false;
       double change = 0;
-      for (std::size_t k = 0; k < lat_.bonds.size(); ++k)
-        change = std::max(change, std::abs(lat_.bonds[k].section.E - E_factored_[k]) / E_factored_[k]);
-      if (change > ctx_.refactor_threshold) {
-        solver_->refactorise();
-        remember_moduli();
-        ++rep_.factorisations;
-        stale_ = false;
-      } else {
-        stale_ = change > 0 || stale_;
+      std::size_t changed = 0;
+      for (std::size_t k = 0; k < lat_.bonds.size(); ++k) {
+        const double c = std::abs(lat_.bonds[k].section.E - E_factored_[k]) / E_factored_[k];
+        change = std::max(change, c);
+        changed += c > 0;
       }
+      // The old factor serves as the preconditioner of conjugate gradients while the change is
+      // small (temperature-dependent moduli: a few iterations); a large change (oxide growth
+      // turns TC into TGO, E x 25 on its bonds) refactorises: measured on the reference cell,
+      // CG needs tens of iterations per solve there, dearer than a factorisation at any size.
+      if (change > ctx_.refactor_threshold) refactorise();
+      else stale_ = changed > 0 || stale_;
     }
+    if (stale_ && refactor_next_) refactorise();
     const double a = load_.factor(t);
     std::vector<double> f(load_.f_unit.size());
     for (std::size_t d = 0; d < f.size(); ++d) f[d] = a * load_.f_unit[d];
     u_ = solver_->solve(f, a);
     ++rep_.solves;
-    if (stale_) refine(f);
+    if (stale_ && !conjugate_gradients(f)) {
+      refactorise();
+      u_ = solver_->solve(f, a);
+      ++rep_.solves;
+    }
     internal_forces(lat_, u_, Kinematics::kLinear, fint_, &bond_forces_);
     // Small strain, as the linear solver: Zhou's branch vectors in the reference configuration
     // (with x0 + u a 2 % creep elongation alone would raise sigma_xx by 2 % at constant load).
@@ -68,26 +76,80 @@ class Equilibrium {
     E_factored_.resize(lat_.bonds.size());
     for (std::size_t k = 0; k < lat_.bonds.size(); ++k) E_factored_[k] = lat_.bonds[k].section.E;
   }
-  void refine(const std::vector<double>& f) {
-    // solve(x, 0) returns K_old^-1 (x + f_eig) on the free DOFs, f_eig = f_int(0): pass r - f_eig.
-    std::vector<double> zero(lat_.dofs(), 0.0), f_eig, res;
-    internal_forces(lat_, zero, Kinematics::kLinear, f_eig);
-    for (int it = 0; it < 100; ++it) {
-      internal_forces(lat_, u_, Kinematics::kLinear, res);
-      for (std::size_t d = 0; d < res.size(); ++d) res[d] += f[d] - f_eig[d];
-      const std::vector<double> du = solver_->solve(res, 0.0);
-      ++rep_.solves;
-      ++rep_.refinement_iterations;
-      double dmax = 0, umax = 0;
-      for (std::size_t d = 0; d < du.size(); ++d) {
-        u_[d] += du[d];
-        dmax = std::max(dmax, std::abs(du[d]));
-        umax = std::max(umax, std::abs(u_[d]));
-      }
-      if (dmax <= opt_.refinement_tolerance * umax) return;
+  void refactorise() {
+    solver_->refactorise();
+    remember_moduli();
+    ++rep_.factorisations;
+    stale_ = false;
+    refactor_next_ = false;
+  }
+
+  /// Conjugate gradients on the reduced system with the current sections, from the solution of
+  /// the old factor, preconditioned by the old factor. False if it needs more than kMaxCg
+  /// iterations. Products: K p = f_int(0) - f_int(p) (the lattice is affine in u).
+  bool conjugate_gradients(const std::vector<double>& f) {
+    const std::size_t nr = std::size_t(map_.reduced);
+    if (rep_dof_.size() != nr) {  // one full DOF per reduced unknown, to read reduced values off
+      rep_dof_.assign(nr, 0);
+      for (std::size_t d = map_.index.size(); d-- > 0;)
+        if (map_.index[d] >= 0) rep_dof_[std::size_t(map_.index[d])] = d;
     }
-    throw NumericalError("iterative refinement with the reused factor did not converge in 100 iterations; "
-                         "lower refactor_threshold");
+    std::vector<double> zero(lat_.dofs(), 0.0), f_eig, full, tmp;
+    internal_forces(lat_, zero, Kinematics::kLinear, f_eig);
+    auto precondition = [&](const std::vector<double>& r, std::vector<double>& z) {
+      // solve(g, 0) returns K_old^-1 restrict(g + f_eig): put r on one DOF of each unknown
+      std::vector<double> g(lat_.dofs(), 0.0);
+      for (std::size_t k = 0; k < nr; ++k) g[rep_dof_[k]] = r[k];
+      for (std::size_t d = 0; d < g.size(); ++d) g[d] -= f_eig[d];
+      const std::vector<double> zf = solver_->solve(g, 0.0);
+      ++rep_.solves;
+      z.resize(nr);
+      for (std::size_t k = 0; k < nr; ++k) z[k] = zf[rep_dof_[k]];
+    };
+    auto dot = [](const std::vector<double>& a, const std::vector<double>& b) {
+      double s = 0;
+      for (std::size_t k = 0; k < a.size(); ++k) s += a[k] * b[k];
+      return s;
+    };
+    // r = restrict(f + f_int(u)) with the new sections
+    internal_forces(lat_, u_, Kinematics::kLinear, full);
+    for (std::size_t d = 0; d < full.size(); ++d) full[d] += f[d];
+    std::vector<double> r, z, p, Ap, x(nr, 0.0);
+    restrict_to(map_, full, r);
+    precondition(r, z);
+    p = z;
+    double rz = dot(r, z);
+    double umax = 0;
+    for (double v : u_) umax = std::max(umax, std::abs(v));
+    for (int it = 0; it < kMaxCg; ++it) {
+      expand(map_, p, 0.0, full);
+      internal_forces(lat_, full, Kinematics::kLinear, tmp);
+      for (std::size_t d = 0; d < tmp.size(); ++d) tmp[d] = f_eig[d] - tmp[d];
+      restrict_to(map_, tmp, Ap);
+      const double pAp = dot(p, Ap);
+      if (!(pAp > 0)) break;
+      const double alpha = rz / pAp;
+      double dmax = 0;
+      for (std::size_t k = 0; k < nr; ++k) {
+        x[k] += alpha * p[k];
+        r[k] -= alpha * Ap[k];
+        dmax = std::max(dmax, std::abs(alpha * p[k]));
+      }
+      ++rep_.refinement_iterations;
+      if (dmax <= opt_.refinement_tolerance * umax || rz == 0) {
+        expand(map_, x, 0.0, full);
+        for (std::size_t d = 0; d < u_.size(); ++d) u_[d] += full[d];
+        // Once CG costs more than a factorisation would, the next change refactorises.
+        const auto& tm = solver_->timings();
+        refactor_next_ = double(it + 1) * tm.solve > tm.factorisation;
+        return true;
+      }
+      precondition(r, z);
+      const double rz_new = dot(r, z);
+      for (std::size_t k = 0; k < nr; ++k) p[k] = z[k] + (rz_new / rz) * p[k];
+      rz = rz_new;
+    }
+    return false;
   }
 
   Lattice& lat_;
@@ -97,8 +159,10 @@ class Equilibrium {
   const TimeLoopOptions& opt_;
   TimeLoopReport& rep_;
   std::unique_ptr<ImplicitSolver> solver_;
+  static constexpr int kMaxCg = 60;
   std::vector<double> E_factored_;
-  bool stale_ = false;
+  std::vector<std::size_t> rep_dof_;
+  bool stale_ = false, refactor_next_ = false;
   std::vector<double> u_, fint_, zero_;
   std::vector<BondForces> bond_forces_;
   ParticleStress stress_;
@@ -227,8 +291,10 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
         rate_now = rate_now || e->rate_active(ctx, history(t)) || e->rate_active(ctx, history(t + dt));
       if (rate_now) {
         const double dt_stable = stable_step();
-        if (!(dt_try > 0)) dt_try = dt_stable;
+        if (!(dt_try > 0)) dt_try = std::isfinite(dt_stable) ? dt_stable : dt;
         dt = std::min({dt, dt_try, dt_stable});
+        const double dT = std::abs(history(t + dt) - history(t));  // T is linear over the increment
+        if (dT > opt.max_temperature_step) dt *= opt.max_temperature_step / dT;
         if (t + dt > t_end - 1e-9 * dt) dt = t_end - t;  // no sliver before a break point
         rates(k1);
         const std::vector<double> y0 = y;
@@ -236,6 +302,7 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
           if (dt < opt.min_step)
             throw NumericalError("time loop: step " + fmt(dt) + " s at t = " + fmt(t) +
                                  " s is below min_step (error control cannot meet the tolerance)");
+          // Heun with the embedded Euler step as the error estimate.
           const double t1 = t + dt;
           set_temperature(t1);
           for (std::size_t q = 0; q < n_state; ++q) y_try[q] = y0[q] + dt * k1[q];

@@ -18,10 +18,17 @@ TgoGrowth::TgoGrowth(const EffectParams& p) : params_(p) {
   K_ = p.number("growth_constant");
   onset_ = p.number("onset_temperature");
   t0_ = p.number("initial_exposure");
+  batch_ = p.number("conversion_step");
 }
 
 std::vector<ParamSpec> TgoGrowth::schema() {
-  std::vector<ParamSpec> s(3);
+  std::vector<ParamSpec> s(4);
+  s[3].key = "conversion_step";
+  s[3].unit = "-";
+  s[3].min = 0;
+  s[3].default_number = 0.5;
+  s[3].doc = "convert in batches, each time h has grown by this times the mean particle radius "
+             "(and when oxidation stops); 0: at every increment";
   s[0].key = "growth_constant";
   s[0].unit = "m s^-0.5";
   s[0].min = 0;
@@ -102,6 +109,11 @@ void TgoGrowth::end_increment(EffectContext& ctx, double t0, double t1) {
   last_t_ = t1;
   h_ = thickening(t_ox_);
   Lattice& lat = *ctx.lattice;
+  // Batches: every conversion changes the stiffness (a refactorisation); the particle size
+  // resolves the oxide front to about a radius anyway. Flushed when oxidation stops.
+  const bool oxidising = Tb >= onset_;
+  if (oxidising && h_ - h_batch_ < batch_ * lat.mean_radius) return;
+  h_batch_ = h_;
   const double T = ctx.temperature;
   std::size_t now = 0;
   while (next_ < order_.size() && distance_[order_[next_]] <= h_) {

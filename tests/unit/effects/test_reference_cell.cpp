@@ -63,7 +63,14 @@ TEST(ReferenceCell, FourEffectsOverTheThermalCycle) {
   EXPECT_TRUE(finite);
   EXPECT_EQ(converted[0], 0u);                // no oxidation during heating (T < 1100 degC)
   EXPECT_GT(converted[2], converted[1]);      // growth continues through the dwell
-  EXPECT_EQ(converted[3], converted[2]);      // and stops on cooling
+  // Conversions come in batches (conversion_step, half a mean radius of growth) and the last one
+  // when oxidation stops, on cooling: at D exactly the TC particles within h(10 h) are oxide.
+  const auto* growth = dynamic_cast<const TgoGrowth*>(fx[3].get());
+  const double h_end = growth->thickening(36000.0);
+  std::size_t within = 0;
+  for (double d : growth->distance()) within += d >= 0 && d <= h_end;
+  EXPECT_EQ(converted[3], within);
+  EXPECT_LE(converted[2], within);
   EXPECT_LT(bc_vm[2], 0.5 * bc_vm[0]);        // creep relaxes the BC (tau ~ 1 min) during the 10 h
   EXPECT_GT(bc_vm[3], bc_vm[2]);              // cooling builds stress again
 }

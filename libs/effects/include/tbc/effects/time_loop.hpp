@@ -38,13 +38,17 @@ struct TimeLoopFrame {
 
 struct TimeLoopOptions {
   std::vector<double> output_times;  ///< strictly increasing, >= 0 [s]; 0 gives the initial state
-  double tolerance = 1e-3;           ///< error per step of the rate states / their scale (Heun vs Euler)
+  double tolerance = 1e-3;           ///< error per step of the rate states / their scale (2nd vs 1st order)
   double first_step = 0;             ///< first trial step [s]; 0: the stable-step bound
   double min_step = 1e-9;            ///< NumericalError below this step [s]
   std::size_t max_steps = 10000000;  ///< NumericalError beyond this number of steps
   /// Largest increment without rate states [s] (increments end at the temperature table points
   /// and output times anyway); also caps rate steps.
   double max_increment = std::numeric_limits<double>::infinity();
+  /// Largest temperature change [degC] of an increment in which a rate state is active. The error
+  /// estimate sees the rates at the two ends of a step only: a step across a whole cooling ramp
+  /// starts relaxed (rate 0) and ends below the creep onset (rate 0), and would pass unseen.
+  double max_temperature_step = 25;
   double refinement_tolerance = 1e-11;  ///< |du|_inf / |u|_inf of iterative refinement
   std::function<void(const TimeLoopFrame&)> on_output;  ///< called at every output time
 };
