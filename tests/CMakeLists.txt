@@ -51,3 +51,13 @@ add_test(NAME cli.pack.warns_thin_oxide
          COMMAND $<TARGET_FILE:pack> --reference-cell --particles 150 -o ${CMAKE_CURRENT_BINARY_DIR}/thin_oxide.h5)
 set_tests_properties(cli.pack.warns_thin_oxide PROPERTIES LABELS cli
                      PASS_REGULAR_EXPRESSION "warning: the TGO is .* less than three particle diameters")
+
+# The main job end to end, reduced (pipelines/tbc reference-cell, 1500 discs, 10 min dwell; about
+# 15 s on one core): report.json keeps the keys scripts rely on (tests/pipeline/check_report.cpp).
+add_executable(check_report pipeline/check_report.cpp)
+target_link_libraries(check_report PRIVATE nlohmann_json::nlohmann_json)
+add_test(NAME pipeline.tbc.reference_cell_small
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/tbc_small.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} $<TARGET_FILE:check_report>)
+set_tests_properties(pipeline.tbc.reference_cell_small PROPERTIES LABELS pipeline TIMEOUT 300
+                     RESOURCE_LOCK pipelines_tbc_out)

@@ -68,7 +68,7 @@ P6 TC 6e-6 16.3e-6"
 elif [[ $GEOMETRY == sem ]]; then
   csv="$DIR/labels_interfaces.csv"
   [[ -f $csv ]] || die "$csv: missing (sem2mesh writes it)"
-  probes=$(awk -F, 'NR > 1 { if (!seen || $2 > pb) { pb = $2; xp = $1; tp = $3 } if (!seen || $2 < vb) { vb = $2; xv = $1; tv = $3 } seen = 1 }
+  probes=$(awk -F, '$1 ~ /^[-+0-9.eE]+$/ { if (!seen || $2 > pb) { pb = $2; xp = $1; tp = $3 } if (!seen || $2 < vb) { vb = $2; xv = $1; tv = $3 } seen = 1 }
     END { if (!seen) exit 1
           printf "P1 BC %.6g %.6g\nP2 BC %.6g %.6g\n", xp, pb - 3e-7, xv, vb - 3e-7
           printf "P3 TGO %.6g %.6g\nP4 TGO %.6g %.6g\n", xp, (pb + tp) / 2, xv, (vb + tv) / 2
@@ -76,7 +76,7 @@ elif [[ $GEOMETRY == sem ]]; then
   meta="$DIR/labels.json"
   [[ -f $meta ]] || die "$meta: missing (sem2mesh writes it)"
   zoom=$(awk -F, -v w="$(jget width_px "$meta")" -v h="$(jget height_px "$meta")" -v px="$(jget pixel_size "$meta")" \
-    'NR > 1 && $3 > m { m = $3 } END { printf "0,%.3f,%.3f,%.3f", (m + 5e-7) * 1e6, w * px * 1e6, h * px * 1e6 }' "$csv")
+    '$1 ~ /^[-+0-9.eE]+$/ && $3 > m { m = $3 } END { printf "0,%.3f,%.3f,%.3f", (m + 5e-7) * 1e6, w * px * 1e6, h * px * 1e6 }' "$csv")
   geometry_words="SEM image through sem2mesh: $(jget source "$meta"), $(jget width_px "$meta") x $(jget height_px "$meta") px of $(jget pixel_size "$meta") m"
 else
   die "GEOMETRY=$GEOMETRY: expected reference-cell or sem"
