@@ -8,8 +8,8 @@
 //     fem-probes       reads CalculiX's .dat and writes the stress histories at the probes P1..P6
 //                      and their values at the cycle points A..D (docs/formats.md, fem probe JSON).
 //     fem-convergence  compares fem_probes files of a mesh refinement (relative changes).
-//     vtk, map, plot, table, values, halo: a run's results (ParaView files, PNG maps and plots,
-//                      tables); usage and sample runs in results_commands.cpp.
+//     vtk, map, plot, table, values, halo, report: a run's results (ParaView files, PNG maps and plots,
+//                      tables, the thermal-cycle report); usage and sample runs in results_commands.cpp.
 //
 // Usage:
 //   post fem-deck --reference-cell --materials M.toml --element-size H [--no-creep] [--plane stress|strain]
@@ -187,7 +187,7 @@ int post_main(int argc, char** argv) {
   conv->add_option("--by", c.by, "the refined model parameter")->check(CLI::IsMember({"element_size", "cetol"}))->capture_default_str();
   conv->add_option("-o,--output", c.output, "convergence JSON")->required();
 
-  tbc::ResultsCommands results(app);  // vtk, map, plot, table, values, halo
+  tbc::ResultsCommands results(app);  // vtk, map, plot, table, values, halo, report
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

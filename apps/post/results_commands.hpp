@@ -1,4 +1,4 @@
-// The results subcommands of `post` (vtk, map, plot, table, values, halo): their CLI11 wiring,
+// The results subcommands of `post` (vtk, map, plot, table, values, halo, report): their CLI11 wiring,
 // kept out of main.cpp; the work is done by libs/post.
 #pragma once
 #include <CLI/CLI.hpp>
