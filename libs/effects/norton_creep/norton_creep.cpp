@@ -111,7 +111,7 @@ void NortonCreep::rate(const EffectContext& ctx, std::vector<double>& r) const {
   }
 }
 
-double NortonCreep::stable_step(const EffectContext& ctx) const {
+double NortonCreep::spectral_radius(const EffectContext& ctx) const {
   const ParticleStress& st = *ctx.stress;
   const double T = ctx.temperature;
   double rate_max = 0;  // largest 1 / tau
@@ -124,6 +124,11 @@ double NortonCreep::stable_step(const EffectContext& ctx) const {
     const double Ep = m.E(T) / (1.0 - m.nu(T));
     rate_max = std::max(rate_max, n * (2.0 * factor_ / 3.0) * m.norton_B(T) * sn1 * Ep);
   }
+  return rate_max;
+}
+
+double NortonCreep::stable_step(const EffectContext& ctx) const {
+  const double rate_max = spectral_radius(ctx);
   return rate_max > 0 ? safety_ / rate_max : std::numeric_limits<double>::infinity();
 }
 

@@ -29,6 +29,7 @@ class NortonCreep : public Effect {
   void set_state(EffectContext& ctx, const std::vector<double>& s) override;
   void rate(const EffectContext& ctx, std::vector<double>& r) const override;
   double stable_step(const EffectContext& ctx) const override;
+  double spectral_radius(const EffectContext& ctx) const override;
   double state_scale(const EffectContext& ctx) const override;
   bool rate_active(const EffectContext& ctx, double T) const override;
   std::vector<std::string> describe() const override;

@@ -184,6 +184,7 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
                              const TimeLoopOptions& opt) {
   Stopwatch clock;
   TimeLoopReport rep;
+  rep.integrator = opt.integrator == CreepIntegrator::kRungeKuttaChebyshev ? "rkc" : "heun";
   if (load.f_unit.size() != lat.dofs()) throw InputError("time loop: the load vector does not match the lattice");
   for (std::size_t k = 0; k < opt.output_times.size(); ++k)
     if (opt.output_times[k] < 0 || (k && !(opt.output_times[k] > opt.output_times[k - 1])))
@@ -262,6 +263,56 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
   };
   get_state(y);
 
+  // Runge-Kutta-Chebyshev, second order, damping 2/13 (Sommeijer, Shampine, Verwer 1998): s
+  // stages are stable for dt rho <= 0.653 (s^2 - 1), so s grows as the square root of the step
+  // over the relaxation time and any step is stable; embedded error estimate of the paper.
+  const bool rkc = opt.integrator == CreepIntegrator::kRungeKuttaChebyshev;
+  constexpr int kMaxStages = 64;
+  auto rkc_largest_step = [&](double rho) {
+    return rho > 0 ? double(kMaxStages * kMaxStages - 1) / (1.54 * rho) : std::numeric_limits<double>::infinity();
+  };
+  std::vector<double> Y1(n_state), Y2(n_state), Yj(n_state), F(n_state);
+  auto rkc_step = [&](double t0, double h, double rho, const std::vector<double>& y0) {
+    const int stages = std::clamp(1 + int(std::sqrt(1.0 + 1.54 * h * rho)), 2, kMaxStages);
+    const double w0 = 1.0 + (2.0 / 13.0) / double(stages * stages);
+    std::vector<double> T(stages + 1), dT(stages + 1), d2T(stages + 1), b(stages + 1), c(stages + 1);
+    T[0] = 1, T[1] = w0, dT[0] = 0, dT[1] = 1, d2T[0] = 0, d2T[1] = 0;
+    for (int j = 2; j <= stages; ++j) {
+      T[j] = 2 * w0 * T[j - 1] - T[j - 2];
+      dT[j] = 2 * T[j - 1] + 2 * w0 * dT[j - 1] - dT[j - 2];
+      d2T[j] = 4 * dT[j - 1] + 2 * w0 * d2T[j - 1] - d2T[j - 2];
+    }
+    const double w1 = dT[stages] / d2T[stages];
+    for (int j = 2; j <= stages; ++j) b[j] = d2T[j] / (dT[j] * dT[j]), c[j] = w1 * d2T[j] / dT[j];
+    b[0] = b[1] = b[2];
+    c[0] = 0, c[1] = c[2] / dT[2];
+    const double mu1 = b[1] * w1;
+    for (std::size_t q = 0; q < n_state; ++q) Y2[q] = y0[q], Y1[q] = y0[q] + mu1 * h * k1[q];
+    for (int j = 2; j <= stages; ++j) {
+      const double ts = t0 + c[j - 1] * h;
+      set_temperature(ts);
+      set_state(Y1);
+      eq.solve(ts);
+      rates(F);
+      const double mu = 2 * b[j] * w0 / b[j - 1], nu = -b[j] / b[j - 2], mut = 2 * b[j] * w1 / b[j - 1];
+      const double gamt = -(1.0 - b[j - 1] * T[j - 1]) * mut;
+      for (std::size_t q = 0; q < n_state; ++q)
+        Yj[q] = (1 - mu - nu) * y0[q] + mu * Y1[q] + nu * Y2[q] + mut * h * F[q] + gamt * h * k1[q];
+      std::swap(Y2, Y1);
+      std::swap(Y1, Yj);
+    }
+    y = Y1;  // Y_s
+    set_temperature(t0 + h);
+    set_state(y);
+    eq.solve(t0 + h);
+    rates(F);
+    double emax = 0;
+    for (std::size_t q = 0; q < n_state; ++q)
+      emax = std::max(emax, std::abs((12.0 * (y0[q] - y[q]) + 6.0 * h * (k1[q] + F[q])) / 15.0));
+    rep.stages += std::size_t(stages);
+    return emax / (opt.tolerance * scale());
+  };
+
   double t = 0;
   eq.solve(t);
   auto output = [&](double time) {
@@ -290,7 +341,7 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
       for (Effect* e : on_rate)
         rate_now = rate_now || e->rate_active(ctx, history(t)) || e->rate_active(ctx, history(t + dt));
       if (rate_now) {
-        const double dt_stable = stable_step();
+        const double dt_stable = rkc ? std::numeric_limits<double>::infinity() : stable_step();
         if (!(dt_try > 0)) dt_try = std::isfinite(dt_stable) ? dt_stable : dt;
         dt = std::min({dt, dt_try, dt_stable});
         const double dT = std::abs(history(t + dt) - history(t));  // T is linear over the increment
@@ -298,10 +349,26 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
         if (t + dt > t_end - 1e-9 * dt) dt = t_end - t;  // no sliver before a break point
         rates(k1);
         const std::vector<double> y0 = y;
+        double rho = 0;  // RKC: spectral radius bound at y0, with a margin of 2 for the bound itself
+        if (rkc) {
+          for (Effect* e : on_rate) rho = std::max(rho, 2.0 * e->spectral_radius(ctx));
+          dt = std::min(dt, rkc_largest_step(rho));
+          if (t + dt > t_end - 1e-9 * dt) dt = t_end - t;
+        }
         for (;;) {
           if (dt < opt.min_step)
             throw NumericalError("time loop: step " + fmt(dt) + " s at t = " + fmt(t) +
                                  " s is below min_step (error control cannot meet the tolerance)");
+          if (rkc) {
+            err = rkc_step(t, dt, rho, y0);
+            if (std::isfinite(err) && err <= 1.0) break;
+            ++rep.rejected;
+            dt *= std::isfinite(err) ? std::max(0.1, 0.8 / std::cbrt(err)) : 0.1;
+            set_temperature(t);
+            set_state(y0);
+            eq.solve(t);
+            continue;
+          }
           // Heun with the embedded Euler step as the error estimate.
           const double t1 = t + dt;
           set_temperature(t1);
@@ -323,15 +390,19 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
           set_state(y0);
           eq.solve(t);  // stress at t again (k1 stays valid)
         }
-        set_state(y);
-        dt_try = dt * std::min(2.0, 0.9 / std::sqrt(std::max(err, 1e-4)));
+        if (rkc) {
+          dt_try = dt * std::min(5.0, 0.8 / std::cbrt(std::max(err, 1e-6)));
+        } else {
+          set_state(y);
+          dt_try = dt * std::min(2.0, 0.9 / std::sqrt(std::max(err, 1e-4)));
+        }
       } else {
         set_temperature(t + dt);
       }
       const double t0 = t;
       t = (t_end - (t + dt) < 1e-12 * std::max(1.0, t_end)) ? t_end : t + dt;
       ctx.time = t;
-      eq.solve(t);
+      if (!(rkc && rate_now)) eq.solve(t);  // an RKC step ends at its equilibrium already
       if (!on_incr.empty()) {
         ctx.geometry_changed = false;
         for (Effect* e : on_incr) e->end_increment(ctx, t0, t);
@@ -369,6 +440,8 @@ nlohmann::json summary_json(const TimeLoopReport& r) {
   j["factorisations"] = r.factorisations;
   j["solves"] = r.solves;
   j["refinement_iterations"] = r.refinement_iterations;
+  j["integrator"] = r.integrator;
+  j["stages"] = r.stages;
   j["notes"] = r.notes;
   j["wall_seconds"] = r.wall_seconds;
   return j;

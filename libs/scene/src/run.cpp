@@ -165,6 +165,7 @@ nlohmann::json run_scene_with_effects(const Scene& scene, Lattice& lat, const Do
   TimeLoopOptions opt;
   opt.output_times = scene.output_times;
   opt.tolerance = scene.step_tolerance;
+  opt.integrator = scene.creep_integrator == "heun" ? CreepIntegrator::kHeun : CreepIntegrator::kRungeKuttaChebyshev;
   opt.on_output = [&](const TimeLoopFrame& fr) {
     auto fields = frame_fields(*fr.u, *fr.stress);
     probes.record(fr.time, fields, lat.layer, fr.temperature);

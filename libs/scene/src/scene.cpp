@@ -254,8 +254,9 @@ Scene read_scene(const std::filesystem::path& path) {
   }
   if (const toml::table* t = root["solver"].as_table()) {
     const std::string p = "[solver] ";
-    c.check_keys(*t, p, {"type", "kinematics", "tolerance", "safety", "max_steps", "step_tolerance"});
+    c.check_keys(*t, p, {"type", "kinematics", "tolerance", "safety", "max_steps", "step_tolerance", "creep_integrator"});
     if (t->contains("step_tolerance")) s.step_tolerance = c.number(*t, p, "step_tolerance", true);
+    if (t->contains("creep_integrator")) s.creep_integrator = c.string(*t, p, "creep_integrator", {"rkc", "heun"});
     if (t->contains("type")) s.solver = c.string(*t, p, "type", {"implicit", "explicit"});
     if (t->contains("kinematics"))
       s.kinematics = c.string(*t, p, "kinematics", {"linear", "corotational"}) == "linear" ? Kinematics::kLinear

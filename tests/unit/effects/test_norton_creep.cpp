@@ -180,6 +180,8 @@ TEST(NortonCreep, ZeroStressGivesZeroRateAndNoNaN) {
 }
 
 TEST(NortonCreep, TenHourDwellInOneIntervalIsSplitAndReported) {
+  for (const CreepIntegrator integrator : {CreepIntegrator::kRungeKuttaChebyshev, CreepIntegrator::kHeun}) {
+  SCOPED_TRACE(integrator == CreepIntegrator::kHeun ? "heun" : "rkc");
   Small s;
   const DofMap map = make_dof_map(s.lat, {{BcKind::kSymmetry, "left", {}, {}, {}, {}},
                                           {BcKind::kPrescribed, "nearest:0,5e-6", {}, {}, 0.0, {}}});
@@ -188,6 +190,7 @@ TEST(NortonCreep, TenHourDwellInOneIntervalIsSplitAndReported) {
   std::vector<std::unique_ptr<Effect>> fx;
   fx.push_back(make_effect("norton_creep", "tolerance = 1e-3"));
   TimeLoopOptions opt;
+  opt.integrator = integrator;
   opt.output_times = {36000};  // one interval for the whole dwell
   double exx = 0;
   opt.on_output = [&](const TimeLoopFrame& f) {
@@ -195,8 +198,16 @@ TEST(NortonCreep, TenHourDwellInOneIntervalIsSplitAndReported) {
   };
   const auto rep = run_time_loop(s.lat, map, s.mats, s.micro, load, TemperatureHistory::constant(1100), fx, opt);
   std::printf("%zu steps (%zu rejected): %s\n", rep.steps, rep.rejected, rep.notes.empty() ? "" : rep.notes[0].c_str());
-  // tau = 1 / (B E') ~ 63 s: the 36000 s interval must be split into hundreds of steps.
-  EXPECT_GT(rep.steps, 100u);
+  // tau = 1 / (B E') ~ 63 s: the 36000 s interval is split (Runge-Kutta-Chebyshev: by the error
+  // tolerance, tens of steps of up to a few thousand seconds, each stable; Heun: hundreds, below
+  // safety * tau); the result must hold in both.
+  if (integrator == CreepIntegrator::kHeun) {
+    EXPECT_GT(rep.steps, 100u);
+    EXPECT_LE(rep.largest_step, 63.0);
+  } else {
+    EXPECT_GT(rep.steps, 10u);
+    EXPECT_GT(rep.largest_step, 10 * 63.0);  // far beyond the explicit stability limit
+  }
   ASSERT_EQ(rep.interval_steps.size(), 1u);
   EXPECT_EQ(rep.interval_steps[0], rep.steps);
   EXPECT_FALSE(rep.notes.empty());
@@ -216,6 +227,7 @@ TEST(NortonCreep, TenHourDwellInOneIntervalIsSplitAndReported) {
   const double sxx = 5e6 * 1e-5 * (xr - xl) / (s.lat.thickness * omega);
   EXPECT_TRUE(std::isfinite(exx));
   EXPECT_NEAR(exx, 1.11e-13 * sxx * 36000, 0.01 * 1.11e-13 * sxx * 36000);
+  }
 }
 
 TEST(NortonCreep, BelowOnsetNoCreep) {

@@ -121,6 +121,10 @@ class Effect {
   virtual void rate(const EffectContext&, std::vector<double>& /*r*/) const {}
   /// kHookRate: the largest stable explicit step at the context's state [s] (inf if none).
   virtual double stable_step(const EffectContext&) const { return std::numeric_limits<double>::infinity(); }
+  /// kHookRate: a bound of the spectral radius of d(rate)/d(state) at the context's state [1/s]
+  /// (for creep: the largest inverse relaxation time); 0 if unknown. The Runge-Kutta-Chebyshev
+  /// integrator of the time loop picks its number of stages from it, so that any step is stable.
+  virtual double spectral_radius(const EffectContext&) const { return 0.0; }
   /// kHookRate: false if the state cannot change at temperature T [degC] (creep below its onset
   /// in every layer present): the loop then takes the increment without integrating it.
   virtual bool rate_active(const EffectContext&, double /*T*/) const { return true; }

@@ -36,7 +36,12 @@ struct TimeLoopFrame {
   const std::vector<std::unique_ptr<Effect>>* effects = nullptr;
 };
 
+/// How rate states (creep) advance: Runge-Kutta-Chebyshev (stable for any step: its stages grow
+/// with the step over the relaxation time) or Heun (steps below the effects' stable_step).
+enum class CreepIntegrator { kRungeKuttaChebyshev, kHeun };
+
 struct TimeLoopOptions {
+  CreepIntegrator integrator = CreepIntegrator::kRungeKuttaChebyshev;
   std::vector<double> output_times;  ///< strictly increasing, >= 0 [s]; 0 gives the initial state
   double tolerance = 1e-3;           ///< error per step of the rate states / their scale (2nd vs 1st order)
   double first_step = 0;             ///< first trial step [s]; 0: the stable-step bound
@@ -62,6 +67,8 @@ struct TimeLoopReport {
   /// Per output interval: number of increments it was split into.
   std::vector<std::size_t> interval_steps;
   std::size_t solves = 0, factorisations = 0, refinement_iterations = 0;
+  std::string integrator;                       ///< "rkc" or "heun"
+  std::size_t stages = 0;                       ///< RKC stages in all (accepted and rejected steps)
   double smallest_step = std::numeric_limits<double>::infinity(), largest_step = 0;  ///< [s]
   double wall_seconds = 0;
   /// Human-readable lines ("output interval [0, 36000] s split into 874 steps (0.12 .. 61 s)").

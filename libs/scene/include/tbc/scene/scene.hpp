@@ -75,6 +75,7 @@ struct Scene {
   std::filesystem::path material_tables;   ///< temperature-dependent tables (libs/materials)
   TemperatureSpec temperature;
   double step_tolerance = 1e-3;            ///< effects: error per rate step / its scale
+  std::string creep_integrator = "rkc";    ///< effects: rkc (Runge-Kutta-Chebyshev) | heun
 };
 
 /// Reads and checks a scene file; InputError (file:line: key: reason) or IoError.
