@@ -21,9 +21,6 @@ NortonCreep::NortonCreep(const EffectParams& p) : params_(p) {
   factor_ = p.string("norton_form") == "paper" ? 2.0 : 1.5;
   safety_ = p.number("safety");
   tolerance_ = p.number("tolerance");
-  if (p.string("plane") == "strain")
-    throw InputError(p.source + ": [effects.norton_creep] plane = 'strain': plane-strain creep (sigma_zz tracked) "
-                     "is not implemented yet; use plane = 'stress'");
 }
 
 std::vector<ParamSpec> NortonCreep::schema() {
@@ -51,16 +48,22 @@ std::vector<ParamSpec> NortonCreep::schema() {
   s[3].key = "plane";
   s[3].type = ParamType::kString;
   s[3].unit = "-";
-  s[3].choices = {"stress", "strain"};
-  s[3].default_string = "stress";
-  s[3].doc = "2D model (plane stress; plane strain not implemented yet)";
+  s[3].choices = {"scene", "stress", "strain"};
+  s[3].default_string = "scene";
+  s[3].doc = "the scene's plane (top-level key plane); stating it here must agree with the scene";
   return s;
 }
 
 std::vector<std::string> NortonCreep::describe() const { return describe_params(schema(), params_); }
 
 void NortonCreep::init(EffectContext& ctx) {
-  strain_.assign(3 * ctx.lattice->particles(), 0.0);
+  const std::string plane = params_.string("plane");
+  if (plane != "scene" && (plane == "strain") != ctx.plane_strain)
+    throw InputError(params_.source + ": [effects.norton_creep] plane = '" + plane + "' but the scene is plane " +
+                     (ctx.plane_strain ? "strain" : "stress") + " (top-level key plane)");
+  nc_ = ctx.plane_strain ? 4 : 3;  // plane strain also tracks eps_zz^c (sigma_zz is not zero)
+  strain_.assign(nc_ * ctx.lattice->particles(), 0.0);
+  if (ctx.plane_strain) ctx.creep_ezz.assign(ctx.lattice->particles(), 0.0);
   for (std::size_t p = 0; p < ctx.lattice->particles(); ++p) {
     const MaterialTable& m = ctx.material_of(p);
     if (m.has_creep() && m.norton_n(ctx.temperature) < 1.0)
@@ -71,13 +74,23 @@ void NortonCreep::init(EffectContext& ctx) {
 void NortonCreep::set_state(EffectContext& ctx, const std::vector<double>& s) {
   strain_ = s;
   Lattice& lat = *ctx.lattice;
+  const std::size_t nc = nc_;
+  // In-plane eigenstrain the lattice sees: in plane strain the out-of-plane constraint adds
+  // nu eps_zz^c to exx and eyy (eps_zz = 0 = (szz - nu (sxx + syy)) / E + eps_th + eps_zz^c).
+  std::vector<double> add(lat.particles(), 0.0);
+  if (ctx.plane_strain)
+    for (std::size_t p = 0; p < lat.particles(); ++p) {
+      ctx.creep_ezz[p] = s[nc * p + 3];
+      add[p] = ctx.material_of(p).nu(ctx.temperature) * s[nc * p + 3];
+    }
   const std::vector<double> zero(lat.dofs(), 0.0);
   for (BeamBond& b : lat.bonds) {
+    const std::size_t i = std::size_t(b.i), j = std::size_t(b.j);
     // A mirror bond's far end is the image of j: its creep strain is j's mirrored (exy flips).
     const double flip = b.mirror >= 0 ? -1.0 : 1.0;
-    const double exx = 0.5 * (s[3 * b.i] + s[3 * b.j]);
-    const double eyy = 0.5 * (s[3 * b.i + 1] + s[3 * b.j + 1]);
-    const double exy = 0.5 * (s[3 * b.i + 2] + flip * s[3 * b.j + 2]);
+    const double exx = 0.5 * (s[nc * i] + add[i] + s[nc * j] + add[j]);
+    const double eyy = 0.5 * (s[nc * i + 1] + add[i] + s[nc * j + 1] + add[j]);
+    const double exy = 0.5 * (s[nc * i + 2] + flip * s[nc * j + 2]);
     double xj = lat.x0[b.j], yj = lat.y0[b.j];
     if (b.mirror >= 0) {
       const GhostEnd g = ghost_end(lat, b, zero);
@@ -94,34 +107,38 @@ void NortonCreep::set_state(EffectContext& ctx, const std::vector<double>& s) {
 
 void NortonCreep::rate(const EffectContext& ctx, std::vector<double>& r) const {
   const ParticleStress& st = *ctx.stress;
-  const std::size_t n = ctx.lattice->particles();
-  r.assign(3 * n, 0.0);
+  const std::size_t n = ctx.lattice->particles(), nc = nc_;
+  r.assign(nc * n, 0.0);
   const double T = ctx.temperature;
+  const std::vector<double> szz = out_of_plane_stress(ctx, st);  // 0 in plane stress
   for (std::size_t p = 0; p < n; ++p) {
     const MaterialTable& m = ctx.material_of(p);
     if (!m.creep_active(T)) continue;
-    const double sxx = st.xx[p], syy = st.yy[p], sxy = st.xy[p];
-    const double se = von_mises(sxx, syy, sxy);
+    const double sxx = st.xx[p], syy = st.yy[p], sxy = st.xy[p], sz = szz[p];
+    const double se = von_mises_3d(sxx, syy, sz, sxy);
     if (!(se > 0)) continue;  // zero stress: zero rate (and no 0^(n-1) with n < 1)
     const double c = factor_ * m.norton_B(T) * std::pow(se, m.norton_n(T) - 1.0);
-    const double mean = (sxx + syy) / 3.0;  // plane stress: sigma_zz = 0
-    r[3 * p] = c * (sxx - mean);
-    r[3 * p + 1] = c * (syy - mean);
-    r[3 * p + 2] = c * sxy;
+    const double mean = (sxx + syy + sz) / 3.0;
+    r[nc * p] = c * (sxx - mean);
+    r[nc * p + 1] = c * (syy - mean);
+    r[nc * p + 2] = c * sxy;
+    if (nc == 4) r[nc * p + 3] = c * (sz - mean);
   }
 }
 
 double NortonCreep::spectral_radius(const EffectContext& ctx) const {
   const ParticleStress& st = *ctx.stress;
   const double T = ctx.temperature;
+  const std::vector<double> szz = out_of_plane_stress(ctx, st);
   double rate_max = 0;  // largest 1 / tau
   for (std::size_t p = 0; p < ctx.lattice->particles(); ++p) {
     const MaterialTable& m = ctx.material_of(p);
     if (!m.creep_active(T)) continue;
     const double n = m.norton_n(T);
-    const double se = von_mises(st.xx[p], st.yy[p], st.xy[p]);
+    const double se = von_mises_3d(st.xx[p], st.yy[p], szz[p], st.xy[p]);
     const double sn1 = n == 1.0 ? 1.0 : std::pow(se, n - 1.0);
-    const double Ep = m.E(T) / (1.0 - m.nu(T));
+    // plane stress: the biaxial modulus; plane strain: the constrained one E / (1 - 2 nu) bounds it
+    const double Ep = m.E(T) / (ctx.plane_strain ? 1.0 - 2.0 * m.nu(T) : 1.0 - m.nu(T));
     rate_max = std::max(rate_max, n * (2.0 * factor_ / 3.0) * m.norton_B(T) * sn1 * Ep);
   }
   return rate_max;
@@ -145,12 +162,13 @@ double NortonCreep::state_scale(const EffectContext& ctx) const {
   // The larger of the creep strain reached and the elastic strain of the stress: a step's error
   // is measured against what the creep strain is, or is about to become.
   const ParticleStress& st = *ctx.stress;
+  const std::vector<double> szz = out_of_plane_stress(ctx, st);
   double s = 0;
+  for (double e : strain_) s = std::max(s, std::abs(e));
   for (std::size_t p = 0; p < ctx.lattice->particles(); ++p) {
-    s = std::max({s, std::abs(strain_[3 * p]), std::abs(strain_[3 * p + 1]), std::abs(strain_[3 * p + 2])});
     const MaterialTable& m = ctx.material_of(p);
     if (m.creep_active(ctx.temperature))
-      s = std::max(s, von_mises(st.xx[p], st.yy[p], st.xy[p]) / m.E(ctx.temperature));
+      s = std::max(s, von_mises_3d(st.xx[p], st.yy[p], szz[p], st.xy[p]) / m.E(ctx.temperature));
   }
   return s;
 }
@@ -160,7 +178,7 @@ std::array<double, 3> NortonCreep::mean_strain(const Lattice& lat, const std::ve
   double area = 0;
   auto add = [&](std::size_t p) {
     const double w = lat.radius[p] * lat.radius[p];  // Omega_i = pi r^2 / phi: same weights
-    for (int c = 0; c < 3; ++c) m[std::size_t(c)] += w * strain_[3 * p + std::size_t(c)];
+    for (std::size_t c = 0; c < 3; ++c) m[c] += w * strain_[nc_ * p + c];
     area += w;
   };
   if (ids.empty())
@@ -170,6 +188,24 @@ std::array<double, 3> NortonCreep::mean_strain(const Lattice& lat, const std::ve
   if (area > 0)
     for (auto& v : m) v /= area;
   return m;
+}
+
+void NortonCreep::frame_fields(const EffectContext& ctx, std::map<std::string, std::vector<double>>& out) const {
+  const std::size_t n = ctx.lattice->particles();
+  std::vector<double> xx(n), yy(n), xy(n), zz(n), eq(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    xx[p] = strain_[nc_ * p];
+    yy[p] = strain_[nc_ * p + 1];
+    xy[p] = strain_[nc_ * p + 2];
+    zz[p] = nc_ == 4 ? strain_[nc_ * p + 3] : -(xx[p] + yy[p]);  // incompressible creep
+    // equivalent (von Mises) strain sqrt(2/3 e:e) of the deviatoric creep strain
+    eq[p] = std::sqrt(2.0 / 3.0 * (xx[p] * xx[p] + yy[p] * yy[p] + zz[p] * zz[p] + 2.0 * xy[p] * xy[p]));
+  }
+  out["creep_exx"] = std::move(xx);
+  out["creep_eyy"] = std::move(yy);
+  out["creep_exy"] = std::move(xy);
+  out["creep_ezz"] = std::move(zz);
+  out["creep_eq"] = std::move(eq);
 }
 
 }  // namespace tbc

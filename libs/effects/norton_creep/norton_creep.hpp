@@ -1,6 +1,7 @@
 // norton_creep: per-particle Norton creep from Zhou's stress (paper eq. 6-8, conventions.md):
 //   eps_dot_c = f B(T) sigma_e^(n-1) dev(sigma),  f = 3/2 (von Mises form: uniaxial rate B sigma^n)
-//   or f = 2 (the paper's eq. 7 literally: uniaxial rate (4/3) B sigma^n), plane stress,
+//   or f = 2 (the paper's eq. 7 literally: uniaxial rate (4/3) B sigma^n); plane stress, or plane
+//   strain with sigma_zz from the constraint and eps_zz^c tracked (effect.hpp, out_of_plane_stress),
 // active only at T >= the layer's creep onset; zero where sigma_e = 0 (no NaN). A bond's creep
 // strain is the mean of its two particles'; it enters the beam as the creep displacement
 // U^c = eps_c . (x_j - x_i) (eq. 8): axial part n.U^c -> eigen_axial, transverse part t.U^c ->
@@ -33,9 +34,11 @@ class NortonCreep : public Effect {
   double state_scale(const EffectContext& ctx) const override;
   bool rate_active(const EffectContext& ctx, double T) const override;
   std::vector<std::string> describe() const override;
+  /// creep_exx, creep_eyy, creep_exy, creep_ezz (tensor components) and creep_eq (equivalent).
+  void frame_fields(const EffectContext& ctx, std::map<std::string, std::vector<double>>& out) const override;
 
   /// Creep strain of particle p: (xx, yy, xy) tensor components [-].
-  std::array<double, 3> strain(std::size_t p) const { return {strain_[3 * p], strain_[3 * p + 1], strain_[3 * p + 2]}; }
+  std::array<double, 3> strain(std::size_t p) const { return {strain_[nc_ * p], strain_[nc_ * p + 1], strain_[nc_ * p + 2]}; }
   /// Omega-weighted mean creep strain (xx, yy, xy) over `ids` (all particles if empty).
   std::array<double, 3> mean_strain(const Lattice& lat, const std::vector<std::int32_t>& ids = {}) const;
   /// Tolerance of the time integration (scene key `tolerance`).
@@ -46,7 +49,8 @@ class NortonCreep : public Effect {
   double factor_ = 1.5;     ///< f of the rate law
   double safety_ = 0.5;     ///< step <= safety * smallest relaxation time
   double tolerance_ = 1e-3;
-  std::vector<double> strain_;  ///< 3 per particle
+  std::size_t nc_ = 3;          ///< state components per particle: xx, yy, xy (+ zz in plane strain)
+  std::vector<double> strain_;  ///< nc_ per particle
 };
 
 }  // namespace tbc

@@ -13,7 +13,28 @@ double layer_beam_modulus(const EffectContext& ctx, std::uint8_t layer, double T
     throw InputError("no beam parameters (E_mu, r_mu) for layer " + std::string(layer_name(layer)));
   if (!ctx.elasticity_follows_temperature) return it->second.E_mu;
   const MaterialTable& m = ctx.materials->by_label(int(layer));
+  if (ctx.plane_strain) {  // the lattice carries E' = E / (1 - nu^2)
+    const double nu = m.nu(T), nu0 = m.nu(kReferenceTemperature);
+    return it->second.E_mu * (m.E(T) / (1 - nu * nu)) / (m.E(kReferenceTemperature) / (1 - nu0 * nu0));
+  }
   return it->second.E_mu * m.E(T) / m.E(kReferenceTemperature);
+}
+
+double effective_thermal_strain(const EffectContext& ctx, const MaterialTable& m, double T) {
+  return m.thermal_strain(T) * (ctx.plane_strain ? 1.0 + m.nu(T) : 1.0);
+}
+
+std::vector<double> out_of_plane_stress(const EffectContext& ctx, const ParticleStress& s) {
+  const std::size_t n = s.xx.size();
+  std::vector<double> zz(n, 0.0);
+  if (!ctx.plane_strain) return zz;
+  const double T = ctx.temperature;
+  for (std::size_t p = 0; p < n; ++p) {
+    const MaterialTable& m = ctx.material_of(p);
+    const double eps = (ctx.thermal_expansion ? m.thermal_strain(T) : 0.0) + (ctx.creep_ezz.empty() ? 0.0 : ctx.creep_ezz[p]);
+    zz[p] = m.nu(T) * (s.xx[p] + s.yy[p]) - m.E(T) * eps;
+  }
+  return zz;
 }
 
 void update_bond_section(EffectContext& ctx, std::size_t k, double T) {

@@ -195,6 +195,7 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
   ctx.lattice = &lat;
   ctx.materials = &materials;
   ctx.micro = micro;
+  ctx.plane_strain = opt.plane_strain;
   std::set<std::string> fields;
   for (const auto& e : effects) {
     rep.effects.push_back(e->name());
@@ -317,7 +318,7 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
   eq.solve(t);
   auto output = [&](double time) {
     if (!opt.on_output) return;
-    TimeLoopFrame fr{time, ctx.temperature, &eq.u(), &eq.stress(), &eq.bond_forces(), &effects};
+    TimeLoopFrame fr{time, ctx.temperature, &eq.u(), &eq.stress(), &eq.bond_forces(), &effects, &ctx};
     opt.on_output(fr);
   };
   const auto& breaks = history.times();
@@ -428,6 +429,17 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
   }
   rep.wall_seconds = clock.seconds();
   return rep;
+}
+
+void add_effect_fields(const TimeLoopFrame& frame, std::map<std::string, std::vector<double>>& fields) {
+  if (!frame.context) return;
+  for (const auto& e : *frame.effects) e->frame_fields(*frame.context, fields);
+  if (!frame.context->plane_strain) return;
+  const ParticleStress& s = *frame.stress;
+  std::vector<double> zz = out_of_plane_stress(*frame.context, s), vm(zz.size());
+  for (std::size_t p = 0; p < zz.size(); ++p) vm[p] = von_mises_3d(s.xx[p], s.yy[p], zz[p], s.xy[p]);
+  fields["szz"] = std::move(zz);
+  fields["von_mises"] = std::move(vm);
 }
 
 nlohmann::json summary_json(const TimeLoopReport& r) {

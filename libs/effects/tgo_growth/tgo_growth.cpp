@@ -123,7 +123,7 @@ void TgoGrowth::end_increment(EffectContext& ctx, double t0, double t1) {
     for (std::size_t k : bonds_of_[p]) {
       // Keep the half's current stress-free length: ref' (1 + eps_ox(T)) = ref (1 + eps_tc(T)).
       const BeamBond& b = lat.bonds[k];
-      const double f = (1.0 + tc.thermal_strain(T)) / (1.0 + ox.thermal_strain(T));
+      const double f = (1.0 + effective_thermal_strain(ctx, tc, T)) / (1.0 + effective_thermal_strain(ctx, ox, T));
       if (ctx.thermal_expansion && !ctx.half_reference.empty())
         for (int end = 0; end < 2; ++end)
           if ((end == 0 ? b.i : b.j) == int(p)) ctx.half_reference[k][std::size_t(end)] *= f;

@@ -20,7 +20,7 @@ double half_stress_free_length(const EffectContext& ctx, std::size_t k, int end,
   const double ref = ctx.half_reference.empty() ? 0.5 * b.length0 : ctx.half_reference[k][std::size_t(end)];
   if (!ctx.thermal_expansion) return ref;
   const MaterialTable& m = ctx.material_of(std::size_t(end == 0 ? b.i : b.j));
-  return ref * (1.0 + m.thermal_strain(T));
+  return ref * (1.0 + effective_thermal_strain(ctx, m, T));
 }
 
 void ThermalExpansion::on_temperature(EffectContext& ctx, double T) {

@@ -56,6 +56,11 @@ double von_mises(double sxx, double syy, double sxy) {
   return std::sqrt(std::max(0.0, sxx * sxx - sxx * syy + syy * syy + 3.0 * sxy * sxy));
 }
 
+double von_mises_3d(double sxx, double syy, double szz, double sxy) {
+  const double a = sxx - syy, b = syy - szz, c = szz - sxx;
+  return std::sqrt(std::max(0.0, 0.5 * (a * a + b * b + c * c) + 3.0 * sxy * sxy));
+}
+
 void principal_stresses(double sxx, double syy, double sxy, double& s1, double& s2) {
   const double m = 0.5 * (sxx + syy), r = std::hypot(0.5 * (sxx - syy), sxy);
   s1 = m + r;

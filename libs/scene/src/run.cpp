@@ -33,14 +33,19 @@ Lattice scene_lattice(const Scene& scene, const Packing& packing, std::map<std::
       continue;
     }
     if (!cal) cal = read_calibration(scene.calibration);
+    // Plane strain: the 2D lattice carries the in-plane response E' = E / (1 - nu^2), nu' = nu / (1 - nu).
+    const double E2 = scene.plane_strain ? *m.E / (1 - *m.nu * *m.nu) : *m.E;
+    const double nu2 = scene.plane_strain ? *m.nu / (1 - *m.nu) : *m.nu;
     try {
-      micro[layer] = micro_from_macro(*cal, *m.E, *m.nu, m.density);
+      micro[layer] = micro_from_macro(*cal, E2, nu2, m.density);
     } catch (const InputError& e) {
-      throw InputError(scene.file.string() + ": [materials." + layer_name(layer) + "]: " + e.what());
+      throw InputError(scene.file.string() + ": [materials." + layer_name(layer) + "]: " + e.what() +
+                       (scene.plane_strain ? " (plane strain: the lattice needs nu' = nu / (1 - nu))" : ""));
     }
     std::ostringstream os;
-    os << "material " << layer_name(layer) << ": E = " << *m.E << " Pa, nu = " << *m.nu << " -> E_mu = "
-       << micro[layer].E_mu << " Pa, r_mu = " << micro[layer].r_mu;
+    os << "material " << layer_name(layer) << ": E = " << *m.E << " Pa, nu = " << *m.nu
+       << (scene.plane_strain ? " (plane strain: lattice E' = " + std::to_string(E2) + ", nu' = " + std::to_string(nu2) + ")" : "")
+       << " -> E_mu = " << micro[layer].E_mu << " Pa, r_mu = " << micro[layer].r_mu;
     log_info(os.str());
   }
   if (micro_out) *micro_out = micro;
@@ -165,9 +170,11 @@ nlohmann::json run_scene_with_effects(const Scene& scene, Lattice& lat, const Do
   TimeLoopOptions opt;
   opt.output_times = scene.output_times;
   opt.tolerance = scene.step_tolerance;
+  opt.plane_strain = scene.plane_strain;
   opt.integrator = scene.creep_integrator == "heun" ? CreepIntegrator::kHeun : CreepIntegrator::kRungeKuttaChebyshev;
   opt.on_output = [&](const TimeLoopFrame& fr) {
     auto fields = frame_fields(*fr.u, *fr.stress);
+    add_effect_fields(fr, fields);  // creep strain; szz and von Mises with it in plane strain
     probes.record(fr.time, fields, lat.layer, fr.temperature);
     out.write_frame({fr.time, load.factor(fr.time), fr.temperature}, std::move(fields),
                     lat.layer != initial_layer ? lat.layer : std::vector<std::uint8_t>{});

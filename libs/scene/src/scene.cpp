@@ -143,7 +143,7 @@ Scene read_scene(const std::filesystem::path& path) {
   Scene s;
   s.file = path;
   const auto dir = path.parent_path();
-  c.check_keys(root, "", {"packing", "calibration", "thickness", "materials", "bc", "load", "time", "solver", "output",
+  c.check_keys(root, "", {"packing", "calibration", "thickness", "plane", "materials", "bc", "load", "time", "solver", "output",
                           "probe", "effects", "temperature", "material_tables"});
   {
     std::ifstream in(path, std::ios::binary);
@@ -177,6 +177,7 @@ Scene read_scene(const std::filesystem::path& path) {
   s.packing = dir / c.string(root, "", "packing");
   if (root.contains("calibration")) s.calibration = dir / c.string(root, "", "calibration");
   if (root.contains("thickness")) s.thickness = c.number(root, "", "thickness", true);
+  if (root.contains("plane")) s.plane_strain = c.string(root, "", "plane", {"stress", "strain"}) == "strain";
   if (const toml::table* m = root["materials"].as_table()) {
     for (const auto& [k, v] : *m) {
       const std::string name(k.str());

@@ -73,6 +73,12 @@ struct EffectContext {
   /// (length0 / 2 each at start; tgo_growth rescales a converted particle's half).
   std::vector<std::array<double, 2>> half_reference;
   bool thermal_expansion = false;                      ///< set by thermal_expansion at init
+  /// Plane strain (scene key plane = "strain"): thermal strains act in-plane as (1 + nu) eps_th,
+  /// moduli as E / (1 - nu^2), and sigma_zz = nu (sxx + syy) - E (eps_th + eps_zz^c).
+  bool plane_strain = false;
+  /// Plane strain: out-of-plane creep strain eps_zz^c per particle (norton_creep keeps it; empty
+  /// without creep).
+  std::vector<double> creep_ezz;
   bool elasticity_follows_temperature = false;  ///< set by temperature_dependent_elasticity
   bool sections_changed = false;                       ///< set by an effect that changed sections
   bool geometry_changed = false;                       ///< set by an effect that changed rest lengths
@@ -89,6 +95,14 @@ struct EffectContext {
 /// E_M(T) / E_M(25 degC) when temperature_dependent_elasticity is on (E_mu = Q(r_mu) E_M(T), r_mu
 /// fixed: the lattice is linear in E_mu).
 double layer_beam_modulus(const EffectContext& ctx, std::uint8_t layer, double T);
+
+/// Thermal strain of material m at T as the lattice sees it: alpha_sec(T) (T - 25), times (1 + nu)
+/// in plane strain (the out-of-plane constraint adds nu eps_th in-plane).
+double effective_thermal_strain(const EffectContext& ctx, const MaterialTable& m, double T);
+
+/// sigma_zz [Pa] per particle: 0 in plane stress; in plane strain nu (sxx + syy) - E (eps_th + eps_zz^c)
+/// at the context's temperature (eps_th only when thermal_expansion runs).
+std::vector<double> out_of_plane_stress(const EffectContext& ctx, const ParticleStress& s);
 
 /// Recomputes the section of bond k from its two particles' layers at T (series modulus, mean
 /// r_mu, as build_lattice does) and sets ctx.sections_changed when it changed.
@@ -132,6 +146,8 @@ class Effect {
   virtual double state_scale(const EffectContext&) const { return 1.0; }
   /// kHookUpdate: an equilibrium at time t was accepted.
   virtual void update_state(EffectContext&) {}
+  /// Per-particle fields this effect adds to every output frame (name -> values; docs/formats.md).
+  virtual void frame_fields(const EffectContext&, std::map<std::string, std::vector<double>>& /*out*/) const {}
   /// Resolved parameters with units, one "key = value unit" per entry (for the log/provenance).
   virtual std::vector<std::string> describe() const { return {}; }
 };

@@ -34,7 +34,12 @@ struct TimeLoopFrame {
   const ParticleStress* stress = nullptr;               ///< Zhou stress [Pa]
   const std::vector<BondForces>* bond_forces = nullptr; ///< [N, N m]
   const std::vector<std::unique_ptr<Effect>>* effects = nullptr;
+  const EffectContext* context = nullptr;               ///< the effects' shared state
 };
+
+/// The effects' per-particle output fields of a frame (Effect::frame_fields) and, in plane strain,
+/// szz (out_of_plane_stress) and von_mises with szz: merged into `fields`.
+void add_effect_fields(const TimeLoopFrame& frame, std::map<std::string, std::vector<double>>& fields);
 
 /// How rate states (creep) advance: Runge-Kutta-Chebyshev (stable for any step: its stages grow
 /// with the step over the relaxation time) or Heun (steps below the effects' stable_step).
@@ -42,6 +47,7 @@ enum class CreepIntegrator { kRungeKuttaChebyshev, kHeun };
 
 struct TimeLoopOptions {
   CreepIntegrator integrator = CreepIntegrator::kRungeKuttaChebyshev;
+  bool plane_strain = false;         ///< EffectContext::plane_strain
   std::vector<double> output_times;  ///< strictly increasing, >= 0 [s]; 0 gives the initial state
   double tolerance = 1e-3;           ///< error per step of the rate states / their scale (2nd vs 1st order)
   double first_step = 0;             ///< first trial step [s]; 0: the stable-step bound

@@ -21,6 +21,8 @@ ParticleStress zhou_stress(const Lattice& lat, const std::vector<double>& u,
 
 /// Von Mises stress in plane stress, sqrt(sxx^2 - sxx syy + syy^2 + 3 sxy^2).
 double von_mises(double sxx, double syy, double sxy);
+/// Von Mises stress with an out-of-plane normal stress szz (plane strain).
+double von_mises_3d(double sxx, double syy, double szz, double sxy);
 /// Principal stresses (s1 >= s2).
 void principal_stresses(double sxx, double syy, double sxy, double& s1, double& s2);
 

@@ -56,6 +56,9 @@ struct Scene {
   std::filesystem::path packing;     ///< resolved against the scene's folder
   std::filesystem::path calibration; ///< empty when every material gives E_mu and r_mu
   double thickness = 1.0;
+  /// Plane strain (eps_zz = 0): the lattice is calibrated to E' = E / (1 - nu^2), nu' = nu / (1 - nu),
+  /// thermal strains act as (1 + nu) alpha dT, sigma_zz is computed and written (docs/effects.md).
+  bool plane_strain = false;
   std::map<std::uint8_t, SceneMaterial> materials;  ///< by layer label
   std::vector<BoundaryCondition> bcs;
   std::vector<Load> loads;
