@@ -14,6 +14,12 @@ namespace tbc {
 
 ExplicitSolver::ExplicitSolver(const Lattice& lattice, DofMap map, ExplicitOptions options)
     : lat_(lattice), map_(std::move(map)), opt_(options) {
+  if (!(opt_.safety > 0 && opt_.safety < 1)) {
+    std::ostringstream os;
+    os << "explicit solver: safety = " << opt_.safety
+       << ": the time step must be a fraction in (0, 1) of the critical step (velocity Verlet is unstable beyond it)";
+    throw InputError(os.str());
+  }
   check_rigid_body_modes(lat_, map_);
   const std::size_t nr = std::size_t(map_.reduced);
   mass_.assign(nr, 0.0);
