@@ -13,7 +13,7 @@
 #   defaults sem and reference-cell), BIN (the tools), IMAGE and PIXEL_SIZE (sem entry)
 #   EFFECTS   comma list (docs/effects.md), default all four; EFFECTS=thermal_expansion is the
 #             elastic-thermal variant (constant moduli); EFFECTS= (empty) no effect (no thermal load)
-#   PLANE     stress | strain (strain: refused today, the DEM has no plane-strain model)
+#   PLANE     stress | strain (the scene's plane key: lattice calibrated to E/(1-nu^2), nu/(1-nu))
 #   SOLVER    implicit | explicit (the effects run with the implicit solver only)
 #   SYMMETRY  bc type of the bottom and left edges: symmetry | mirror; RIGHT: the right edge's,
 #             default coupled (mirror_coupled with SYMMETRY=mirror)

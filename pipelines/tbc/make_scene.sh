@@ -5,7 +5,7 @@
 #   DIR         output folder (holds packing.h5; scene.toml and run.json are written there)
 #   GEOMETRY    reference-cell | sem (sem: probes from DIR/labels_interfaces.csv, see below)
 #   EFFECTS     comma list of effects (docs/effects.md); empty: elastic, no thermal load
-#   PLANE       stress | strain (strain: norton_creep's plane key; the DEM has no plane strain yet)
+#   PLANE       stress | strain (the scene's top-level plane key; norton_creep follows it)
 #   SOLVER      implicit | explicit;  SYMMETRY (bottom, left) and RIGHT: bc types
 #   DWELL       dwell [s] (36000 = the reference cycle preset; else a temperature table)
 #   PROBE_RADIUS averaging radius [m] of P1..P6;  STEP_TOLERANCE time-loop error per step
@@ -26,9 +26,6 @@ case $PLANE in stress | strain) ;; *) die "PLANE=$PLANE: expected stress or stra
 case $SOLVER in implicit | explicit) ;; *) die "SOLVER=$SOLVER: expected implicit or explicit" ;; esac
 IFS=, read -r -a effects <<< "$EFFECTS"
 has() { local e; for e in "${effects[@]}"; do [[ $e == "$1" ]] && return 0; done; return 1; }
-if [[ $PLANE == strain ]] && ! has norton_creep; then
-  die "PLANE=strain: the DEM has no plane-strain model yet (conventions.md: (E', nu') calibration, sigma_zz); only norton_creep has a plane key (and refuses strain). Use PLANE=stress"
-fi
 awk -v d="$DWELL" 'BEGIN { exit !(d + 0 > 0) }' || die "DWELL=$DWELL: expected a dwell > 0 s"
 
 rel() { realpath --relative-to="$DIR" "$1"; }
@@ -86,7 +83,7 @@ tmp=$(mktemp "$DIR/.scene.XXXXXX")
 trap 'rm -f "$tmp"' EXIT
 sed -e "s|@PACKING@|packing.h5|" -e "s|@CALIBRATION@|$(rel "$ROOT/data/calibration/rcp_s0.3.json")|" \
     -e "s|@MATERIALS@|$(rel "$ROOT/data/materials/tbc_paper.toml")|" -e "s|@SYMMETRY@|$SYMMETRY|g" -e "s|@RIGHT@|$RIGHT|" \
-    -e "s|@SOLVER@|$SOLVER|" -e "s|@STEP_TOLERANCE@|$STEP_TOLERANCE|" "$ROOT/data/scenes/tbc_cycle.toml.in" |
+    -e "s|@SOLVER@|$SOLVER|" -e "s|@PLANE@|$PLANE|" -e "s|@STEP_TOLERANCE@|$STEP_TOLERANCE|" "$ROOT/data/scenes/tbc_cycle.toml.in" |
   awk -v t="$temperature" '$0 == "@TEMPERATURE@" { print t; next } { print }' > "$tmp"
 {
   echo
@@ -97,7 +94,6 @@ sed -e "s|@PACKING@|packing.h5|" -e "s|@CALIBRATION@|$(rel "$ROOT/data/calibrati
   for e in "${effects[@]}"; do
     [[ -z $e ]] && continue
     echo "[effects.$e]"
-    [[ $e == norton_creep ]] && echo "plane = \"$PLANE\""
   done
   echo
   echo "# Probes: the mean over the particles of the layer within the radius (docs/formats.md)"

@@ -128,6 +128,10 @@ json report_json(const ResultsFile& res, const ReportOptions& o) {
         v[key] = ok ? json(ps.series.at(s)[k]) : json(nullptr);
         sc[key] = ok && ps.series.count("scatter_" + s) ? json(ps.series.at("scatter_" + s)[k]) : json(nullptr);
       }
+      if (ps.series.count("szz")) {  // plane strain
+        v["sigma_zz"] = count > 0 ? json(ps.series.at("szz")[k]) : json(nullptr);
+        sc["sigma_zz"] = count > 0 && ps.series.count("scatter_szz") ? json(ps.series.at("scatter_szz")[k]) : json(nullptr);
+      }
       v["scatter"] = sc;
       if (count == 0) {
         const std::string why = n + " at " + o.points[i].name + ": no " + (ps.layer ? label_name(ps.layer) : std::string("layer")) +
@@ -297,7 +301,11 @@ json report_json(const ResultsFile& res, const ReportOptions& o) {
           fv[key] = f.contains(key) ? f[key] : json(nullptr);
           dv[key] = fv[key].is_number() && ours[key].is_number() ? json(ours[key].get<double>() - fv[key].get<double>()) : json(nullptr);
         }
-        if (f.contains("sigma_zz")) fv["sigma_zz"] = f["sigma_zz"];
+        if (f.contains("sigma_zz")) {
+          fv["sigma_zz"] = f["sigma_zz"];
+          if (ours.contains("sigma_zz") && ours["sigma_zz"].is_number() && f["sigma_zz"].is_number())
+            dv["sigma_zz"] = ours["sigma_zz"].get<double>() - f["sigma_zz"].get<double>();
+        }
         pj[p.name] = {{"fem", fv}, {"diff", dv}};
       }
       fp[n] = pj;
@@ -357,7 +365,8 @@ std::string report_markdown(const json& r) {
         continue;
       }
       md << " " << mpa(v["sigma_xx"]) << " / " << mpa(v["sigma_yy"]) << " / " << mpa(v["sigma_xy"]) << " / " << mpa(v["von_mises"])
-         << " (n = " << v["count"] << ", +-" << mpa(v["scatter"]["sigma_xx"]) << ") |";
+         << (v.contains("sigma_zz") ? " (szz " + mpa(v["sigma_zz"]) + ")" : std::string()) << " (n = " << v["count"] << ", +-"
+         << mpa(v["scatter"]["sigma_xx"]) << ") |";
     }
     md << "\n";
   }

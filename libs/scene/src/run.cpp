@@ -74,8 +74,9 @@ std::map<std::string, std::vector<double>> frame_fields(const std::vector<double
 /// (scene key `layer`, default the layer of the particle nearest to the point) whose reference
 /// centres lie within its radius: the candidates within the radius are found once, and at each
 /// output those carrying the layer in the current labels (TGO growth relabels TC particles) are
-/// averaged. Series: the means of ux, uy, sxx, syy, sxy; von_mises of the mean stress; count;
-/// scatter_<f> = standard deviation (over count) of sxx, syy, sxy and of the particles' von Mises.
+/// averaged. Series: the means of ux, uy, sxx, syy, sxy (and szz in plane strain); von_mises of
+/// the mean stress; count; scatter_<f> = standard deviation (over count) of those stresses and of
+/// the particles' von Mises.
 /// An empty set writes count 0 and zeros (docs/formats.md: a reader checks count; no NaN).
 class ProbeRecorder {
  public:
@@ -113,15 +114,17 @@ class ProbeRecorder {
         return std::pair<double, double>{m, std::sqrt(s2 / n)};
       };
       for (const char* name : {"ux", "uy"}) out[name].push_back(mean_std(fields.at(name)).first);
-      double m[3];
+      double m[4] = {0, 0, 0, 0};
       int i = 0;
-      for (const char* name : {"sxx", "syy", "sxy"}) {
+      const bool zz = fields.count("szz") > 0;  // plane strain: sigma_zz too, and 3D von Mises
+      for (const char* name : {"sxx", "syy", "sxy", "szz"}) {
+        if (i == 3 && !zz) break;
         const auto [mean, sd] = mean_std(fields.at(name));
         out[name].push_back(mean);
         out[std::string("scatter_") + name].push_back(sd);
         m[i++] = mean;
       }
-      out["von_mises"].push_back(set.empty() ? 0.0 : von_mises(m[0], m[1], m[2]));
+      out["von_mises"].push_back(set.empty() ? 0.0 : zz ? von_mises_3d(m[0], m[1], m[3], m[2]) : von_mises(m[0], m[1], m[2]));
       out["scatter_von_mises"].push_back(mean_std(fields.at("von_mises")).second);
     }
   }

@@ -47,6 +47,7 @@ std::filesystem::path tiny_cycle() {
       for (const char* name : {"ux", "uy", "syy", "sxy"}) pr->series[name].push_back(0.0), pr->series[std::string("scatter_") + name].push_back(0.0);
     p1.series["sxx"].push_back(-2e6 * s), p1.series["scatter_sxx"].push_back(0.5e6);
     p1.series["von_mises"].push_back(2e6 * s), p1.series["scatter_von_mises"].push_back(0.5e6);
+    p1.series["szz"].push_back(3e6 * s), p1.series["scatter_szz"].push_back(0.25e6);  // as in plane strain
     p5.series["sxx"].push_back(c5 ? 1e6 : 0.0), p5.series["scatter_sxx"].push_back(0.0);
     p5.series["von_mises"].push_back(c5 ? 1e6 : 0.0), p5.series["scatter_von_mises"].push_back(0.0);
   }
@@ -80,6 +81,9 @@ TEST(Report, ProbesLayersStagesAndFem) {
   EXPECT_EQ(a["count"], 3);
   EXPECT_DOUBLE_EQ(a["scatter"]["sigma_xx"].get<double>(), 0.5e6);
   EXPECT_DOUBLE_EQ(j["probes"]["P1"]["D"]["von_mises"].get<double>(), 10e6);
+  EXPECT_DOUBLE_EQ(a["sigma_zz"].get<double>(), 6e6);  // given where the run has szz (plane strain)
+  EXPECT_DOUBLE_EQ(a["scatter"]["sigma_zz"].get<double>(), 0.25e6);
+  EXPECT_FALSE(j["probes"]["P5"]["A"].contains("sigma_zz"));
   EXPECT_EQ(j["probes"]["P1"]["layer"], "BC");
   EXPECT_DOUBLE_EQ(j["probes"]["P1"]["radius"].get<double>(), 2.5e-7);
   // P5 empty at D: null and a note.
@@ -132,7 +136,7 @@ TEST(Report, ProbesLayersStagesAndFem) {
   tbc::post::write_report(jp, mp, j);
   std::ifstream in(mp);
   const std::string md((std::istreambuf_iterator<char>(in)), {});
-  for (const char* s : {"## Probes", "| P1 | BC |", "-4.0 / 0 / 0 / 4.0 (n = 3, +-0.5)", "null (n = 0)", "| BC | A | 4 | 2.0 |",
+  for (const char* s : {"## Probes", "| P1 | BC |", "-4.0 / 0 / 0 / 4.0 (szz 6.0) (n = 3, +-0.5)", "null (n = 0)", "| BC | A | 4 | 2.0 |",
                         "-181", "## Beside the finite-element reference", "| total | 11.5 |"})
     EXPECT_NE(md.find(s), std::string::npos) << s << "\n" << md;
   std::ifstream jin(jp);
