@@ -8,6 +8,8 @@ packages=(
   libcgal-dev            # Delaunay triangulation (pack)
   libeigen3-dev          # linear algebra, sparse solvers
   libsuitesparse-dev     # CHOLMOD behind Eigen's CholmodSupport
+  libopenblas0-pthread   # optimised BLAS for CHOLMOD (Debian's alternatives replace the reference BLAS):
+                         # the supernodal solves are dgemv/dtrsv; 45k-disc thermal cycle 126 -> 92 s
   libvtk9-dev            # ParaView files
   libhdf5-dev            # packings, results, checkpoints
   libcli11-dev           # command lines

@@ -19,8 +19,8 @@ std::vector<ParamSpec> TemperatureDependentElasticity::schema() {
   s.unit = "-";
   s.min = 0;
   s.max = 0.2;
-  s.default_number = 0.01;
-  s.doc = "largest relative modulus change served by the old factor with iterative refinement (0: always refactorise)";
+  s.default_number = 0.1;
+  s.doc = "largest relative modulus change served by the old factor as CG preconditioner (0: always refactorise)";
   return {s};
 }
 
