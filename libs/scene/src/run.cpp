@@ -49,7 +49,13 @@ Lattice scene_lattice(const Scene& scene, const Packing& packing, std::map<std::
     log_info(os.str());
   }
   if (micro_out) *micro_out = micro;
-  Lattice lat = build_lattice(packing, micro, scene.thickness);
+  Lattice lat;
+  try {
+    lat = build_lattice(packing, micro, scene.thickness);
+  } catch (const InputError& e) {  // name the scene and what it lacks
+    throw InputError(scene.file.string() + ": [materials]: " + e.what() + " (packing " + scene.packing.string() +
+                     "; give a [materials.<layer>] table for each layer it holds)");
+  }
   add_mirror_conditions(lat, packing, scene.bcs, micro);
   return lat;
 }
@@ -210,6 +216,14 @@ nlohmann::json run_scene(const Scene& scene, const std::filesystem::path& result
   const std::vector<double> f1 = external_forces(lat, scene.loads);
   std::vector<std::int32_t> probe_ids;
   for (const Probe& p : scene.probes) {
+    const double tol = lat.mean_radius;  // a probe on an edge line is inside
+    if (p.x < lat.x_min - tol || p.x > lat.x_max + tol || p.y < lat.y_min - tol || p.y > lat.y_max + tol) {
+      std::ostringstream m;
+      m << scene.file.string() << ": [[probe]] \"" << p.name << "\": (" << p.x << ", " << p.y
+        << ") m lies outside the domain [" << lat.x_min << ", " << lat.x_max << "] x [" << lat.y_min << ", "
+        << lat.y_max << "] m of the packing";
+      throw InputError(m.str());
+    }
     std::ostringstream os;
     os.precision(17);
     os << "nearest:" << p.x << "," << p.y;

@@ -273,7 +273,15 @@ Scene read_scene(const std::filesystem::path& path) {
   }
   if (const toml::table* t = root["output"].as_table()) {
     c.check_keys(*t, "[output] ", {"times"});
-    if (t->contains("times")) s.output_times = c.numbers(*t, "[output] ", "times");
+    if (t->contains("times")) {
+      s.output_times = c.numbers(*t, "[output] ", "times");
+      for (std::size_t k = 0; k < s.output_times.size(); ++k)
+        if (s.output_times[k] < 0 || (k > 0 && !(s.output_times[k] > s.output_times[k - 1]))) {
+          std::ostringstream m;
+          m << "times[" << k << "] = " << s.output_times[k] << ": expected times >= 0 s in strictly increasing order";
+          c.fail(*t->get("times"), "[output] times", m.str());
+        }
+    }
   }
   if (s.output_times.empty()) s.output_times = {s.end_time};
   if (s.has_effects && (s.solver != "implicit" || s.kinematics != Kinematics::kLinear))
