@@ -15,8 +15,8 @@
 #             elastic-thermal variant (constant moduli); EFFECTS= (empty) no effect (no thermal load)
 #   PLANE     stress | strain (the scene's plane key: lattice calibrated to E/(1-nu^2), nu/(1-nu))
 #   SOLVER    implicit | explicit (the effects run with the implicit solver only)
-#   SYMMETRY  bc type of the bottom and left edges: symmetry | mirror; RIGHT: the right edge's,
-#             default coupled (mirror_coupled with SYMMETRY=mirror)
+#   SYMMETRY  bc type of the bottom and left edges: mirror (default, exact) | symmetry; RIGHT: the right edge's,
+#             mirror_coupled with SYMMETRY=mirror, else coupled
 #   DWELL     dwell [s] (36000 = the reference cycle); PROBE_RADIUS [m] (2.5e-7); STEP_TOLERANCE
 #             (1e-3, the time loop's error per creep step); HEAT_FRAMES (10 per ramp), DWELL_FRAMES (20)
 #   FEM_PROBES the FEM probe JSON of fem-compare (default ../fem/out/creep[-strain]/fem_probes.json)
@@ -40,11 +40,11 @@ OUT        ?=
 EFFECTS    ?= thermal_expansion,temperature_dependent_elasticity,norton_creep,tgo_growth
 PLANE      ?= stress
 SOLVER     ?= implicit
-SYMMETRY   ?= symmetry
+SYMMETRY   ?= mirror
 RIGHT      ?= $(if $(filter mirror,$(SYMMETRY)),mirror_coupled,coupled)
 DWELL      ?= 36000
 PROBE_RADIUS   ?= 2.5e-7
-STEP_TOLERANCE ?= 1e-3
+STEP_TOLERANCE ?= 1e-2
 HEAT_FRAMES    ?= 10
 DWELL_FRAMES   ?= 20
 FEM_PROBES ?= ../fem/out/creep$(if $(filter strain,$(PLANE)),-strain,)/fem_probes.json

@@ -17,8 +17,8 @@
 set -euo pipefail
 : "${DIR:?}" "${GEOMETRY:?}" "${ROOT:?}"
 EFFECTS=${EFFECTS-thermal_expansion,temperature_dependent_elasticity,norton_creep,tgo_growth}
-PLANE=${PLANE:-stress} SOLVER=${SOLVER:-implicit} SYMMETRY=${SYMMETRY:-symmetry} RIGHT=${RIGHT:-coupled}
-DWELL=${DWELL:-36000} PROBE_RADIUS=${PROBE_RADIUS:-2.5e-7} STEP_TOLERANCE=${STEP_TOLERANCE:-1e-3}
+PLANE=${PLANE:-stress} SOLVER=${SOLVER:-implicit} SYMMETRY=${SYMMETRY:-mirror} RIGHT=${RIGHT:-mirror_coupled}
+DWELL=${DWELL:-36000} PROBE_RADIUS=${PROBE_RADIUS:-2.5e-7} STEP_TOLERANCE=${STEP_TOLERANCE:-1e-2}
 HEAT_FRAMES=${HEAT_FRAMES:-10} DWELL_FRAMES=${DWELL_FRAMES:-20}
 die() { echo "make_scene.sh: $*" >&2; exit 2; }
 

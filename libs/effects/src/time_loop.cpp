@@ -139,9 +139,11 @@ class Equilibrium {
       if (dmax <= opt_.refinement_tolerance * umax || rz == 0) {
         expand(map_, x, 0.0, full);
         for (std::size_t d = 0; d < u_.size(); ++d) u_[d] += full[d];
-        // Once CG costs more than a factorisation would, the next change refactorises.
+        // A stale factor serves every later solve until the sections change again (a whole
+        // dwell): once CG needs more than a few iterations, or costs more than a factorisation,
+        // the next solve refactorises.
         const auto& tm = solver_->timings();
-        refactor_next_ = double(it + 1) * tm.solve > tm.factorisation;
+        refactor_next_ = it + 1 > kCheapCg || double(it + 1) * tm.solve > tm.factorisation;
         return true;
       }
       precondition(r, z);
@@ -160,6 +162,7 @@ class Equilibrium {
   TimeLoopReport& rep_;
   std::unique_ptr<ImplicitSolver> solver_;
   static constexpr int kMaxCg = 60;
+  static constexpr int kCheapCg = 15;
   std::vector<double> E_factored_;
   std::vector<std::size_t> rep_dof_;
   bool stale_ = false, refactor_next_ = false;

@@ -26,7 +26,7 @@ std::vector<ParamSpec> TgoGrowth::schema() {
   s[3].key = "conversion_step";
   s[3].unit = "-";
   s[3].min = 0;
-  s[3].default_number = 0.5;
+  s[3].default_number = 1.0;
   s[3].doc = "convert in batches, each time h has grown by this times the mean particle radius "
              "(and when oxidation stops); 0: at every increment";
   s[0].key = "growth_constant";

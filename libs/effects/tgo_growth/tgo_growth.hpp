@@ -41,7 +41,7 @@ class TgoGrowth : public Effect {
   EffectParams params_;
   double K_ = 0, onset_ = 0, t0_ = 0;
   double t_ox_ = 0, h_ = 0, last_T_ = 0, last_t_ = 0;
-  double batch_ = 0.5;   ///< conversion_step: batch size in mean radii
+  double batch_ = 1.0;   ///< conversion_step: batch size in mean radii
   double h_batch_ = 0;   ///< h at the last batch [m]
   std::size_t converted_ = 0;
   std::vector<double> distance_;
