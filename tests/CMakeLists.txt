@@ -61,3 +61,14 @@ add_test(NAME pipeline.tbc.reference_cell_small
                  ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} $<TARGET_FILE:check_report>)
 set_tests_properties(pipeline.tbc.reference_cell_small PROPERTIES LABELS pipeline TIMEOUT 300
                      RESOURCE_LOCK pipelines_tbc_out)
+
+# Physical checks of the main job on a reduced cell (issue 7; tests/pipeline/tbc_physics.sh): zero
+# stress at D without creep, relaxation at C and residual stress at D with creep (plane stress and
+# strain), symmetry about x = 6 um, particle-size convergence at A within the probe scatter.
+add_executable(check_physics pipeline/check_physics.cpp)
+target_link_libraries(check_physics PRIVATE tbc_io nlohmann_json::nlohmann_json)
+add_test(NAME pipeline.tbc.physical_checks
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/tbc_physics.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} $<TARGET_FILE:check_physics>)
+set_tests_properties(pipeline.tbc.physical_checks PROPERTIES LABELS pipeline TIMEOUT 900
+                     RESOURCE_LOCK pipelines_tbc_out)
