@@ -7,6 +7,9 @@
 #                                     60 s from its seed corpus (CI runs all three)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# ctest runs the tests side by side on every core: OpenBLAS's own threads (behind CHOLMOD) would
+# oversubscribe them and spin (measured: a 45k factorisation 5.4 s instead of 1.1 s under load).
+export OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1}
 if [ "${1:-}" = "--fuzz" ]; then
   bash scripts/install-deps.sh
   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTBC_FUZZ=ON \
