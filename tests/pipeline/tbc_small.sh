@@ -7,6 +7,7 @@ src=$1 bin=$2 check=$3
 out=ctest-small
 dir="$src/pipelines/tbc/out/$out"
 rm -rf "$dir"
+mkdir -p "$(dirname "$dir")"  # out/ is not in a fresh clone (git ignores it)
 make -s -C "$src/pipelines/tbc" reference-cell BIN="$bin" OUT=$out PARTICLES=1500 DWELL=600 HEAT_FRAMES=5 \
   DWELL_FRAMES=4 STEP_TOLERANCE=1e-2 PROBE_RADIUS=6e-7 2> "$dir.log" || { tail -40 "$dir.log"; exit 1; }
 "$check" "$dir/report.json"
