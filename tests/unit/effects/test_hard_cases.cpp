@@ -12,6 +12,8 @@
 #include "tbc/solver/explicit.hpp"
 #include "tbc/solver/implicit.hpp"
 #include "tgo_growth/tgo_growth.hpp"
+#include <opencv2/core.hpp>
+#include "tbc/image/label_mask.hpp"
 
 namespace {
 using namespace tbc;
@@ -303,6 +305,42 @@ TEST(HardCases, AnOxideLayerOneParticleThick) {
   run_time_loop(lat, map, mats, micro, load, TemperatureHistory::table({0, 300}, {25, 1100}), fx, to);
   EXPECT_TRUE(std::isfinite(smax));
   EXPECT_LT(smax, 3 * 380e9 * 16e-6 * 1075 / 0.7);
+}
+
+TEST(HardCases, AMaskWithThinPores) {
+  // A 120 x 120 px BC/TC mask (50 nm pixels) with pores of one and two pixels width across the top
+  // coat (thinner than a disc): pack drops the discs on pores and bonds the rest; heating to
+  // 1100 degC stays finite and bounded.
+  LabelMask mask;
+  mask.pixel_size = 5e-8;
+  mask.source = "thin_pores (in memory)";
+  mask.labels = cv::Mat(120, 120, CV_8UC1, cv::Scalar(kTopCoat));
+  mask.labels.rowRange(60, 120).setTo(cv::Scalar(kBondCoat));  // row 0 is the top of the image
+  for (int c = 10; c < 110; ++c) mask.labels.at<std::uint8_t>(20, c) = kPore;  // 1 px wide
+  for (int r = 5; r < 55; ++r) mask.labels.at<std::uint8_t>(r, 70) = mask.labels.at<std::uint8_t>(r, 71) = kPore;
+  PackOptions opt;
+  opt.rcp.particles = 700;
+  opt.rcp.seed = 2;
+  const Packing pk = make_packing(*make_mask_domain(mask), opt);
+  ASSERT_GT(pk.particles(), 300u);
+  const double ratio = test::micro_ratio(pk, 0.5);
+  std::map<std::uint8_t, MicroMaterial> micro = {{kBondCoat, {183e9 * ratio, 0.5, 1.0}}, {kTopCoat, {17.5e9 * ratio, 0.5, 1.0}}};
+  Lattice lat = build_lattice(pk, micro);
+  MaterialSet mats;
+  mats.add(test::constant_layer("BC", 1, 183e9, 0.3, 16e-6));
+  mats.add(test::constant_layer("TC", 3, 17.5e9, 0.2, 10e-6));
+  const DofMap map = make_dof_map(lat, {{BcKind::kSymmetry, "left", {}, {}, {}, {}}, {BcKind::kSymmetry, "bottom", {}, {}, {}, {}}});
+  MechanicalLoad load;
+  load.f_unit.assign(lat.dofs(), 0.0);
+  auto fx = parse_effects("[effects.thermal_expansion]\n", "hard.toml");
+  TimeLoopOptions to;
+  to.output_times = {300};
+  double smax = 0;
+  to.on_output = [&](const TimeLoopFrame& f) { smax = max_abs(*f.stress); };
+  run_time_loop(lat, map, mats, micro, load, TemperatureHistory::table({0, 300}, {25, 1100}), fx, to);
+  EXPECT_TRUE(std::isfinite(smax));
+  EXPECT_GT(smax, 0.0);
+  EXPECT_LT(smax, 3 * 183e9 * 16e-6 * 1075 / 0.7);
 }
 
 }  // namespace
