@@ -16,6 +16,7 @@
 //                 [--element quad8r|quad8|quad4] [--probes reference|NAME:X:Y,...] -o cell.inp
 //   post fem-probes cell.dat [--deck cell.inp] [--probes reference|NAME:X:Y,...] -o fem_probes.json
 //   post fem-convergence a.json b.json c.json... [--by element_size|cetol] -o convergence.json
+//   post pareto runs.csv [--title T] [--front CASE] [--size 1100x750] -o pareto.png   # accuracy study plot (issue 8)
 //
 // Sample runs:
 //   post fem-deck --reference-cell --materials data/materials/tbc_paper.toml --element-size 0.5e-6 -o cell.inp
@@ -34,6 +35,7 @@
 #include "tbc/fem/deck_writer.hpp"
 #include "tbc/materials/material_file.hpp"
 #include "results_commands.hpp"
+#include "tbc/post/pareto.hpp"
 
 namespace {
 
@@ -150,6 +152,27 @@ int run_fem_convergence(const ConvergenceArgs& a) {
   return tbc::kExitOk;
 }
 
+struct ParetoArgs {
+  std::string csv, output, title = "error against wall time", front_case;
+  int width = 1100, height = 750;
+};
+
+// post pareto runs.csv -o pareto.png: the accuracy study's plot (pipelines/studies/accuracy, issue 8).
+int run_pareto(const ParetoArgs& a) {
+  if (a.width < 300 || a.height < 250 || a.width > 8000 || a.height > 8000)
+    throw tbc::InputError("--size " + std::to_string(a.width) + "x" + std::to_string(a.height) + ": expected 300..8000 x 250..8000 px");
+  tbc::check_output_path(a.output, "-o");
+  const auto data = tbc::post::read_pareto_csv(a.csv);
+  for (const auto& l : data.left_out) tbc::log_info("left out (not plottable on log axes): " + l);
+  tbc::post::ParetoPlot pl;
+  pl.title = a.title;
+  pl.front_case = a.front_case;
+  pl.width = a.width, pl.height = a.height;
+  tbc::post::write_pareto_plot(a.output, data.points, pl);
+  tbc::log_info(std::to_string(data.points.size()) + " runs -> " + a.output);
+  return tbc::kExitOk;
+}
+
 int post_main(int argc, char** argv) {
   CLI::App app{"post: results after a run (ParaView files, maps, plots, tables) and the finite-element reference of the TBC cell"};
   app.require_subcommand(1);
@@ -187,6 +210,15 @@ int post_main(int argc, char** argv) {
   conv->add_option("--by", c.by, "the refined model parameter")->check(CLI::IsMember({"element_size", "cetol"}))->capture_default_str();
   conv->add_option("-o,--output", c.output, "convergence JSON")->required();
 
+  ParetoArgs pa;
+  std::string size;
+  auto* pareto = app.add_subcommand("pareto", "PNG of an accuracy study: error against wall time, log-log, a marker per route (CSV with route, seconds, error)");
+  pareto->add_option("csv", pa.csv, "runs CSV (header with route, seconds, error; case and name used where present)")->required()->check(CLI::ExistingFile);
+  pareto->add_option("--title", pa.title, "plot title")->capture_default_str();
+  pareto->add_option("--front", pa.front_case, "case whose Pareto front is drawn (default: the first row's case)");
+  pareto->add_option("--size", size, "WIDTHxHEIGHT [px] (default 1100x750)");
+  pareto->add_option("-o,--output", pa.output, "PNG")->required();
+
   tbc::ResultsCommands results(app);  // vtk, map, plot, table, values, halo, report
   try {
     app.parse(argc, argv);
@@ -196,6 +228,21 @@ int post_main(int argc, char** argv) {
   tbc::set_log_prefix("post");
   tbc::set_quiet(quiet);
   if (results.selected()) return results.run();
+  if (*pareto) {
+    if (!size.empty()) {
+      const auto x = size.find('x');
+      std::size_t u1 = 0, u2 = 0;
+      try {
+        if (x == std::string::npos) throw std::invalid_argument("no x");
+        pa.width = std::stoi(size.substr(0, x), &u1);
+        pa.height = std::stoi(size.substr(x + 1), &u2);
+      } catch (const std::exception&) {
+        u1 = 0;
+      }
+      if (u1 == 0 || u1 != x || u2 != size.size() - x - 1) throw tbc::InputError("--size '" + size + "': expected WIDTHxHEIGHT, e.g. 1100x750");
+    }
+    return run_pareto(pa);
+  }
   if (*deck) return run_fem_deck(d);
   if (*probes) return run_fem_probes(p);
   return run_fem_convergence(c);
