@@ -87,6 +87,25 @@ std::array<double, 36> beam_stiffness(const BeamBond& b) {
   return K;
 }
 
+std::array<double, 36> beam_tangent_corotational(const BeamBond& b, double xi, double yi, double ti, double xj,
+                                                 double yj, double tj) {
+  std::array<double, 36> K{};
+  const double q0[6] = {xi, yi, ti, xj, yj, tj};
+  for (int k = 0; k < 6; ++k) {
+    const double h = (k % 3 == 2) ? 1e-7 : 1e-7 * b.length0;
+    double qp[6], qm[6];
+    for (int c = 0; c < 6; ++c) qp[c] = qm[c] = q0[c];
+    qp[k] += h;
+    qm[k] -= h;
+    const BondForces fp = beam_forces_corotational(b, qp[0], qp[1], qp[2], qp[3], qp[4], qp[5]);
+    const BondForces fm = beam_forces_corotational(b, qm[0], qm[1], qm[2], qm[3], qm[4], qm[5]);
+    for (int r = 0; r < 6; ++r) K[r * 6 + k] = -(fp[r] - fm[r]) / (2 * h);
+  }
+  for (int r = 0; r < 6; ++r)
+    for (int c = r + 1; c < 6; ++c) K[r * 6 + c] = K[c * 6 + r] = 0.5 * (K[r * 6 + c] + K[c * 6 + r]);
+  return K;
+}
+
 std::array<double, 6> beam_row_abs_sums(const BeamBond& b) {
   const auto K = beam_stiffness(b);
   std::array<double, 6> s{};

@@ -253,8 +253,9 @@ nlohmann::json run_scene(const Scene& scene, const std::filesystem::path& result
   }
   const std::size_t n = lat.particles(), nt = scene.output_times.size();
   ProbeRecorder probes(scene, lat, probe_ids, false);
-  std::int64_t steps = 0;
+  std::int64_t steps = 0;  // explicit: time steps; implicit co-rotational: Newton iterations
   double last_residual = 0;
+  std::vector<double> u_prev;
   // The results schema lives in one place, tbc::ResultsWriter (libs/io, docs/formats.md).
   ResultsWriter out(results, {lat.x0, lat.y0, lat.radius, lat.layer}, scene.thickness,
                     {{"version", std::string(version())},
@@ -266,7 +267,12 @@ nlohmann::json run_scene(const Scene& scene, const std::filesystem::path& result
     std::vector<double> f(f1.size());
     for (std::size_t d = 0; d < f.size(); ++d) f[d] = a * f1[d];
     std::vector<double> u;
-    if (imp) {
+    if (imp && scene.kinematics == Kinematics::kCorotational) {
+      int it = 0;  // Newton from the previous output's state: the output times are the load increments
+      u = imp->solve_corotational(f, a, u_prev, 1e-10, 50, &it);
+      steps += it;
+      u_prev = u;
+    } else if (imp) {
       u = imp->solve(f, a);
     } else {
       const RelaxResult r = exp->relax(f, a);
@@ -282,7 +288,7 @@ nlohmann::json run_scene(const Scene& scene, const std::filesystem::path& result
     }
     std::vector<double> fint;
     std::vector<BondForces> bf;
-    internal_forces(lat, u, imp ? Kinematics::kLinear : scene.kinematics, fint, &bf);
+    internal_forces(lat, u, scene.kinematics, fint, &bf);
     auto fields = frame_fields(u, zhou_stress(lat, u, bf));
     probes.record(t, fields, lat.layer);
     out.write_frame({t, a, std::nullopt}, std::move(fields));
@@ -299,7 +305,7 @@ nlohmann::json run_scene(const Scene& scene, const std::filesystem::path& result
   j["particles"] = n;
   j["bonds"] = lat.bonds.size();
   j["solver"] = scene.solver == "implicit" ? "implicit/" + ImplicitSolver::backend() : std::string("explicit");
-  j["steps"] = imp ? std::int64_t(nt) : steps;
+  j["steps"] = imp && scene.kinematics == Kinematics::kLinear ? std::int64_t(nt) : steps;  // solves, Newton iterations or time steps
   j["frames"] = nt;
   if (exp) {
     j["time_step"] = exp->time_step();

@@ -268,8 +268,6 @@ Scene read_scene(const std::filesystem::path& path) {
       if (s.safety >= 1) c.fail(*t->get("safety"), p + "safety", "must be < 1 (fraction of the critical step)");
     }
     if (t->contains("max_steps")) s.max_steps = std::int64_t(c.number(*t, p, "max_steps", true));
-    if (s.solver == "implicit" && s.kinematics == Kinematics::kCorotational)
-      c.fail(*t, p, "kinematics = \"corotational\" needs type = \"explicit\" (implicit Newton is not implemented yet)");
   }
   if (const toml::table* t = root["output"].as_table()) {
     c.check_keys(*t, "[output] ", {"times"});

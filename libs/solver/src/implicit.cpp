@@ -51,13 +51,25 @@ std::string ImplicitSolver::backend() {
 
 std::size_t ImplicitSolver::nonzeros() const { return std::size_t(impl_->K.nonZeros()); }
 
-void ImplicitSolver::refactorise() {
+void ImplicitSolver::refactorise() { assemble_and_factorise(nullptr); }
+
+void ImplicitSolver::assemble_and_factorise(const std::vector<double>* u) {
   auto t0 = std::chrono::steady_clock::now();
   const auto nr = Eigen::Index(map_.reduced);
   std::vector<Eigen::Triplet<double>> trip;
   trip.reserve(lat_.bonds.size() * 36);
   for (const BeamBond& b : lat_.bonds) {
-    const auto Ke = beam_stiffness(b);
+    std::array<double, 36> Ke;
+    if (!u) {
+      Ke = beam_stiffness(b);
+    } else {  // co-rotational tangent at the current state (relative coordinates, as the kernel)
+      const double* ui = &(*u)[3 * std::size_t(b.i)];
+      GhostEnd g;
+      if (b.mirror >= 0) g = ghost_end(lat_, b, *u);
+      else g = {lat_.x0[b.j], lat_.y0[b.j], {(*u)[3 * std::size_t(b.j)], (*u)[3 * std::size_t(b.j) + 1], (*u)[3 * std::size_t(b.j) + 2]}};
+      Ke = beam_tangent_corotational(b, 0.0, 0.0, ui[2], (g.x0 - lat_.x0[b.i]) + (g.u[0] - ui[0]),
+                                     (g.y0 - lat_.y0[b.i]) + (g.u[1] - ui[1]), g.u[2]);
+    }
     const BondDofs T = bond_dofs(lat_, b);  // K += T^T K_e T (mirror bonds map their image end)
     for (int r = 0; r < 6; ++r)
       for (int tr = 0; tr < T.terms[r]; ++tr) {
@@ -91,6 +103,70 @@ void ImplicitSolver::refactorise() {
   if (impl_->llt.info() != Eigen::Success)
     throw NumericalError("the stiffness matrix could not be factorised (" + backend() +
                          "): not positive definite; a part of the lattice is not held");
+}
+
+std::vector<double> ImplicitSolver::solve_corotational(const std::vector<double>& f_ext, double factor,
+                                                       const std::vector<double>& u0, double tolerance,
+                                                       int max_iterations, int* iterations) {
+  const std::size_t nr = std::size_t(map_.reduced);
+  std::vector<double> u_red(nr, 0.0), u, fint, r_full(f_ext.size()), r;
+  if (!u0.empty())
+    for (std::size_t d = 0; d < map_.index.size(); ++d)
+      if (map_.index[d] >= 0) u_red[std::size_t(map_.index[d])] = u0[d];
+  expand(map_, u_red, factor, u);
+  // Residual norm with rotations in length units of the mean radius (as the explicit solver).
+  auto norm = [&](const std::vector<double>& v_full) {
+    double s2 = 0;
+    for (std::size_t d = 0; d < v_full.size(); ++d) {
+      if (map_.index[d] < 0) continue;
+      const double w = d % 3 == 2 && d < 3 * lat_.particles() ? 1.0 / lat_.mean_radius : 1.0;
+      s2 += (w * v_full[d]) * (w * v_full[d]);
+    }
+    return std::sqrt(s2);
+  };
+  double ref = 0, res = 0;
+  for (int it = 0; it <= max_iterations; ++it) {
+    internal_forces(lat_, u, Kinematics::kCorotational, fint);
+    for (std::size_t d = 0; d < f_ext.size(); ++d) r_full[d] = f_ext[d] + fint[d];
+    res = norm(r_full);
+    if (it == 0) ref = std::max({norm(f_ext), res, 1e-300});
+    if (res <= tolerance * ref) {
+      if (iterations) *iterations = it;
+      return u;
+    }
+    if (it == max_iterations) break;
+    try {
+      assemble_and_factorise(&u);
+    } catch (const NumericalError&) {
+      std::ostringstream os;
+      os << "Newton iteration " << it + 1 << ": the co-rotational tangent stiffness is not positive definite "
+         << "(a buckling or snap-through load, or a part of the lattice not held)";
+      throw NumericalError(os.str());
+    }
+    restrict_to(map_, r_full, r);
+    Eigen::VectorXd b = Eigen::Map<Eigen::VectorXd>(r.data(), Eigen::Index(nr));
+    b = impl_->scale.cwiseProduct(b);
+    Eigen::VectorXd y = impl_->llt.solve(b);
+    y = impl_->scale.cwiseProduct(y);
+    double dmax = 0, umax = 0;
+    for (std::size_t k = 0; k < nr; ++k) {
+      u_red[k] += y(Eigen::Index(k));
+      dmax = std::max(dmax, std::abs(y(Eigen::Index(k))));
+      umax = std::max(umax, std::abs(u_red[k]));
+    }
+    expand(map_, u_red, factor, u);
+    // At small strain the residual has a round-off floor (L - rest_length from positions of the
+    // body's size) above a tight tolerance: an update at round-off level is convergence too.
+    if (dmax <= 1e-10 * umax) {
+      if (iterations) *iterations = it + 1;
+      return u;
+    }
+  }
+  std::ostringstream os;
+  os << "Newton iterations of the co-rotational lattice did not converge in " << max_iterations
+     << " iterations (residual " << res / ref << " of the load; tolerance " << tolerance
+     << "): apply the load in smaller increments (more output times)";
+  throw NumericalError(os.str());
 }
 
 std::vector<double> ImplicitSolver::solve(const std::vector<double>& f_ext, double factor) {

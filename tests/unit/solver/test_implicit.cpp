@@ -144,3 +144,82 @@ TEST(Implicit, FreeRigidModeIsAnInputError) {
 }
 
 }  // namespace
+
+namespace {
+
+// Geometrically nonlinear implicit route (Newton on the co-rotational lattice).
+TEST(ImplicitCorotational, EndMomentBendsAChainIntoAQuarterCircle) {
+  // Elastica of a cantilever under an end moment M: a circular arc of curvature M / EI; with
+  // M L / EI = pi / 2 the tip sits at (2L/pi, 2L/pi) and has turned by pi/2. Co-rotational
+  // Euler-Bernoulli elements under a constant moment put their nodes on that arc (chords), so the
+  // tip agrees to the Newton tolerance; 0.1 % stated. Ten load increments.
+  const int n = 41;
+  const double r = 1e-6;
+  const tbc::Lattice lat = tbc::build_lattice(chain(n, r), {{tbc::kBondCoat, {200e9, 0.5, 1.0}}});
+  tbc::ImplicitSolver solver(lat, tbc::make_dof_map(lat, {{tbc::BcKind::kFixed, "left", {}, {}, {}, {}}}));
+  const double L = 2 * r * (n - 1), EI = lat.bonds[0].section.E * lat.bonds[0].section.I;
+  const double M = M_PI / 2 * EI / L;
+  std::vector<double> u;
+  int total = 0;
+  for (int step = 1; step <= 10; ++step) {
+    std::vector<double> f(lat.dofs(), 0.0);
+    f[3 * (n - 1) + 2] = M * step / 10.0;
+    int it = 0;
+    u = solver.solve_corotational(f, 1.0, u, 1e-10, 30, &it);
+    total += it;
+  }
+  const double xt = lat.x0[n - 1] + u[3 * (n - 1)], yt = u[3 * (n - 1) + 1];
+  std::printf("quarter circle: tip (%.6g, %.6g) L, theory (%.6g, %.6g) L, rotation %.6g rad; %d Newton iterations\n",
+              xt / L, yt / L, 2 / M_PI, 2 / M_PI, u[3 * (n - 1) + 2], total);
+  EXPECT_NEAR(xt, 2 * L / M_PI, 1e-3 * L);
+  EXPECT_NEAR(yt, 2 * L / M_PI, 1e-3 * L);
+  EXPECT_NEAR(u[3 * (n - 1) + 2], M_PI / 2, 1e-3);
+  EXPECT_LT(total, 100);  // Newton: a few iterations per increment
+}
+
+TEST(ImplicitCorotational, SmallLoadMatchesTheLinearSolution) {
+  const tbc::Packing pk = square_packing(400, 5);
+  const tbc::Lattice lat = tbc::build_lattice(pk, {{tbc::kBondCoat, {200e9, 0.5, 1.0}}});
+  const std::vector<tbc::BoundaryCondition> bcs = {{tbc::BcKind::kSymmetry, "left", {}, {}, {}, {}},
+                                                   {tbc::BcKind::kSymmetry, "bottom", {}, {}, {}, {}}};
+  tbc::ImplicitSolver solver(lat, tbc::make_dof_map(lat, bcs));
+  const auto f = tbc::external_forces(lat, {{"right", 1e5, 0.0, true}, {"top", 0.5e5, 0.0, true}});  // strain ~1e-6
+  const auto ul = solver.solve(f);
+  const auto un = solver.solve_corotational(f, 1.0, {}, 1e-9);
+  double d2 = 0, n2 = 0;
+  for (std::size_t k = 0; k < ul.size(); ++k) d2 += (un[k] - ul[k]) * (un[k] - ul[k]), n2 += ul[k] * ul[k];
+  // Geometric nonlinearity is of the order of the strain and the rotations (1e-6): 1e-5 relative.
+  EXPECT_LT(std::sqrt(d2 / n2), 1e-5);
+}
+
+TEST(ImplicitCorotational, FiniteRigidRotationCreatesNoStress) {
+  // One end of a packing's left edge turned by 30 degrees, nothing else held: the equilibrium is
+  // the rigid rotation of the whole body about that particle, with zero stress.
+  const tbc::Packing pk = square_packing(300, 6);
+  const tbc::Lattice lat = tbc::build_lattice(pk, {{tbc::kBondCoat, {200e9, 0.5, 1.0}}});
+  const std::string pivot = "nearest:0,0";
+  const auto ids = tbc::resolve_set(lat, pivot);
+  const double a = M_PI / 6;
+  tbc::ImplicitSolver solver(lat, tbc::make_dof_map(lat, {{tbc::BcKind::kPrescribed, pivot, {}, 0.0, 0.0, a}}));
+  std::vector<double> u;
+  for (int step = 1; step <= 6; ++step)
+    u = solver.solve_corotational(std::vector<double>(lat.dofs(), 0.0), step / 6.0, u, 1e-11, 30);
+  const std::size_t p0 = std::size_t(ids[0]);
+  double worst = 0;
+  for (std::size_t p = 0; p < lat.particles(); ++p) {
+    const double X = lat.x0[p] - lat.x0[p0], Y = lat.y0[p] - lat.y0[p0];
+    const double ux = std::cos(a) * X - std::sin(a) * Y - X, uy = std::sin(a) * X + std::cos(a) * Y - Y;
+    worst = std::max({worst, std::abs(u[3 * p] - ux), std::abs(u[3 * p + 1] - uy), std::abs(u[3 * p + 2] - a) * lat.mean_radius});
+  }
+  std::vector<tbc::BondForces> bf;
+  std::vector<double> f;
+  tbc::internal_forces(lat, u, tbc::Kinematics::kCorotational, f, &bf);
+  double fmax = 0;
+  for (const auto& e : bf) for (double v : e) fmax = std::max(fmax, std::abs(v));
+  // Displacements are of the size of the body (5e-6 m): 1e-9 of it; bond forces against a force
+  // scale E A of a bond times 1e-9.
+  EXPECT_LT(worst, 1e-9 * 1e-5);
+  EXPECT_LT(fmax, 1e-9 * lat.bonds[0].section.E * lat.bonds[0].section.A);
+}
+
+}  // namespace

@@ -68,6 +68,13 @@ double beam_energy_corotational(const BeamBond& b, double xi, double yi, double 
 /// such that the forces on the particles are f = -K_e u_e (+ the eigen-elongation part).
 std::array<double, 36> beam_stiffness(const BeamBond& b);
 
+/// Tangent stiffness 6x6 (row-major, -d(forces)/d(ux_i, uy_i, t_i, ux_j, uy_j, t_j)) of the
+/// co-rotational beam at the current end positions and rotations: material and geometric parts,
+/// by central differences of beam_forces_corotational (steps 1e-7 of the length and 1e-7 rad),
+/// symmetrised (the kernel derives from an energy, so its exact tangent is symmetric).
+std::array<double, 36> beam_tangent_corotational(const BeamBond& b, double xi, double yi, double ti, double xj,
+                                                 double yj, double tj);
+
 /// Largest eigenvalue bound of the bond's stiffness per DOF (Gershgorin row sums of |K_e|), for
 /// the critical time step.
 std::array<double, 6> beam_row_abs_sums(const BeamBond& b);

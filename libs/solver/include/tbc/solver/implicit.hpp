@@ -31,6 +31,19 @@ class ImplicitSolver {
   /// by `factor`; includes the bonds' eigen-elongations. NumericalError if not finite.
   std::vector<double> solve(const std::vector<double>& f_ext, double factor = 1.0);
 
+  /// Geometrically nonlinear equilibrium: Newton iterations on the co-rotational lattice from the
+  /// state u0 (full; empty: the reference state), each with the co-rotational tangent at the
+  /// current state assembled and factorised (the factor is then that tangent, not the linear
+  /// stiffness: call refactorise() before using solve() again). Converged when the reduced residual
+  /// (rotations weighted by the mean radius) is below `tolerance` of the external load (or of the
+  /// first residual, for displacement loading), or when an update falls to 1e-10 of the largest
+  /// unknown (at small strain the residual has a round-off floor: L - rest_length from positions of
+  /// the bond's size). NumericalError if not within max_iterations or if the tangent is not
+  /// positive definite (buckling). `iterations` receives the count.
+  std::vector<double> solve_corotational(const std::vector<double>& f_ext, double factor,
+                                         const std::vector<double>& u0 = {}, double tolerance = 1e-10,
+                                         int max_iterations = 50, int* iterations = nullptr);
+
   /// "cholmod-supernodal" or "eigen-simplicial-ldlt".
   static std::string backend();
   const ImplicitTimings& timings() const { return timings_; }
@@ -38,6 +51,7 @@ class ImplicitSolver {
   const DofMap& dof_map() const { return map_; }
 
  private:
+  void assemble_and_factorise(const std::vector<double>* u);  // u: co-rotational tangent at u
   struct Impl;
   const Lattice& lat_;
   DofMap map_;
