@@ -269,7 +269,7 @@ nlohmann::json run_scene(const Scene& scene, const std::filesystem::path& result
     std::vector<double> u;
     if (imp && scene.kinematics == Kinematics::kCorotational) {
       int it = 0;  // Newton from the previous output's state: the output times are the load increments
-      u = imp->solve_corotational(f, a, u_prev, 1e-10, 50, &it);
+      u = imp->solve_corotational(f, a, u_prev, scene.tolerance, 50, &it);
       steps += it;
       u_prev = u;
     } else if (imp) {
