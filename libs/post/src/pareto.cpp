@@ -217,11 +217,21 @@ void write_pareto_plot(const std::filesystem::path& png, const std::vector<Paret
     line.push_back({left + pw, line.back().y});
     cv::polylines(img, line, false, {150, 150, 150}, 2, cv::LINE_AA);
   }
-  // Labels of the front points (particles, tolerance), below-left of the marker.
-  if (sub.size() >= 2)
-    for (std::size_t i : pareto_front(sub))
-      if (!sub[i].label.empty())
-        draw::text(img, sub[i].label, {px(sub[i].seconds) - 10, py(sub[i].error) + 24}, 0.45, draw::Align::kRight, {70, 70, 70});
+  // Labels of the front points (particles, tolerance), below-left of the marker; a label that would
+  // overlap one already drawn is left out.
+  if (sub.size() >= 2) {
+    std::vector<cv::Rect> used;
+    for (std::size_t i : pareto_front(sub)) {
+      if (sub[i].label.empty()) continue;
+      int base = 0;
+      const cv::Size sz = cv::getTextSize(sub[i].label, cv::FONT_HERSHEY_SIMPLEX, 0.45, 1, &base);
+      const cv::Point at{px(sub[i].seconds) - 10, py(sub[i].error) + 24};
+      const cv::Rect box(at.x - sz.width - 2, at.y - sz.height - 2, sz.width + 4, sz.height + base + 4);
+      if (std::any_of(used.begin(), used.end(), [&](const cv::Rect& u) { return (u & box).area() > 0; })) continue;
+      used.push_back(box);
+      draw::text(img, sub[i].label, at, 0.45, draw::Align::kRight, {70, 70, 70});
+    }
+  }
   for (const auto& p : pts)
     marker(img, {px(p.seconds), py(p.error)}, index(routes, p.route), draw::series_colour(index(cases, p.case_name)));
   cv::rectangle(img, cv::Rect(left, top, pw, ph), {0, 0, 0}, 1);

@@ -95,7 +95,7 @@ out/runs.csv: $(REPORTS) $(ELASTIC) $(CREEP) gather.sh flatten_json.awk
 	@echo "runs: $@ ($$(($$(wc -l < $@) - 1)) rows)"
 
 out/pareto.png: out/runs.csv | $(BIN)/post
-	$(BIN)/post -q pareto $< --title "Accuracy against time: TBC cell (error vs finest run) and theory checks" -o $@
+	$(BIN)/post -q pareto $< --title "Accuracy against time: TBC cell (error vs the finest run, not drawn) and theory checks" -o $@
 
 out/table.md: out/runs.csv recommend.sh
 	@bash recommend.sh $< > $@.tmp && mv $@.tmp $@

@@ -18,7 +18,7 @@ END {
     for (k = 1; k <= 6; ++k) { key = "probes.P" k "." p ".sigma_xx"; if (num(v[1, key]) && abs(v[1, key]) > norm) norm = abs(v[1, key]) }
     for (k = 1; k <= 6; ++k) {
       key = "probes.P" k "." p ".sigma_xx"
-      if (norm > 0 && num(v[1, key]) && num(v[2, key])) { e = abs(v[2, key] - v[1, key]) / norm; if (e > ep) ep = e }
+      if (norm > 0 && num(v[1, key]) && num(v[2, key])) { ++nc; e = abs(v[2, key] - v[1, key]) / norm; if (e > ep) ep = e }
     }
     split("BC TGO TC", layers, " ")
     for (l = 1; l <= 3; ++l) {
@@ -31,5 +31,5 @@ END {
       if (num(v[2, base "mean"]) && num(v[1, base "mean"])) { e = abs(v[2, base "mean"] - v[1, base "mean"]) / norm; if (e > em) em = e }
     }
   }
-  printf "%.6g %.6g %.6g\n", ep, el, em
+  printf "%.6g %.6g %.6g %d\n", ep, el, em, nc
 }

@@ -25,19 +25,24 @@ END {
   print "# Accuracy against time: recommended settings (TBC reference cell, full reference cycle)"
   print ""
   printf "Measured %s on %s; error against the finest run `%s` (the larger of the probe and interior layer-extreme errors at A and D, gather.sh/compare.awk); seconds = pack + simulate wall time.\n\n", date, host, ref
-  print "| class | target | setting | error | seconds | peak memory |"
-  print "|---|---|---|---|---|---|"
-  split("quick look|engineering|reference", cls, "|"); split("0.10 0.02 0.005", tgt, " ")
-  for (k = 1; k <= 3; ++k) {
-    best = 0
-    for (r = 2; r <= rows; ++r) if (f(r, "case") == "tbc_cell" && r != refrow && f(r, "error") + 0 <= tgt[k] + 0)
-      if (!best || f(r, "seconds") + 0 < f(best, "seconds") + 0) best = r
-    if (best) printf "| %s | %g %% | %s, %s discs, step tolerance %s | %.2g %% | %.0f s | %.0f MB |\n", cls[k], tgt[k] * 100,
-        f(best, "route"), f(best, "particles"), f(best, "step_tolerance"), f(best, "error") * 100, f(best, "seconds"), f(best, "peak_rss_mb")
-    else if (refrow) printf "| %s | %g %% | no run of the sweep but the reference: %s, %s discs, step tolerance %s (its own error unmeasured) | - | %.0f s | %.0f MB |\n", cls[k], tgt[k] * 100,
-        f(refrow, "route"), f(refrow, "particles"), f(refrow, "step_tolerance"), f(refrow, "seconds"), f(refrow, "peak_rss_mb")
+  split("error|error_means", meas, "|")
+  split("the error of issue 8: probe sigma_xx at A, D (P1..P6) and the interior sigma_xx extremes of BC, TGO, TC at A, D|the layer means of sigma_xx (interior) at A, D: a smooth quantity, for comparison", mwords, "|")
+  for (q = 1; q <= 2; ++q) {
+    printf "By %s (column `%s`):\n\n", mwords[q], meas[q]
+    print "| class | target | setting | error | seconds | peak memory |"
+    print "|---|---|---|---|---|---|"
+    split("quick look|engineering|reference", cls, "|"); split("0.10 0.02 0.005", tgt, " ")
+    for (k = 1; k <= 3; ++k) {
+      best = 0
+      for (r = 2; r <= rows; ++r) if (f(r, "case") == "tbc_cell" && r != refrow && f(r, meas[q]) + 0 <= tgt[k] + 0)
+        if (!best || f(r, "seconds") + 0 < f(best, "seconds") + 0) best = r
+      if (best) printf "| %s | %g %% | %s, %s discs, step tolerance %s | %.2g %% | %.0f s | %.0f MB |\n", cls[k], tgt[k] * 100,
+          f(best, "route"), f(best, "particles"), f(best, "step_tolerance"), f(best, meas[q]) * 100, f(best, "seconds"), f(best, "peak_rss_mb")
+      else if (refrow) printf "| %s | %g %% | none but the reference: %s, %s discs, step tolerance %s (its own error unmeasured) | - | %.0f s | %.0f MB |\n", cls[k], tgt[k] * 100,
+          f(refrow, "route"), f(refrow, "particles"), f(refrow, "step_tolerance"), f(refrow, "seconds"), f(refrow, "peak_rss_mb")
+    }
+    print ""
   }
-  print ""
   # particle size: RKC at the tightest tolerance, not the reference
   n = 0; line = ""
   for (r = 2; r <= rows; ++r) if (f(r, "case") == "tbc_cell" && f(r, "integrator") == "rkc" && f(r, "step_tolerance") == tight && r != refrow && f(r, "error") > 0) {
