@@ -83,7 +83,6 @@ void NortonCreep::set_state(EffectContext& ctx, const std::vector<double>& s) {
       ctx.creep_ezz[p] = s[nc * p + 3];
       add[p] = ctx.material_of(p).nu(ctx.temperature) * s[nc * p + 3];
     }
-  const std::vector<double> zero(lat.dofs(), 0.0);
   for (BeamBond& b : lat.bonds) {
     const std::size_t i = std::size_t(b.i), j = std::size_t(b.j);
     // A mirror bond's far end is the image of j: its creep strain is j's mirrored (exy flips).
@@ -91,12 +90,8 @@ void NortonCreep::set_state(EffectContext& ctx, const std::vector<double>& s) {
     const double exx = 0.5 * (s[nc * i] + add[i] + s[nc * j] + add[j]);
     const double eyy = 0.5 * (s[nc * i + 1] + add[i] + s[nc * j + 1] + add[j]);
     const double exy = 0.5 * (s[nc * i + 2] + flip * s[nc * j + 2]);
-    double xj = lat.x0[b.j], yj = lat.y0[b.j];
-    if (b.mirror >= 0) {
-      const GhostEnd g = ghost_end(lat, b, zero);
-      xj = g.x0, yj = g.y0;
-    }
-    const double dx = xj - lat.x0[b.i], dy = yj - lat.y0[b.i];
+    const auto pj = ghost_position0(lat, b);
+    const double dx = pj[0] - lat.x0[b.i], dy = pj[1] - lat.y0[b.i];
     const double Ux = exx * dx + exy * dy, Uy = exy * dx + eyy * dy;  // U^c = eps_c . d (eq. 8)
     const double c = std::cos(b.angle0), sn = std::sin(b.angle0);
     b.eigen_axial = c * Ux + sn * Uy;

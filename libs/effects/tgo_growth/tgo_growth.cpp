@@ -64,12 +64,8 @@ void TgoGrowth::init(EffectContext& ctx) {
     if (b.j != b.i) bonds_of_[std::size_t(b.j)].push_back(k);  // a disc bonded to its own image: once
     const auto li = lat.layer[std::size_t(b.i)], lj = lat.layer[std::size_t(b.j)];
     if ((li == kOxide && lj == kTopCoat) || (li == kTopCoat && lj == kOxide)) {
-      double xj = lat.x0[b.j], yj = lat.y0[b.j];
-      if (b.mirror >= 0) {  // the far end is the image of j
-        const GhostEnd g = ghost_end(lat, b, std::vector<double>(lat.dofs(), 0.0));
-        xj = g.x0, yj = g.y0;
-      }
-      pts.emplace_back(0.5 * (lat.x0[b.i] + xj), 0.5 * (lat.y0[b.i] + yj));
+      const auto pj = ghost_position0(lat, b);  // the image of j for a mirror bond
+      pts.emplace_back(0.5 * (lat.x0[b.i] + pj[0]), 0.5 * (lat.y0[b.i] + pj[1]));
     }
   }
   if (pts.empty()) throw InputError("tgo_growth: the lattice has no TGO/TC interface (no TGO-TC bond)");

@@ -67,17 +67,23 @@ Lattice build_lattice(const Packing& packing, const std::map<std::uint8_t, Micro
   return lat;
 }
 
+std::array<double, 2> ghost_position0(const Lattice& lat, const BeamBond& b) {
+  std::array<double, 2> p{lat.x0[b.j], lat.y0[b.j]};
+  if (b.mirror >= 0) {
+    const MirrorLine& m = lat.mirrors[std::size_t(b.mirror)];
+    p[std::size_t(m.axis)] = 2 * m.coord - p[std::size_t(m.axis)];
+  }
+  return p;
+}
+
 GhostEnd ghost_end(const Lattice& lat, const BeamBond& b, const std::vector<double>& u) {
-  const MirrorLine& m = lat.mirrors[std::size_t(b.mirror)];
   const double* uj = &u[3 * std::size_t(b.j)];
-  GhostEnd g;
-  g.x0 = lat.x0[b.j];
-  g.y0 = lat.y0[b.j];
-  g.u[0] = uj[0];
-  g.u[1] = uj[1];
+  const auto p = ghost_position0(lat, b);
+  GhostEnd g{p[0], p[1], {uj[0], uj[1], uj[2]}};
+  if (b.mirror < 0) return g;
+  const MirrorLine& m = lat.mirrors[std::size_t(b.mirror)];
   g.u[2] = -uj[2];  // a rotation changes sense in a mirror
   const int a = m.axis;
-  (a == 0 ? g.x0 : g.y0) = 2 * m.coord - (a == 0 ? g.x0 : g.y0);
   g.u[a] = -g.u[a] + (m.line_dof >= 0 ? 2 * u[std::size_t(m.line_dof)] : 0.0);
   return g;
 }
@@ -122,9 +128,8 @@ int add_mirror_bonds(Lattice& lat, const std::map<std::uint8_t, MicroMaterial>& 
     b.i = i;
     b.j = j;
     b.mirror = std::int8_t(line);
-    const double gx = m.axis == 0 ? 2 * m.coord - lat.x0[j] : lat.x0[j];
-    const double gy = m.axis == 1 ? 2 * m.coord - lat.y0[j] : lat.y0[j];
-    const double dx = gx - lat.x0[i], dy = gy - lat.y0[i];
+    const auto g = ghost_position0(lat, b);
+    const double dx = g[0] - lat.x0[i], dy = g[1] - lat.y0[i];
     b.length0 = std::sqrt(dx * dx + dy * dy);
     if (!(b.length0 > 0)) throw InputError("mirror bond of particle " + std::to_string(i) + " has zero length");
     b.angle0 = std::atan2(dy, dx);
@@ -153,7 +158,7 @@ BondForces bond_force_ends(const Lattice& lat, const BeamBond& b, const double* 
 
 /// Forces of bond b; a mirror bond's j-end forces are those on the image (mirror_back maps them).
 BondForces bond_force(const Lattice& lat, const BeamBond& b, const std::vector<double>& u, Kinematics kin) {
-  if (b.mirror < 0)
+  if (b.mirror < 0)  // the common case, without the copy of ghost_end
     return bond_force_ends(lat, b, &u[3 * b.i], &u[3 * b.j], lat.x0[b.j], lat.y0[b.j], kin);
   const GhostEnd g = ghost_end(lat, b, u);
   return bond_force_ends(lat, b, &u[3 * b.i], g.u, g.x0, g.y0, kin);
@@ -206,9 +211,7 @@ double elastic_energy(const Lattice& lat, const std::vector<double>& u, Kinemati
   double e = 0;
   for (const BeamBond& b : lat.bonds) {
     const double* ui = &u[3 * b.i];
-    GhostEnd g;
-    if (b.mirror >= 0) g = ghost_end(lat, b, u);
-    else g = {lat.x0[b.j], lat.y0[b.j], {u[3 * b.j], u[3 * b.j + 1], u[3 * b.j + 2]}};
+    const GhostEnd g = ghost_end(lat, b, u);
     const double* uj = g.u;
     if (kin == Kinematics::kCorotational) {
       e += beam_energy_corotational(b, lat.x0[b.i] + ui[0], lat.y0[b.i] + ui[1], ui[2],

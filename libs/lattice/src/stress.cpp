@@ -20,16 +20,11 @@ ParticleStress zhou_stress(const Lattice& lat, const std::vector<double>& u,
   for (std::size_t k = 0; k < lat.bonds.size(); ++k) {
     const BeamBond& b = lat.bonds[k];
     const BondForces& f = bond_forces[k];
-    double xj = lat.x0[b.j] + u[3 * b.j], yj = lat.y0[b.j] + u[3 * b.j + 1];
+    const GhostEnd g = ghost_end(lat, b, u);
+    const double xj = g.x0 + g.u[0], yj = g.y0 + g.u[1];
     // A mirror bond's end j is the image of j: its share of j's stress is the image of the share
     // the image would get (xx, yy unchanged, xy changes sign in a mirror).
-    double sign_xy = -1;
-    if (b.mirror >= 0) {
-      const GhostEnd g = ghost_end(lat, b, u);
-      xj = g.x0 + g.u[0];
-      yj = g.y0 + g.u[1];
-      sign_xy = 1;
-    }
+    const double sign_xy = b.mirror >= 0 ? 1.0 : -1.0;
     const double dx = xj - lat.x0[b.i] - u[3 * b.i];
     const double dy = yj - lat.y0[b.i] - u[3 * b.i + 1];
     // on i: f_i (x) d_ij; on j: f_j (x) d_ji = f_j (x) (-d)

@@ -64,9 +64,7 @@ void ImplicitSolver::assemble_and_factorise(const std::vector<double>* u) {
       Ke = beam_stiffness(b);
     } else {  // co-rotational tangent at the current state (relative coordinates, as the kernel)
       const double* ui = &(*u)[3 * std::size_t(b.i)];
-      GhostEnd g;
-      if (b.mirror >= 0) g = ghost_end(lat_, b, *u);
-      else g = {lat_.x0[b.j], lat_.y0[b.j], {(*u)[3 * std::size_t(b.j)], (*u)[3 * std::size_t(b.j) + 1], (*u)[3 * std::size_t(b.j) + 2]}};
+      const GhostEnd g = ghost_end(lat_, b, *u);
       Ke = beam_tangent_corotational(b, 0.0, 0.0, ui[2], (g.x0 - lat_.x0[b.i]) + (g.u[0] - ui[0]),
                                      (g.y0 - lat_.y0[b.i]) + (g.u[1] - ui[1]), g.u[2]);
     }

@@ -4,6 +4,7 @@
 // Effects (issue 4) act through the per-bond rest_length / eigen_axial and per-layer materials;
 // the lattice itself holds no effect state.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -55,13 +56,15 @@ struct Lattice {
   std::size_t dofs() const { return 3 * x0.size() + extra_dofs; }
 };
 
-/// End j of a mirror bond as the kernel sees it: reference position and (ux, uy, theta) of the
-/// image of particle j across the bond's line, from the full DOF vector u.
+/// End j of a bond as the kernel sees it: reference position and (ux, uy, theta) from the full DOF
+/// vector u; for a mirror bond those of the image of particle j across the bond's line.
 struct GhostEnd {
   double x0 = 0, y0 = 0;
   double u[3] = {0, 0, 0};
 };
 GhostEnd ghost_end(const Lattice& lat, const BeamBond& b, const std::vector<double>& u);
+/// Reference position (x, y) [m] of end j of a bond (the image of particle j for a mirror bond).
+std::array<double, 2> ghost_position0(const Lattice& lat, const BeamBond& b);
 
 /// The element DOFs of bond b (ux_i, uy_i, t_i, ux_j, uy_j, t_j) as combinations of full DOFs:
 /// element DOF e = sum over t < terms[e] of coef[e][t] * u[dof[e][t]]. An ordinary bond has one
