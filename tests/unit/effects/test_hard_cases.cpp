@@ -68,6 +68,36 @@ RunResult run(Bilayer& b, const std::string& effects, const TemperatureHistory& 
   return r;
 }
 
+/// A BC/TGO/TC lattice of a packing with constant layer properties, held by symmetry at the left
+/// and the bottom; heat() runs the effects named from 25 to 1100 degC in 300 s (then held) and
+/// returns the largest |stress| at the last output time.
+struct Layered {
+  Lattice lat;
+  MaterialSet mats;
+  std::map<std::uint8_t, MicroMaterial> micro;
+  std::vector<std::unique_ptr<Effect>> fx;
+  explicit Layered(const Packing& pk) {
+    const double ratio = test::micro_ratio(pk, 0.5);
+    micro = {{kBondCoat, {183e9 * ratio, 0.5, 1.0}}, {kOxide, {380e9 * ratio, 0.5, 1.0}}, {kTopCoat, {17.5e9 * ratio, 0.5, 1.0}}};
+    lat = build_lattice(pk, micro);
+    mats.add(test::constant_layer("BC", 1, 183e9, 0.3, 16e-6));
+    mats.add(test::constant_layer("TGO", 2, 380e9, 0.27, 8e-6));
+    mats.add(test::constant_layer("TC", 3, 17.5e9, 0.2, 10e-6));
+  }
+  double heat(const std::string& effects, std::vector<double> times) {
+    const DofMap map = make_dof_map(lat, {{BcKind::kSymmetry, "left", {}, {}, {}, {}}, {BcKind::kSymmetry, "bottom", {}, {}, {}, {}}});
+    MechanicalLoad load;
+    load.f_unit.assign(lat.dofs(), 0.0);
+    fx = parse_effects(effects, "hard.toml");
+    TimeLoopOptions to;
+    to.output_times = std::move(times);
+    double smax = 0;
+    to.on_output = [&](const TimeLoopFrame& f) { smax = max_abs(*f.stress); };
+    run_time_loop(lat, map, mats, micro, load, TemperatureHistory::table({0, 300}, {25, 1100}), fx, to);
+    return smax;
+  }
+};
+
 TEST(HardCases, StiffnessContrastOfAThousandAcrossAnInterface) {
   // 200 GPa below 0.2 GPa, mismatch strain 6e-6 x 1075: the stress is bounded by the stiff
   // layer's fully constrained thermal stress E alpha dT / (1 - nu), with a factor 3 for the
@@ -181,27 +211,12 @@ TEST(HardCases, ThousandHourDwellTurnsTheWholeTopCoatIntoOxide) {
   const Packing pk = make_packing(*make_layered_domain(6e-6, 6e-6, {InterfaceCurve{2e-6, 0, 6e-6, 0}, InterfaceCurve{3e-6, 0, 6e-6, 0}},
                                                        {kBondCoat, kOxide, kTopCoat}),
                                   opt);
-  const double ratio = test::micro_ratio(pk, 0.5);
-  std::map<std::uint8_t, MicroMaterial> micro = {{kBondCoat, {183e9 * ratio, 0.5, 1.0}}, {kOxide, {380e9 * ratio, 0.5, 1.0}},
-                                                 {kTopCoat, {17.5e9 * ratio, 0.5, 1.0}}};
-  Lattice lat = build_lattice(pk, micro);
-  MaterialSet mats;
-  mats.add(test::constant_layer("BC", 1, 183e9, 0.3, 16e-6));
-  mats.add(test::constant_layer("TGO", 2, 380e9, 0.27, 8e-6));
-  mats.add(test::constant_layer("TC", 3, 17.5e9, 0.2, 10e-6));
-  const DofMap map = make_dof_map(lat, {{BcKind::kSymmetry, "left", {}, {}, {}, {}}, {BcKind::kSymmetry, "bottom", {}, {}, {}, {}}});
-  MechanicalLoad load;
-  load.f_unit.assign(lat.dofs(), 0.0);
-  auto fx = parse_effects("[effects.thermal_expansion]\n[effects.tgo_growth]\n", "hard.toml");
-  TimeLoopOptions to;
-  to.output_times = {300, 3.6e6 + 300};
-  double smax = 0;
-  to.on_output = [&](const TimeLoopFrame& f) { smax = max_abs(*f.stress); };
-  const std::size_t tc0 = std::size_t(std::count(lat.layer.begin(), lat.layer.end(), kTopCoat));
-  run_time_loop(lat, map, mats, micro, load, TemperatureHistory::table({0, 300}, {25, 1100}), fx, to);
+  Layered c(pk);
+  const std::size_t tc0 = std::size_t(std::count(c.lat.layer.begin(), c.lat.layer.end(), kTopCoat));
+  const double smax = c.heat("[effects.thermal_expansion]\n[effects.tgo_growth]\n", {300, 3.6e6 + 300});
   EXPECT_GT(tc0, 0u);
-  EXPECT_EQ(std::count(lat.layer.begin(), lat.layer.end(), kTopCoat), 0);
-  EXPECT_EQ(dynamic_cast<const TgoGrowth*>(fx[1].get())->converted(), tc0);
+  EXPECT_EQ(std::count(c.lat.layer.begin(), c.lat.layer.end(), kTopCoat), 0);
+  EXPECT_EQ(dynamic_cast<const TgoGrowth*>(c.fx[1].get())->converted(), tc0);
   EXPECT_TRUE(std::isfinite(smax));
 }
 
@@ -254,7 +269,6 @@ TEST(HardCases, RadiusRatioOfTenBetweenNeighbours) {
     p.bond_i.push_back(0), p.bond_j.push_back(k + 1);
     p.bond_i.push_back(k + 1), p.bond_j.push_back(k + 1 < ring ? k + 2 : 1);
   }
-  for (auto& b : p.bond_j) (void)b;
   p.bond_interface.assign(p.bond_i.size(), 0);
   p.boundary["left"] = {1 + ring / 2};
   p.boundary["right"] = {1};
@@ -286,23 +300,7 @@ TEST(HardCases, AnOxideLayerOneParticleThick) {
                                   opt);
   const auto tgo = std::count(pk.layer.begin(), pk.layer.end(), kOxide);
   ASSERT_GT(tgo, 0);
-  const double ratio = test::micro_ratio(pk, 0.5);
-  std::map<std::uint8_t, MicroMaterial> micro = {{kBondCoat, {183e9 * ratio, 0.5, 1.0}}, {kOxide, {380e9 * ratio, 0.5, 1.0}},
-                                                 {kTopCoat, {17.5e9 * ratio, 0.5, 1.0}}};
-  Lattice lat = build_lattice(pk, micro);
-  MaterialSet mats;
-  mats.add(test::constant_layer("BC", 1, 183e9, 0.3, 16e-6));
-  mats.add(test::constant_layer("TGO", 2, 380e9, 0.27, 8e-6));
-  mats.add(test::constant_layer("TC", 3, 17.5e9, 0.2, 10e-6));
-  const DofMap map = make_dof_map(lat, {{BcKind::kSymmetry, "left", {}, {}, {}, {}}, {BcKind::kSymmetry, "bottom", {}, {}, {}, {}}});
-  MechanicalLoad load;
-  load.f_unit.assign(lat.dofs(), 0.0);
-  auto fx = parse_effects("[effects.thermal_expansion]\n", "hard.toml");
-  TimeLoopOptions to;
-  to.output_times = {300};
-  double smax = 0;
-  to.on_output = [&](const TimeLoopFrame& f) { smax = max_abs(*f.stress); };
-  run_time_loop(lat, map, mats, micro, load, TemperatureHistory::table({0, 300}, {25, 1100}), fx, to);
+  const double smax = Layered(pk).heat("[effects.thermal_expansion]\n", {300});
   EXPECT_TRUE(std::isfinite(smax));
   EXPECT_LT(smax, 3 * 380e9 * 16e-6 * 1075 / 0.7);
 }
@@ -323,21 +321,7 @@ TEST(HardCases, AMaskWithThinPores) {
   opt.rcp.seed = 2;
   const Packing pk = make_packing(*make_mask_domain(mask), opt);
   ASSERT_GT(pk.particles(), 300u);
-  const double ratio = test::micro_ratio(pk, 0.5);
-  std::map<std::uint8_t, MicroMaterial> micro = {{kBondCoat, {183e9 * ratio, 0.5, 1.0}}, {kTopCoat, {17.5e9 * ratio, 0.5, 1.0}}};
-  Lattice lat = build_lattice(pk, micro);
-  MaterialSet mats;
-  mats.add(test::constant_layer("BC", 1, 183e9, 0.3, 16e-6));
-  mats.add(test::constant_layer("TC", 3, 17.5e9, 0.2, 10e-6));
-  const DofMap map = make_dof_map(lat, {{BcKind::kSymmetry, "left", {}, {}, {}, {}}, {BcKind::kSymmetry, "bottom", {}, {}, {}, {}}});
-  MechanicalLoad load;
-  load.f_unit.assign(lat.dofs(), 0.0);
-  auto fx = parse_effects("[effects.thermal_expansion]\n", "hard.toml");
-  TimeLoopOptions to;
-  to.output_times = {300};
-  double smax = 0;
-  to.on_output = [&](const TimeLoopFrame& f) { smax = max_abs(*f.stress); };
-  run_time_loop(lat, map, mats, micro, load, TemperatureHistory::table({0, 300}, {25, 1100}), fx, to);
+  const double smax = Layered(pk).heat("[effects.thermal_expansion]\n", {300});
   EXPECT_TRUE(std::isfinite(smax));
   EXPECT_GT(smax, 0.0);
   EXPECT_LT(smax, 3 * 183e9 * 16e-6 * 1075 / 0.7);
