@@ -149,16 +149,26 @@ std::vector<int> best_path(const cv::Mat& cost, int max_step, float penalty, cv:
 
 /// TGO/TC path: minimises the misfit to the top-coat level above it and, below it, to `below`
 /// (or, without it, one minus the top-coat misfit). With `around`, only rows within `window` of it.
-std::vector<int> top_coat_path(const cv::Mat& smooth_t, double level_tc, std::optional<double> below, double t,
+std::vector<int> top_coat_path(const cv::Mat& smooth_t, double level_tc, std::optional<double> below, double level_pore, double t,
                                const std::vector<int>& around, int window, const SegmentOptions& opt, cv::Mat& cost,
                                cv::Mat& back) {
   const int W = smooth_t.rows, H = smooth_t.cols;
   std::vector<float> ctc = misfit_lut(level_tc, t), crest(256);
   if (below) {
     crest = misfit_lut(*below, t);
-    // Grey levels far from both (pores, cracks) weigh the same on either side.
-    for (int v = 0; v < 256; ++v)
-      if (std::min(std::abs(v - level_tc), std::abs(v - *below)) > 0.5 * t) ctc[v] = crest[v] = 1.0f;
+    // Voids darker than the oxide (midway to the pore level and beyond) belong above the path at no
+    // cost and below it at opt.void_weight: a gap or pore row between top coat and oxide is not oxide
+    // (the path goes under it), a pore enclosed by oxide stays oxide (going under it costs its
+    // oxide roof at full weight). Other grey levels far from both weigh the same on either side.
+    const double dark = *below - 0.5 * std::max(0.0, *below - level_pore);
+    for (int v = 0; v < 256; ++v) {
+      if (v < dark && *below - level_pore > 10) {
+        ctc[v] = 0.0f;
+        crest[v] = static_cast<float>(opt.void_weight);
+      } else if (std::min(std::abs(v - level_tc), std::abs(v - *below)) > 0.5 * t) {
+        ctc[v] = crest[v] = 1.0f;
+      }
+    }
   } else {
     // One-sided first fit: a top coat holds pores and grey inclusions, the layers under it hold
     // almost nothing top-coat-bright, so dark pixels above the path weigh 0.3 of bright ones below.
@@ -219,7 +229,7 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
   cv::transpose(smooth, smooth_t);
 
   // Stage 1: TGO/TC, the top-coat level against everything that is not top-coat-like.
-  s.tgo_top = top_coat_path(smooth_t, s.level_tc, std::nullopt, std::clamp(0.5 * std::abs(s.level_tc - s.level_bc), 8.0, 40.0),
+  s.tgo_top = top_coat_path(smooth_t, s.level_tc, std::nullopt, s.level_pore, std::clamp(0.5 * std::abs(s.level_tc - s.level_bc), 8.0, 40.0),
                             {}, 0, opt, cost, back);
 
   // Oxide level: the most frequent grey in a strip below the TGO/TC path (from 3 px, clear of the
@@ -247,7 +257,7 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
   // window around the first path; the truncation is the full level gap so that the split sits at
   // the midpoint grey level (the first, one-sided fit places it nearer the top coat).
   if (std::abs(s.level_tc - s.level_tgo) >= 20)
-    s.tgo_top = top_coat_path(smooth_t, s.level_tc, s.level_tgo, std::max(8.0, std::abs(s.level_tc - s.level_tgo)),
+    s.tgo_top = top_coat_path(smooth_t, s.level_tc, s.level_tgo, s.level_pore, std::max(8.0, std::abs(s.level_tc - s.level_tgo)),
                               s.tgo_top, std::max(40, H / 20), opt, cost, back);
 
   // Stage 2: BC/TGO below the TGO/TC path.

@@ -52,6 +52,7 @@ struct SegmentOptions {
   double edge_gap = 0.02;        ///< edge-only mode: least TGO thickness, share of the height
   int min_pore_area = 9;         ///< smaller dark components are not pores (px)
   double pore_margin = 40;       ///< pores only in layers at least this much brighter than pores (grey)
+  double void_weight = 0.5;      ///< TGO/TC fit: cost of a void pixel (darker than the oxide) counted as oxide
 };
 
 /// Result of a segmentation; rows count from the top of the (turned) image.
