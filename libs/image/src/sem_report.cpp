@@ -142,6 +142,7 @@ nlohmann::json sem_metadata(const SemImage& img, const Segmentation& s, const Se
                  {"TC", s.level_tc}};
   j["bc_tgo_method"] = s.bc_tgo_method;
   j["bc_tgo_edge_contrast"] = s.bc_tgo_edge_contrast;
+  if (s.texture_tgo > 0 || s.texture_bc > 0) j["texture"] = {{"TGO", s.texture_tgo}, {"BC", s.texture_bc}};
   j["tgo_islands"] = "none: layers are the bands between the two interface paths; oxide-grey pixels in the BC or TC take the host layer";
   j["layer_fraction"] = {{"pore", m.fraction[kPore]}, {"BC", m.fraction[kBondCoat]}, {"TGO", m.fraction[kOxide]}, {"TC", m.fraction[kTopCoat]}};
   j["tc_porosity"] = m.tc_porosity;

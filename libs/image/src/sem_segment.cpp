@@ -2,6 +2,9 @@
 // Each path minimises, column by column, the misfit of the pixels above and below it to the layer
 // grey levels (truncated quadratic, so pores and cracks weigh the same in every layer), minus a
 // horizontal-edge reward, plus a penalty per pixel of jump between columns (at most max_step).
+// TGO/TC: top coat and voids (darker than the oxide) above, oxide below. BC/TGO where oxide and
+// bond coat share a grey level: the edge, plus a region fit of the texture (local mean gradient
+// magnitude: pores, cracks, inclusions) when oxide and bond coat differ in it.
 // Solved exactly by dynamic programming over columns: O(W H max_step) time, W H bytes of memory.
 #include "tbc/image/sem_segment.hpp"
 
@@ -148,9 +151,9 @@ std::vector<int> best_path(const cv::Mat& cost, int max_step, float penalty, cv:
 }
 
 /// TGO/TC path: minimises the misfit to the top-coat level above it and, below it, to `below`
-/// (or, without it, one minus the top-coat misfit). With `around`, only rows within `window` of it.
+/// (or, without it, one minus the top-coat misfit), over the whole column.
 std::vector<int> top_coat_path(const cv::Mat& smooth_t, double level_tc, std::optional<double> below, double level_pore, double t,
-                               const std::vector<int>& around, int window, const SegmentOptions& opt, cv::Mat& cost,
+                               const SegmentOptions& opt, cv::Mat& cost,
                                cv::Mat& back) {
   const int W = smooth_t.rows, H = smooth_t.cols;
   std::vector<float> ctc = misfit_lut(level_tc, t), crest(256);
@@ -187,8 +190,7 @@ std::vector<int> top_coat_path(const cv::Mat& smooth_t, double level_tc, std::op
     }
     float* c = cost.ptr<float>(x);
     std::fill(c, c + H, kInf);
-    const int lo = around.empty() ? 1 : std::max(1, around[x] - window), hi = around.empty() ? H - 2 : std::min(H - 2, around[x] + window);
-    for (int y = lo; y <= hi; ++y) c[y] = pa[y] + (pb[H] - pb[y]);
+    for (int y = 1; y <= H - 2; ++y) c[y] = pa[y] + (pb[H] - pb[y]);
   }
   return best_path(cost, opt.max_step, static_cast<float>(opt.step_penalty), back);
 }
@@ -230,7 +232,7 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
 
   // Stage 1: TGO/TC, the top-coat level against everything that is not top-coat-like.
   s.tgo_top = top_coat_path(smooth_t, s.level_tc, std::nullopt, s.level_pore, std::clamp(0.5 * std::abs(s.level_tc - s.level_bc), 8.0, 40.0),
-                            {}, 0, opt, cost, back);
+                            opt, cost, back);
 
   // Oxide level: the most frequent grey in a strip below the TGO/TC path (from 3 px, clear of the
   // blurred edge, to 4 % of the height), pores and cracks left out.
@@ -253,12 +255,13 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
       }
   }
 
-  // Stage 1b: with the oxide level known, redo TGO/TC as a two-level fit (top coat vs oxide) in a
-  // window around the first path; the truncation is the full level gap so that the split sits at
+  // Stage 1b: with the oxide level known, redo TGO/TC as a two-level fit (top coat and voids vs
+  // oxide) over the whole column (a window around the first path missed oxide lying under a wide
+  // gap, up to 100 px in the NASA EBC images); the truncation is the full level gap so that the split sits at
   // the midpoint grey level (the first, one-sided fit places it nearer the top coat).
   if (std::abs(s.level_tc - s.level_tgo) >= 20)
     s.tgo_top = top_coat_path(smooth_t, s.level_tc, s.level_tgo, s.level_pore, std::max(8.0, std::abs(s.level_tc - s.level_tgo)),
-                              s.tgo_top, std::max(40, H / 20), opt, cost, back);
+                              opt, cost, back);
 
   // Stage 2: BC/TGO below the TGO/TC path.
   const double contrast = std::abs(s.level_tgo - s.level_bc);
@@ -297,6 +300,51 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
     std::nth_element(sorted.begin(), sorted.begin() + k50, sorted.end());
     const double median_edge = sorted[k50] * scale;
 
+    // Texture (edge-only mode): where oxide and bond coat share a grey level they may still differ
+    // in how busy they are (pores, cracks, scratches, inclusions). The texture is the local mean of
+    // the gradient magnitude of the denoised image over a square of 4 % of the height; its levels
+    // are the medians in a strip under the TGO/TC path (clear of its edge) and in the bottom band.
+    // Used as a second two-level region fit, truncated at the level gap, when the levels differ by a
+    // quarter of the larger or more.
+    cv::Mat tex_t;
+    bool by_texture = false;
+    if (!by_intensity && opt.texture_weight > 0) {
+      cv::Mat gx, gy, mag;
+      cv::Sobel(smooth, gx, CV_32F, 1, 0, 3);
+      cv::Sobel(smooth, gy, CV_32F, 0, 1, 3);
+      cv::magnitude(gx, gy, mag);
+      const int tw = std::max(5, H / 25) | 1;
+      cv::blur(mag, mag, cv::Size(tw, tw));
+      cv::transpose(mag, tex_t);
+      std::vector<float> vo, vb;
+      const int depth = std::max(6, H / 25);
+      for (int x = 0; x < W; x += std::max(1, W / 512)) {
+        const float* f = tex_t.ptr<float>(x);
+        const int y0 = s.tgo_top[x] + gap + tw / 2;
+        for (int y = y0; y < std::min(H - band, y0 + depth); ++y) vo.push_back(f[y]);
+        for (int y = H - band; y < H; ++y) vb.push_back(f[y]);
+      }
+      auto median = [](std::vector<float>& v) {
+        std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+        return v[v.size() / 2];
+      };
+      if (!vo.empty() && !vb.empty()) {
+        s.texture_tgo = median(vo);
+        s.texture_bc = median(vb);
+        by_texture = std::abs(s.texture_tgo - s.texture_bc) >= 0.25 * std::max(s.texture_tgo, s.texture_bc);
+      }
+      if (by_texture) s.bc_tgo_method = "edge+texture";
+    }
+    std::vector<float> tox(H + 1, 0.0f), tbc(H + 1, 0.0f);
+    auto texture_prefix = [&](int x) {  // prefix sums of the weighted texture misfits of column x
+      const float* f = tex_t.ptr<float>(x);
+      const float w = static_cast<float>(opt.texture_weight), tt = static_cast<float>(std::abs(s.texture_tgo - s.texture_bc));
+      for (int y = 0; y < H; ++y) {
+        const float dox = (f[y] - static_cast<float>(s.texture_tgo)) / tt, dbc = (f[y] - static_cast<float>(s.texture_bc)) / tt;
+        tox[y + 1] = tox[y] + w * std::min(1.0f, dox * dox);
+        tbc[y + 1] = tbc[y] + w * std::min(1.0f, dbc * dbc);
+      }
+    };
     const double t = std::max(8.0, contrast);  // the full gap: the split sits at the midpoint grey level
     auto cox = misfit_lut(s.level_tgo, t), cbc = misfit_lut(s.level_bc, t);
     for (int v = 0; v < 256; ++v)  // pores and cracks weigh the same in oxide and bond coat
@@ -312,10 +360,13 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
         pa[y + 1] = pa[y] + cox[p[y]];
         pb[y + 1] = pb[y] + cbc[p[y]];
       }
+      if (by_texture) texture_prefix(x);
       const int y0 = std::min(H - 1, s.tgo_top[x] + gap);
       for (int y = y0; y < H; ++y) {
         const float reward = static_cast<float>(opt.edge_weight) * std::min(1.0f, e[y] * scale);
-        c[y] = by_intensity ? (pa[y] - pa[s.tgo_top[x]]) + (pb[H] - pb[y]) - reward : -reward;
+        const float region = by_intensity ? (pa[y] - pa[s.tgo_top[x]]) + (pb[H] - pb[y])
+                                          : (tox[y] - tox[s.tgo_top[x]]) + (tbc[H] - tbc[y]);
+        c[y] = region - reward;
       }
     }
     s.bc_top = best_path(cost, opt.max_step, static_cast<float>(by_intensity ? opt.step_penalty : 0.25 * opt.edge_weight * opt.step_penalty), back);

@@ -47,12 +47,16 @@ TEST_P(RealSem, OxideAgainstAnnotation) {
   EXPECT_LE(err, c.max_thick_err);
 }
 
+// Bounds: what sem2mesh reaches (printed above) less a margin of 0.02 IoU and 1 %-point of
+// thickness, but never looser than the targets (0.85, 5 %); where a target is not met the
+// bound is marked "regression bound". Reached (2026-12-13): IoU 0.943 / 0.949 / 0.917 / 0.867,
+// thickness error 0.4 / 2.3 / 3.9 / 12.0 %.
 INSTANTIATE_TEST_SUITE_P(
     NasaEbc, RealSem,
-    ::testing::Values(RealCase{"nasa_ebc_010417-4_S2480009", 0.85, 0.10},          // IoU target met; thickness: regression bound (7.5 %)
-                      RealCase{"nasa_ebc_050317-3_S0440019", 0.79, 0.05},          // IoU: regression bound (0.815); thickness target met
-                      RealCase{"nasa_ebc_070516-3_S2470007", 0.85, 0.11},          // IoU target met; thickness: regression bound (8.8 %)
-                      RealCase{"nasa_ebc_111418-4_1426_100Cyc0032", 0.70, 0.40}),  // both regression bounds (0.72, 36 %)
+    ::testing::Values(RealCase{"nasa_ebc_010417-4_S2480009", 0.92, 0.014},         // both targets met
+                      RealCase{"nasa_ebc_050317-3_S0440019", 0.92, 0.033},         // both targets met
+                      RealCase{"nasa_ebc_070516-3_S2470007", 0.89, 0.049},         // both targets met
+                      RealCase{"nasa_ebc_111418-4_1426_100Cyc0032", 0.85, 0.13}),  // IoU target met; thickness: regression bound (12.0 %)
     [](const auto& info) {
       std::string n = info.param.stem;
       for (char& ch : n)

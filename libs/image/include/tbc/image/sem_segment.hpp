@@ -1,7 +1,8 @@
 // SEM cross-section -> layer labels (0 pore, 1 BC, 2 TGO, 3 TC). The two interfaces are found as
 // optimal paths across the width (dynamic programming over columns, bounded slope): TGO/TC from the
-// top-coat grey level against the rest, then BC/TGO from the oxide and bond-coat grey levels plus a
-// horizontal-edge term, or from the edge alone where the two share one grey level. Pores are the
+// top-coat grey level against the rest (voids between top coat and oxide go with the top coat), then
+// BC/TGO from the oxide and bond-coat grey levels plus a horizontal-edge term, or, where the two
+// share one grey level, from the edge and a texture fit (local gradient energy). Pores are the
 // dark connected components above a minimum area inside each layer. Grey levels come from
 // multi-level Otsu (tbc/image/multi_otsu.hpp).
 #pragma once
@@ -53,6 +54,7 @@ struct SegmentOptions {
   int min_pore_area = 9;         ///< smaller dark components are not pores (px)
   double pore_margin = 40;       ///< pores only in layers at least this much brighter than pores (grey)
   double void_weight = 0.5;      ///< TGO/TC fit: cost of a void pixel (darker than the oxide) counted as oxide
+  double texture_weight = 0.02;  ///< edge-only BC/TGO: weight per pixel of the texture region fit
 };
 
 /// Result of a segmentation; rows count from the top of the (turned) image.
@@ -62,8 +64,9 @@ struct Segmentation {
   std::vector<int> bc_top;       ///< per column: first BC row (rows in [tgo_top, bc_top) are TGO)
   OtsuLevels otsu;               ///< multi-level Otsu of the denoised image
   double level_pore = 0, level_tgo = 0, level_bc = 0, level_tc = 0;  ///< grey levels used
-  std::string bc_tgo_method;     ///< "intensity+edge" or "edge" (oxide and bond coat share a grey level)
+  std::string bc_tgo_method;     ///< "intensity+edge", or where oxide and bond coat share a grey level "edge+texture" (texture levels differ) or "edge"
   double bc_tgo_edge_contrast = 0;  ///< mean edge response on the BC/TGO path / median off it
+  double texture_tgo = 0, texture_bc = 0;  ///< edge-only mode: texture levels (mean gradient magnitude)
 };
 
 /// Segments a grey image (BC at the bottom). Throws InputError naming `source` when no oxide band
