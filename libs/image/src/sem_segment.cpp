@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -150,25 +151,29 @@ std::vector<int> best_path(const cv::Mat& cost, int max_step, float penalty, cv:
   return path;
 }
 
-/// TGO/TC path: minimises the misfit to the top-coat level above it and, below it, to `below`
-/// (or, without it, one minus the top-coat misfit), over the whole column.
-std::vector<int> top_coat_path(const cv::Mat& smooth_t, double level_tc, std::optional<double> below, double level_pore, double t,
-                               const SegmentOptions& opt, cv::Mat& cost,
-                               cv::Mat& back) {
+/// TGO/TC path. With `below` (oxide and bond-coat levels): top coat and voids above it, oxide
+/// below it, only rows within `window` of `around` when given. Without: the one-sided first fit,
+/// top-coat level above against one minus the top-coat misfit below, over the whole column.
+std::vector<int> top_coat_path(const cv::Mat& smooth_t, double level_tc, std::optional<std::pair<double, double>> below,
+                               double level_pore, double t, const std::vector<int>& around, int window,
+                               const SegmentOptions& opt, cv::Mat& cost, cv::Mat& back) {
   const int W = smooth_t.rows, H = smooth_t.cols;
   std::vector<float> ctc = misfit_lut(level_tc, t), crest(256);
   if (below) {
-    crest = misfit_lut(*below, t);
-    // Voids darker than the oxide (midway to the pore level and beyond) belong above the path at no
-    // cost and below it at opt.void_weight: a gap or pore row between top coat and oxide is not oxide
-    // (the path goes under it), a pore enclosed by oxide stays oxide (going under it costs its
-    // oxide roof at full weight). Other grey levels far from both weigh the same on either side.
-    const double dark = *below - 0.5 * std::max(0.0, *below - level_pore);
+    const auto [level_ox, level_bc] = *below;
+    crest = misfit_lut(level_ox, t);
+    // Voids darker than oxide and bond coat (midway to the pore level and beyond) belong above the
+    // path at no cost and below it at opt.void_weight: a gap or pore row between top coat and oxide
+    // is not oxide (the path goes under it), a pore enclosed by oxide stays oxide (going under it
+    // costs its oxide roof at full weight). Other grey levels far from both weigh the same on
+    // either side.
+    const double darkest = std::min(level_ox, level_bc);
+    const double dark = darkest - 0.5 * std::max(0.0, darkest - level_pore);
     for (int v = 0; v < 256; ++v) {
-      if (v < dark && *below - level_pore > 10) {
+      if (v < dark && darkest - level_pore > 10) {
         ctc[v] = 0.0f;
         crest[v] = static_cast<float>(opt.void_weight);
-      } else if (std::min(std::abs(v - level_tc), std::abs(v - *below)) > 0.5 * t) {
+      } else if (std::min(std::abs(v - level_tc), std::abs(v - level_ox)) > 0.5 * t) {
         ctc[v] = crest[v] = 1.0f;
       }
     }
@@ -190,7 +195,8 @@ std::vector<int> top_coat_path(const cv::Mat& smooth_t, double level_tc, std::op
     }
     float* c = cost.ptr<float>(x);
     std::fill(c, c + H, kInf);
-    for (int y = 1; y <= H - 2; ++y) c[y] = pa[y] + (pb[H] - pb[y]);
+    const int lo = around.empty() ? 1 : std::max(1, around[x] - window), hi = around.empty() ? H - 2 : std::min(H - 2, around[x] + window);
+    for (int y = lo; y <= hi; ++y) c[y] = pa[y] + (pb[H] - pb[y]);
   }
   return best_path(cost, opt.max_step, static_cast<float>(opt.step_penalty), back);
 }
@@ -231,7 +237,7 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
   cv::transpose(smooth, smooth_t);
 
   // Stage 1: TGO/TC, the top-coat level against everything that is not top-coat-like.
-  s.tgo_top = top_coat_path(smooth_t, s.level_tc, std::nullopt, s.level_pore, std::clamp(0.5 * std::abs(s.level_tc - s.level_bc), 8.0, 40.0),
+  s.tgo_top = top_coat_path(smooth_t, s.level_tc, std::nullopt, s.level_pore, std::clamp(0.5 * std::abs(s.level_tc - s.level_bc), 8.0, 40.0), {}, 0,
                             opt, cost, back);
 
   // Oxide level: the most frequent grey in a strip below the TGO/TC path (from 3 px, clear of the
@@ -256,12 +262,18 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
   }
 
   // Stage 1b: with the oxide level known, redo TGO/TC as a two-level fit (top coat and voids vs
-  // oxide) over the whole column (a window around the first path missed oxide lying under a wide
-  // gap, up to 100 px in the NASA EBC images); the truncation is the full level gap so that the split sits at
-  // the midpoint grey level (the first, one-sided fit places it nearer the top coat).
-  if (std::abs(s.level_tc - s.level_tgo) >= 20)
-    s.tgo_top = top_coat_path(smooth_t, s.level_tc, s.level_tgo, s.level_pore, std::max(8.0, std::abs(s.level_tc - s.level_tgo)),
-                              opt, cost, back);
+  // oxide); the truncation is the full level gap so that the split sits at the midpoint grey level
+  // (the first, one-sided fit places it nearer the top coat). Where oxide and bond coat share a
+  // grey level nothing under the oxide looks like top coat, so the fit searches the whole column
+  // (a window around the first path missed oxide under gaps up to 100 px high in the NASA EBC
+  // images); otherwise a bond coat nearer the top-coat grey than the oxide could pull the path into
+  // it, so it searches a window around the first path.
+  if (std::abs(s.level_tc - s.level_tgo) >= 20) {
+    const bool shared_level = std::abs(s.level_tgo - s.level_bc) < 20;
+    s.tgo_top = top_coat_path(smooth_t, s.level_tc, std::make_pair(s.level_tgo, s.level_bc), s.level_pore,
+                              std::max(8.0, std::abs(s.level_tc - s.level_tgo)), s.tgo_top,
+                              shared_level ? H : std::max(40, H / 20), opt, cost, back);
+  }
 
   // Stage 2: BC/TGO below the TGO/TC path.
   const double contrast = std::abs(s.level_tgo - s.level_bc);

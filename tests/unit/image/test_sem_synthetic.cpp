@@ -86,3 +86,24 @@ TEST(SyntheticSem, TwoLayersWithoutOxideAreRefused) {
 }
 
 }  // namespace
+
+namespace {
+
+// Several seeds at the benchmark's settings (noise 12, drift 0.1; bench/bench_image.cpp at 512 px):
+// pores of the top coat close above the oxide must not pull the TGO/TC interface up or down
+// (seed 1 did, oxide IoU 0.64, while the TGO/TC fit searched the whole column with a bond coat
+// nearer the top-coat grey than the oxide). Issue 5's realistic-noise bound, 0.93, for each layer.
+TEST(SyntheticSem, SeedsAtBenchmarkSettings) {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    tbc::SyntheticSemOptions o;
+    o.noise_sigma = 12;
+    o.drift = 0.1;
+    o.seed = seed;
+    const auto syn = tbc::make_synthetic_sem(o);
+    const auto seg = tbc::segment_sem(syn.image);
+    for (int l = tbc::kBondCoat; l <= tbc::kTopCoat; ++l)
+      EXPECT_GE(tbc::label_iou(seg.labels, syn.truth, l), 0.93) << "seed " << seed << " label " << l;
+  }
+}
+
+}  // namespace
