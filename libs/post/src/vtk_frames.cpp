@@ -13,6 +13,8 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <set>
 #include <sstream>
@@ -121,26 +123,34 @@ void write_frame_vtp(const std::filesystem::path& path, const ResultsFile& res, 
   if (pk && opt.bonds) {
     vtkNew<vtkCellArray> lines;
     lines->AllocateExact(vtkIdType(pk->bonds()), 2 * vtkIdType(pk->bonds()));
-    vtkNew<vtkUnsignedCharArray> iface, material;
+    const auto m = vtkIdType(pk->bonds());
+    vtkNew<vtkUnsignedCharArray> iface, material, pair;
     iface->SetName("interface");
     material->SetName("material");
-    iface->SetNumberOfValues(vtkIdType(pk->bonds()));
-    material->SetNumberOfValues(vtkIdType(pk->bonds()));
-    for (std::size_t b = 0; b < pk->bonds(); ++b) {
+    pair->SetName("layer_pair");
+    iface->SetNumberOfValues(m);
+    material->SetNumberOfValues(m);
+    pair->SetNumberOfValues(m);
+    for (vtkIdType b = 0; b < m; ++b) {
       const vtkIdType ends[2] = {pk->bond_i[b], pk->bond_j[b]};
       lines->InsertNextCell(2, ends);
       const auto li = layer[ends[0]], lj = layer[ends[1]];
-      iface->SetValue(vtkIdType(b), li != lj);  // from the frame's layers (TGO growth moves it)
-      material->SetValue(vtkIdType(b), li == lj ? li : 0);
+      iface->SetValue(b, li != lj);  // from the frame's layers (TGO growth moves it)
+      material->SetValue(b, li == lj ? li : 0);
+      pair->SetValue(b, std::uint8_t(10 * std::min(li, lj) + std::max(li, lj)));  // 11 BC-BC, 12 BC-TGO, 23 TGO-TC, ...
     }
     poly->SetLines(lines);
     poly->GetCellData()->AddArray(iface);
     poly->GetCellData()->AddArray(material);
-    for (const auto& name : res.bond_fields(k)) {  // bond forces and moments, when the run wrote them
+    poly->GetCellData()->AddArray(pair);
+    // Bond forces and moments (bond_axial_force [N], bond_shear_force [N], bond_moment [N m]) when
+    // the run wrote them; without them the lines carry material and interface only.
+    for (const auto& name : res.bond_fields(k)) {
       const auto v = res.read_bond_field(k, name);
       if (v.size() != pk->bonds())
-        throw InputError("--packing: " + std::to_string(pk->bonds()) + " bonds, but " + res.path().string() + " frame " +
-                         std::to_string(k) + " bond field '" + name + "' has " + std::to_string(v.size()) + ": not the packing of this run");
+        throw InputError(res.path().string() + ": frame " + std::to_string(k) + " bond field '" + name + "' has " +
+                         std::to_string(v.size()) + " values, but --packing has " + std::to_string(pk->bonds()) +
+                         " bonds: not the packing of this run");
       poly->GetCellData()->AddArray(scalar_array(name.c_str(), v));
     }
   }

@@ -31,7 +31,7 @@ inline std::string message_of(const std::function<void()>& f) {
 /// row thirds (BC, TGO, TC); frames at the given times, with temperature 25 + t / 300 * 1075
 /// (capped at 1100), fields smooth functions of position and time; probes P1 (particle 0) and
 /// P2 (the last particle); `bonds` > 0 adds per-bond bond_axial_force = 1e-3 b (1 + t) N and
-/// bond_moment = -1e-9 b N m.
+/// bond_shear_force = 2e-4 sin(b + t) N and bond_moment = -1e-9 b N m.
 inline ResultsParticles grid_particles(int nx, int ny) {
   ResultsParticles p;
   for (int j = 0; j < ny; ++j)
@@ -71,7 +71,8 @@ inline void write_grid_results(const std::filesystem::path& path, int nx, int ny
     }
     std::map<std::string, std::vector<double>> bf;
     for (std::size_t b = 0; b < bonds; ++b)
-      bf["bond_axial_force"].push_back(1e-3 * double(b) * (1 + t)), bf["bond_moment"].push_back(-1e-9 * double(b));
+      bf["bond_axial_force"].push_back(1e-3 * double(b) * (1 + t)), bf["bond_shear_force"].push_back(2e-4 * std::sin(double(b) + t)),
+          bf["bond_moment"].push_back(-1e-9 * double(b));
     w.write_frame({t, t / 300.0, std::min(1100.0, 25.0 + t / 300.0 * 1075.0)}, f, {}, bf);
     for (auto* pr : {&p1, &p2}) {
       pr->series["time"].push_back(t);

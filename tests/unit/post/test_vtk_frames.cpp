@@ -1,6 +1,7 @@
 // The .vtp/.pvd export read back with VTK's own XML readers: every array equals the HDF5 values
 // (exactly: float64 both ways), the stress tensor is 3x3 with zz = 0, times match the frames.
 #include <gtest/gtest.h>
+#include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
@@ -9,6 +10,7 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -36,6 +38,31 @@ tbc::Packing grid_packing(const tbc::ResultsParticles& rp, int nx) {
     if (i >= n - nx) p.boundary["top"].push_back(i);
   }
   return p;
+}
+
+// Line c joins bond c's ends; interface, material and layer_pair follow the frame's layers.
+void expect_bond_lines(vtkPolyData* poly, const tbc::Packing& pk, const std::vector<std::uint8_t>& layer) {
+  auto* cd = poly->GetCellData();
+  vtkDataArray *iface = cd->GetArray("interface"), *material = cd->GetArray("material"), *pair = cd->GetArray("layer_pair");
+  ASSERT_TRUE(iface && material && pair);
+  vtkCellArray* lines = poly->GetLines();
+  vtkIdType npts = 0;
+  const vtkIdType* ids = nullptr;
+  lines->InitTraversal();
+  std::size_t interfaces = 0;
+  for (std::size_t b = 0; b < pk.bonds(); ++b) {
+    ASSERT_TRUE(lines->GetNextCell(npts, ids));
+    ASSERT_EQ(npts, 2);
+    ASSERT_EQ(ids[0], vtkIdType(pk.bond_i[b]));
+    ASSERT_EQ(ids[1], vtkIdType(pk.bond_j[b]));
+    const int li = layer[pk.bond_i[b]], lj = layer[pk.bond_j[b]];
+    const auto c = vtkIdType(b);
+    ASSERT_EQ(iface->GetComponent(c, 0), double(li != lj));
+    ASSERT_EQ(material->GetComponent(c, 0), li == lj ? double(li) : 0.0);
+    ASSERT_EQ(pair->GetComponent(c, 0), double(10 * std::min(li, lj) + std::max(li, lj)));
+    interfaces += li != lj;
+  }
+  EXPECT_GT(interfaces, 0u);  // the grid has BC-TGO and TGO-TC bonds
 }
 
 TEST(PostVtk, ReadBackEqualsResults) {
@@ -101,12 +128,51 @@ TEST(PostVtk, ReadBackEqualsResults) {
     double read_interfaces = 0;
     for (vtkIdType c = 0; c < poly->GetNumberOfLines(); ++c) read_interfaces += poly->GetCellData()->GetArray("interface")->GetComponent(c, 0);
     EXPECT_EQ(read_interfaces, double(interfaces));
-    // Per-bond fields as cell arrays, exact.
-    vtkDataArray* axial = poly->GetCellData()->GetArray("bond_axial_force");
-    ASSERT_TRUE(axial && poly->GetCellData()->GetArray("bond_moment"));
-    const auto ref = res.read_bond_field(k, "bond_axial_force");
-    for (vtkIdType c = 0; c < poly->GetNumberOfLines(); ++c) ASSERT_EQ(axial->GetComponent(c, 0), ref[c]);
+    // Per-bond fields as cell arrays, exact, in the packing's bond order (line c joins bond c's ends).
+    ASSERT_EQ(res.bond_fields(k), (std::vector<std::string>{"bond_axial_force", "bond_moment", "bond_shear_force"}));
+    for (const char* name : {"bond_axial_force", "bond_shear_force", "bond_moment"}) {
+      vtkDataArray* a = poly->GetCellData()->GetArray(name);
+      ASSERT_TRUE(a) << name;
+      ASSERT_EQ(a->GetNumberOfTuples(), vtkIdType(bonds)) << name;
+      const auto ref = res.read_bond_field(k, name);
+      for (vtkIdType c = 0; c < poly->GetNumberOfLines(); ++c) ASSERT_EQ(a->GetComponent(c, 0), ref[c]) << name << " bond " << c;
+    }
+    expect_bond_lines(poly, pk, res.layer(k));
   }
+}
+
+TEST(PostVtk, NoBondFieldsGivesLinesWithoutForces) {
+  const auto h5 = scratch("vtk_nobf.h5");
+  tbc::post::test::write_grid_results(h5, 5, 6, {0.0, 300.0});  // no per-bond fields (a run without [output] bond_fields)
+  const tbc::ResultsFile res(h5);
+  ASSERT_TRUE(res.bond_fields(1).empty());
+  const tbc::Packing pk = grid_packing(res.particles(), 5);
+  VtkOptions opt;
+  opt.packing = &pk;
+  const auto out = scratch("nobf.vtp");
+  write_frame_vtp(out, res, 1, opt);
+  vtkNew<vtkXMLPolyDataReader> r;
+  r->SetFileName(out.c_str());
+  r->Update();
+  vtkPolyData* poly = r->GetOutput();
+  ASSERT_EQ(poly->GetNumberOfLines(), vtkIdType(pk.bonds()));
+  auto* cd = poly->GetCellData();
+  EXPECT_EQ(cd->GetNumberOfArrays(), 3);  // interface, material, layer_pair; no forces
+  for (const char* name : {"bond_axial_force", "bond_shear_force", "bond_moment"}) EXPECT_FALSE(cd->GetArray(name)) << name;
+  expect_bond_lines(poly, pk, res.layer(1));
+}
+
+TEST(PostVtk, BondFieldOfAnotherPackingIsAnInputError) {
+  const auto h5 = scratch("vtk_bf_bad.h5");
+  tbc::post::test::write_grid_results(h5, 4, 4, {0.0}, false, 7);  // 7 values per bond field, the packing has 24 bonds
+  const tbc::ResultsFile res(h5);
+  const tbc::Packing pk = grid_packing(res.particles(), 4);
+  VtkOptions opt;
+  opt.packing = &pk;
+  const auto out = scratch("bf_bad.vtp");
+  const std::string msg = tbc::post::test::message_of([&] { write_frame_vtp(out, res, 0, opt); });
+  EXPECT_NE(msg.find("vtk_bf_bad.h5: frame 0 bond field 'bond_axial_force' has 7 values, but --packing has 24 bonds"), std::string::npos) << msg;
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 TEST(PostVtk, WrongPackingIsAnInputError) {

@@ -23,8 +23,12 @@ struct VtkOptions {
 /// boundary_flags (with a packing), displacement (3 comp.) [m], theta [rad], stress (9 comp.,
 /// row-major 3x3, zz = szz or 0) [Pa], von_mises, s1, s2 [Pa], the optional stored fields (creep
 /// strain, ...) as they are; field data: time [s], load_factor, temperature [degC] when present.
-/// Cell arrays of the bond lines: interface (0/1), material (layer of both ends, 0 across), and
-/// the per-bond fields of the frame (bond_axial_force [N], bond_moment [N m], ...) when present.
+/// Cell arrays of the bond lines (with a packing): interface (0/1), material (layer of both ends,
+/// 0 across), layer_pair (10 min + max of the two ends' layers: 11 BC-BC, 12 BC-TGO, 23 TGO-TC,
+/// 33 TC-TC, ...; all from the frame's layers), and the frame's per-bond fields as stored
+/// (bond_axial_force [N], bond_shear_force [N], bond_moment [N m]) when the run wrote them; a
+/// run without them gives lines with interface, material and layer_pair only. InputError naming
+/// the file, frame and field when a bond field's length is not the packing's bond count.
 void write_frame_vtp(const std::filesystem::path& path, const ResultsFile& results, std::size_t k,
                      const VtkOptions& options = {});
 
