@@ -8,19 +8,27 @@
 //   (E_mu, r_mu) to (E, nu) on a fresh packing and writes the fit (docs/beam_model.md).
 //
 // Usage:
-//   simulate SCENE.toml -o results.h5 [--summary s.json] [-q]
+//   simulate SCENE.toml -o results.h5 [--checkpoint FILE] [--summary s.json] [-q]
+//   simulate --resume results.checkpoint.h5 [SCENE.toml] [-o results.h5] [--summary s.json]
 //   simulate --elastic-check packing.h5 --calibration cal.json [--E E --nu NU] -o elastic.json
 //   simulate --calibrate [--particles N] [--seed S] [--packings K] -o calibration.json
 //
 // Sample runs:
 //   simulate data/scenes/sim_tension.toml -o tension.h5 --summary tension.json
 //   simulate --calibrate --particles 4000 --seed 1 -o data/calibration/rcp_s0.3.json
+//
+// Checkpoints (docs/formats.md, "Checkpoint file"): every [checkpoint] every_steps increments or
+// every_minutes of wall time, and on SIGINT / SIGTERM, which finish the current increment, write
+// one and exit with 128 + signal. --resume continues from one; the scene and the results path
+// are the ones it was written with (given again, they must match).
 #include <CLI/CLI.hpp>
 #include <sstream>
 
 #include "tbc/core/atomic_file.hpp"
 #include "tbc/core/errors.hpp"
 #include "tbc/core/log.hpp"
+#include "tbc/core/stop_signal.hpp"
+#include "tbc/io/checkpoint_io.hpp"
 #include "tbc/core/summary.hpp"
 #include "tbc/packing/pack.hpp"
 #include "tbc/scene/run.hpp"
@@ -31,7 +39,7 @@
 namespace {
 
 struct Args {
-  std::string scene, output, summary, elastic_check, calibration;
+  std::string scene, output, summary, elastic_check, calibration, checkpoint, resume;
   double E = 183e9, nu = 0.25;
   bool calibrate = false, quiet = false;
   std::int64_t particles = 4000;
@@ -61,11 +69,46 @@ int calibrate(const Args& a) {
   return tbc::kExitOk;
 }
 
+int run_and_report(const Args& a, const tbc::Scene& scene, const tbc::RunOptions& run) {
+  tbc::install_stop_signal_handlers();
+  nlohmann::json summary = tbc::run_scene(scene, run);
+  summary["scene"] = scene.file.string();
+  summary["results"] = run.results.string();
+  summary["peak_rss_mb"] = tbc::peak_rss_mb();
+  if (!a.summary.empty()) tbc::write_summary(a.summary, summary);
+  tbc::log_info("wrote " + run.results.string());
+  return tbc::kExitOk;
+}
+
+/// --resume: the scene and the results path come from the checkpoint; given again they must match.
+int resume(const Args& a) {
+  if (a.calibrate || !a.elastic_check.empty()) throw tbc::InputError("--resume continues a scene run; it takes no --calibrate or --elastic-check");
+  const tbc::Archive ck = tbc::read_checkpoint(a.resume);
+  const std::string scene_file = a.scene.empty() ? ck.text("run/scene_file") : a.scene;
+  const std::string results = ck.text("run/results");
+  if (!a.output.empty() && std::filesystem::path(a.output) != std::filesystem::path(results))
+    throw tbc::InputError("-o " + a.output + ": the checkpoint " + a.resume + " continues the results file " + results);
+  if (!std::filesystem::exists(scene_file))
+    throw tbc::InputError(a.resume + ": the scene " + scene_file + " it was written with does not exist (give the scene: simulate --resume CKPT SCENE.toml)");
+  if (!a.summary.empty()) tbc::check_output_path(a.summary, "--summary");
+  const tbc::Scene scene = tbc::read_scene(scene_file);
+  tbc::RunOptions run;
+  run.results = results;
+  run.checkpoint = a.checkpoint.empty() ? std::filesystem::path(ck.text("run/checkpoint")) : std::filesystem::path(a.checkpoint);
+  run.resume = &ck;
+  std::ostringstream os;
+  os << "resuming " << results << " from " << a.resume << " at t = " << ck.real("run/time") << " s";
+  tbc::log_info(os.str());
+  return run_and_report(a, scene, run);
+}
+
 int simulate_main(int argc, char** argv) {
   CLI::App app{"simulate: beam-lattice mechanics of a packing (SI units)"};
   Args a;
   app.add_option("scene", a.scene, "scene file (TOML)");
-  app.add_option("-o,--output", a.output, "results file (HDF5), or the calibration JSON with --calibrate")->required();
+  app.add_option("-o,--output", a.output, "results file (HDF5), or the calibration JSON with --calibrate");
+  app.add_option("--checkpoint", a.checkpoint, "checkpoint file (default: RESULTS stem + .checkpoint.h5)");
+  app.add_option("--resume", a.resume, "continue the run of this checkpoint (scene and results as written in it)");
   app.add_option("--summary", a.summary, "summary JSON for scripts");
   app.add_flag("--calibrate", a.calibrate, "fit the (E, nu) calibration on a fresh packing instead of running a scene");
   app.add_option("--particles", a.particles, "--calibrate: discs of the calibration packing")->capture_default_str();
@@ -83,6 +126,8 @@ int simulate_main(int argc, char** argv) {
   }
   tbc::set_log_prefix("simulate");
   tbc::set_quiet(a.quiet);
+  if (!a.resume.empty()) return resume(a);
+  if (a.output.empty()) throw tbc::InputError("-o is required: the results file (HDF5), or the calibration JSON with --calibrate");
   tbc::check_output_path(a.output, "-o");
   if (!a.summary.empty()) tbc::check_output_path(a.summary, "--summary");
   if (a.calibrate) {
@@ -103,13 +148,10 @@ int simulate_main(int argc, char** argv) {
   }
   if (a.scene.empty()) throw tbc::InputError("give a scene file: simulate SCENE.toml -o results.h5");
   const tbc::Scene scene = tbc::read_scene(a.scene);
-  nlohmann::json summary = tbc::run_scene(scene, a.output);
-  summary["scene"] = a.scene;
-  summary["results"] = a.output;
-  summary["peak_rss_mb"] = tbc::peak_rss_mb();
-  if (!a.summary.empty()) tbc::write_summary(a.summary, summary);
-  tbc::log_info("wrote " + a.output);
-  return tbc::kExitOk;
+  tbc::RunOptions run;
+  run.results = a.output;
+  run.checkpoint = a.checkpoint;
+  return run_and_report(a, scene, run);
 }
 
 }  // namespace

@@ -18,6 +18,9 @@ int run_tool(const char* tool_name, int (*body)(int, char**), int argc, char** a
   } catch (const NumericalError& e) {
     std::fprintf(stderr, "%s: numerical error: %s\n", tool_name, e.what());
     return kExitNumerical;
+  } catch (const Interrupted& e) {
+    std::fprintf(stderr, "%s: interrupted: %s\n", tool_name, e.what());
+    return 128 + e.signal();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: internal error: %s\n", tool_name, e.what());
     return kExitInternal;

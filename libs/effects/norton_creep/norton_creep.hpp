@@ -34,6 +34,10 @@ class NortonCreep : public Effect {
   double state_scale(const EffectContext& ctx) const override;
   bool rate_active(const EffectContext& ctx, double T) const override;
   std::vector<std::string> describe() const override;
+  std::string state_entry(std::size_t i) const override {
+    static const char* c[] = {"xx", "yy", "xy", "zz"};
+    return "particle " + std::to_string(i / nc_) + ", creep strain " + c[i % nc_];
+  }
   /// creep_exx, creep_eyy, creep_exy, creep_ezz (tensor components) and creep_eq (equivalent).
   void frame_fields(const EffectContext& ctx, std::map<std::string, std::vector<double>>& out) const override;
 

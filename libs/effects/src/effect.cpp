@@ -53,4 +53,16 @@ void update_bond_section(EffectContext& ctx, std::size_t k, double T) {
   }
 }
 
+void Effect::save(Archive& a, const std::string& prefix) const {
+  if (state_size() == 0) return;
+  std::vector<double> s;
+  get_state(s);
+  a.put(prefix + "state", std::move(s));
+}
+
+void Effect::restore(EffectContext& ctx, const Archive& a, const std::string& prefix) {
+  if (state_size() == 0) return;
+  set_state(ctx, a.reals(prefix + "state", state_size()));
+}
+
 }  // namespace tbc

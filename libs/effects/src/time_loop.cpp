@@ -13,6 +13,7 @@
 
 #include "tbc/core/errors.hpp"
 #include "tbc/core/log.hpp"
+#include "tbc/core/stop_signal.hpp"
 #include "tbc/solver/implicit.hpp"
 
 namespace tbc {
@@ -21,12 +22,49 @@ namespace {
 /// Equilibrium solves with factor reuse and counters.
 class Equilibrium {
  public:
+  /// Factorises the lattice's current sections, or `factored` (a resumed run: the sections the
+  /// interrupted run's factor was built from, so that every later solve repeats exactly).
   Equilibrium(Lattice& lat, const DofMap& map, const MechanicalLoad& load, EffectContext& ctx,
-              const TimeLoopOptions& opt, TimeLoopReport& rep)
-      : lat_(lat), map_(map), load_(load), ctx_(ctx), opt_(opt), rep_(rep),
-        solver_(std::make_unique<ImplicitSolver>(lat, map)) {
+              const TimeLoopOptions& opt, TimeLoopReport& rep, std::vector<BeamSection>* factored = nullptr)
+      : lat_(lat), map_(map), load_(load), ctx_(ctx), opt_(opt), rep_(rep) {
+    if (factored) {
+      TBC_VERIFY(factored->size() == lat.bonds.size(), "factored sections of another lattice");
+      for (std::size_t k = 0; k < lat.bonds.size(); ++k) std::swap(lat.bonds[k].section, (*factored)[k]);
+      solver_ = std::make_unique<ImplicitSolver>(lat, map);
+      remember_moduli();
+      for (std::size_t k = 0; k < lat.bonds.size(); ++k) std::swap(lat.bonds[k].section, (*factored)[k]);
+      return;
+    }
+    solver_ = std::make_unique<ImplicitSolver>(lat, map);
     remember_moduli();
     ++rep_.factorisations;
+  }
+
+  /// Checkpoint: the last equilibrium, the sections of the factor and the reuse flags.
+  void save(Archive& a) const {
+    a.put("equilibrium/u", u_);
+    std::vector<double> E(factored_.size()), A(factored_.size()), I(factored_.size());
+    for (std::size_t k = 0; k < factored_.size(); ++k) E[k] = factored_[k].E, A[k] = factored_[k].A, I[k] = factored_[k].I;
+    a.put("equilibrium/factored_E", std::move(E));
+    a.put("equilibrium/factored_A", std::move(A));
+    a.put("equilibrium/factored_I", std::move(I));
+    a.put_ints("equilibrium/flags", {stale_, refactor_next_});
+  }
+  /// Sections of the factor from a checkpoint (for the constructor).
+  static std::vector<BeamSection> factored_sections(const Archive& a, std::size_t bonds) {
+    const auto &E = a.reals("equilibrium/factored_E", bonds), &A = a.reals("equilibrium/factored_A", bonds),
+               &I = a.reals("equilibrium/factored_I", bonds);
+    std::vector<BeamSection> s(bonds);
+    for (std::size_t k = 0; k < bonds; ++k) s[k] = {E[k], A[k], I[k]};
+    return s;
+  }
+  /// The equilibrium state of a checkpoint: u as saved, forces and stress derived from it.
+  void restore(const Archive& a) {
+    u_ = a.reals("equilibrium/u", lat_.dofs());
+    const auto& f = a.ints("equilibrium/flags");
+    TBC_VERIFY(f.size() == 2, "equilibrium/flags");
+    stale_ = f[0] != 0, refactor_next_ = f[1] != 0;
+    derive_from_u();
   }
 
   /// Solves at time t; fills u, bond forces and stress.
@@ -36,7 +74,7 @@ class Equilibrium {
       double change = 0;
       std::size_t changed = 0;
       for (std::size_t k = 0; k < lat_.bonds.size(); ++k) {
-        const double c = std::abs(lat_.bonds[k].section.E - E_factored_[k]) / E_factored_[k];
+        const double c = std::abs(lat_.bonds[k].section.E - factored_[k].E) / factored_[k].E;
         change = std::max(change, c);
         changed += c > 0;
       }
@@ -58,6 +96,16 @@ class Equilibrium {
       u_ = solver_->solve(f, a);
       ++rep_.solves;
     }
+    derive_from_u();
+  }
+
+  const std::vector<double>& u() const { return u_; }
+  const ParticleStress& stress() const { return stress_; }
+  const std::vector<BondForces>& bond_forces() const { return bond_forces_; }
+
+ private:
+  /// Bond forces and Zhou's stress of u_, published in the context.
+  void derive_from_u() {
     internal_forces(lat_, u_, Kinematics::kLinear, fint_, &bond_forces_);
     // Small strain, as the linear solver: Zhou's branch vectors in the reference configuration
     // (with x0 + u a 2 % creep elongation alone would raise sigma_xx by 2 % at constant load).
@@ -66,15 +114,9 @@ class Equilibrium {
     ctx_.u = &u_;
     ctx_.stress = &stress_;
   }
-
-  const std::vector<double>& u() const { return u_; }
-  const ParticleStress& stress() const { return stress_; }
-  const std::vector<BondForces>& bond_forces() const { return bond_forces_; }
-
- private:
   void remember_moduli() {
-    E_factored_.resize(lat_.bonds.size());
-    for (std::size_t k = 0; k < lat_.bonds.size(); ++k) E_factored_[k] = lat_.bonds[k].section.E;
+    factored_.resize(lat_.bonds.size());
+    for (std::size_t k = 0; k < lat_.bonds.size(); ++k) factored_[k] = lat_.bonds[k].section;
   }
   void refactorise() {
     solver_->refactorise();
@@ -142,8 +184,10 @@ class Equilibrium {
         // A stale factor serves every later solve until the sections change again (a whole
         // dwell): once CG needs more than a few iterations, or costs more than a factorisation,
         // the next solve refactorises.
-        const auto& tm = solver_->timings();
-        refactor_next_ = it + 1 > kCheapCg || double(it + 1) * tm.solve > tm.factorisation;
+        // Costs by operation counts, not timings, so that the decision repeats exactly; a
+        // substitution runs at a few times lower rate than the factorisation's dense kernels.
+        const double iteration = kSolveRate * solver_->solve_flops() + 200.0 * double(lat_.bonds.size());
+        refactor_next_ = it + 1 > kCheapCg || double(it + 1) * iteration > solver_->factorisation_flops();
         return true;
       }
       precondition(r, z);
@@ -163,7 +207,9 @@ class Equilibrium {
   std::unique_ptr<ImplicitSolver> solver_;
   static constexpr int kMaxCg = 60;
   static constexpr int kCheapCg = 15;
-  std::vector<double> E_factored_;
+  /// Flops of the factorisation per flop of a substitution at equal time (measured, see docs/effects.md).
+  static constexpr double kSolveRate = 4.0;
+  std::vector<BeamSection> factored_;  ///< the sections the factor was built from
   std::vector<std::size_t> rep_dof_;
   bool stale_ = false, refactor_next_ = false;
   std::vector<double> u_, fint_, zero_;
@@ -176,6 +222,79 @@ std::string fmt(double v) {
   s.precision(4);
   s << v;
   return s.str();
+}
+
+}  // namespace
+
+namespace {
+
+/// The lattice state effects change: per bond rest length, eigen-elongations and section; labels.
+void save_lattice(const Lattice& lat, Archive& a) {
+  const std::size_t m = lat.bonds.size();
+  std::vector<double> rest(m), ax(m), tr(m), E(m), A(m), I(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    const BeamBond& b = lat.bonds[k];
+    rest[k] = b.rest_length, ax[k] = b.eigen_axial, tr[k] = b.eigen_transverse;
+    E[k] = b.section.E, A[k] = b.section.A, I[k] = b.section.I;
+  }
+  a.put("lattice/rest_length", std::move(rest));
+  a.put("lattice/eigen_axial", std::move(ax));
+  a.put("lattice/eigen_transverse", std::move(tr));
+  a.put("lattice/section_E", std::move(E));
+  a.put("lattice/section_A", std::move(A));
+  a.put("lattice/section_I", std::move(I));
+  a.put_ints("lattice/layer", std::vector<std::int64_t>(lat.layer.begin(), lat.layer.end()));
+}
+
+void restore_lattice(Lattice& lat, const Archive& a) {
+  const std::size_t m = lat.bonds.size();
+  const auto &rest = a.reals("lattice/rest_length", m), &ax = a.reals("lattice/eigen_axial", m),
+             &tr = a.reals("lattice/eigen_transverse", m), &E = a.reals("lattice/section_E", m),
+             &A = a.reals("lattice/section_A", m), &I = a.reals("lattice/section_I", m);
+  for (std::size_t k = 0; k < m; ++k) {
+    BeamBond& b = lat.bonds[k];
+    b.rest_length = rest[k], b.eigen_axial = ax[k], b.eigen_transverse = tr[k];
+    b.section = {E[k], A[k], I[k]};
+  }
+  const auto& layer = a.ints("lattice/layer");
+  if (layer.size() != lat.particles()) throw IoError(a.source + ": lattice/layer: " + std::to_string(layer.size()) + " labels for " + std::to_string(lat.particles()) + " particles");
+  for (std::size_t p = 0; p < layer.size(); ++p) lat.layer[p] = std::uint8_t(layer[p]);
+}
+
+/// First non-finite entry of v, or v.size().
+std::size_t first_non_finite(const std::vector<double>& v) {
+  for (std::size_t k = 0; k < v.size(); ++k)
+    if (!std::isfinite(v[k])) return k;
+  return v.size();
+}
+
+std::string bond_name(const Lattice& lat, std::size_t k) {
+  return "bond " + std::to_string(k) + " (particles " + std::to_string(lat.bonds[k].i) + "-" + std::to_string(lat.bonds[k].j) + ")";
+}
+
+/// Where the state holds NaN or Inf ("field 'uy' of particle 12"), or "" when all is finite.
+std::string non_finite_state(const Lattice& lat, const std::vector<double>& u, const ParticleStress& s,
+                             const std::vector<Effect*>& on_rate, const std::vector<double>& y,
+                             const std::vector<std::size_t>& offset) {
+  if (std::size_t d = first_non_finite(u); d < u.size()) {
+    static const char* comp[] = {"ux", "uy", "theta"};
+    if (d >= 3 * lat.particles()) return "displacement of mirror line " + std::to_string(d - 3 * lat.particles());
+    return "field '" + std::string(comp[d % 3]) + "' of particle " + std::to_string(d / 3);
+  }
+  for (const auto& [name, v] : {std::pair<const char*, const std::vector<double>*>{"sxx", &s.xx}, {"syy", &s.yy}, {"sxy", &s.xy}})
+    if (std::size_t p = first_non_finite(*v); p < v->size()) return "field '" + std::string(name) + "' of particle " + std::to_string(p);
+  if (std::size_t q = first_non_finite(y); q < y.size()) {
+    std::size_t r = on_rate.size() - 1;
+    while (r > 0 && offset[r] > q) --r;
+    return "state of effect " + on_rate[r]->name() + ": " + on_rate[r]->state_entry(q - offset[r]);
+  }
+  for (std::size_t k = 0; k < lat.bonds.size(); ++k) {
+    const BeamBond& b = lat.bonds[k];
+    if (!std::isfinite(b.rest_length)) return "rest length of " + bond_name(lat, k);
+    if (!std::isfinite(b.eigen_axial + b.eigen_transverse)) return "eigen-elongation of " + bond_name(lat, k);
+    if (!std::isfinite(b.section.E * b.section.A * b.section.I)) return "section of " + bond_name(lat, k);
+  }
+  return "";
 }
 
 }  // namespace
@@ -219,6 +338,7 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
     if (h & kHookUpdate) on_update.push_back(e.get());
   }
   for (auto& e : effects) e->init(ctx);
+  auto effect_prefix = [&](std::size_t k) { return "effect/" + std::to_string(k) + "_" + effects[k]->name() + "/"; };
 
   auto set_temperature = [&](double t) {
     ctx.time = t;
@@ -227,7 +347,53 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
   };
   set_temperature(0.0);
   ctx.sections_changed = false;  // the first factorisation sees the sections at t = 0
-  Equilibrium eq(lat, map, load, ctx, opt, rep);
+
+  // The loop's own state: time, the next output, the step control of the current interval.
+  double t = 0;
+  std::size_t next_out = 0, steps_here = 0;
+  double h_min = std::numeric_limits<double>::infinity(), h_max = 0;
+  double dt_try = opt.first_step;
+  double wall_before = 0;  // wall seconds of the interrupted run(s)
+  const Archive* rs = opt.resume;
+  std::unique_ptr<Equilibrium> eq_ptr;
+  if (rs) {
+    // Effects first (set_state may touch the bonds), then the lattice and the context as saved.
+    for (std::size_t k = 0; k < effects.size(); ++k) effects[k]->restore(ctx, *rs, effect_prefix(k));
+    restore_lattice(lat, *rs);
+    if (!ctx.half_reference.empty()) {
+      const auto& h = rs->reals("context/half_reference", 2 * lat.bonds.size());
+      for (std::size_t k = 0; k < lat.bonds.size(); ++k) ctx.half_reference[k] = {h[2 * k], h[2 * k + 1]};
+    }
+    if (!ctx.creep_ezz.empty()) ctx.creep_ezz = rs->reals("context/creep_ezz", lat.particles());
+    const auto& c = rs->reals("context/clock", 2);
+    ctx.time = c[0], ctx.temperature = c[1];
+    const auto& fl = rs->ints("context/flags");
+    if (fl.size() != 2) throw IoError(rs->source + ": context/flags: expected 2 values");
+    ctx.sections_changed = fl[0] != 0, ctx.geometry_changed = fl[1] != 0;
+    const auto& st = rs->reals("loop/state", 5);
+    t = st[0], dt_try = st[1], h_min = st[2], h_max = st[3], wall_before = st[4];
+    const auto& ls = rs->ints("loop/position");
+    if (ls.size() != 2 || ls[0] < 0 || std::size_t(ls[0]) > opt.output_times.size())
+      throw IoError(rs->source + ": loop/position: not a position of this run's output times");
+    next_out = std::size_t(ls[0]), steps_here = std::size_t(ls[1]);
+    const auto& ri = rs->ints("report/counts");
+    if (ri.size() != 6) throw IoError(rs->source + ": report/counts: expected 6 values");
+    rep.steps = std::size_t(ri[0]), rep.rejected = std::size_t(ri[1]), rep.solves = std::size_t(ri[2]);
+    rep.factorisations = std::size_t(ri[3]), rep.refinement_iterations = std::size_t(ri[4]), rep.stages = std::size_t(ri[5]);
+    rep.step_end = rs->reals("report/step_end");
+    rep.step_size = rs->reals("report/step_size");
+    for (auto v : rs->ints("report/interval_steps")) rep.interval_steps.push_back(std::size_t(v));
+    const auto& ex = rs->reals("report/extremes", 2);
+    rep.smallest_step = ex[0], rep.largest_step = ex[1];
+    std::istringstream notes(rs->text("report/notes"));
+    for (std::string line; std::getline(notes, line);) rep.notes.push_back(line);
+    std::vector<BeamSection> factored = Equilibrium::factored_sections(*rs, lat.bonds.size());
+    eq_ptr = std::make_unique<Equilibrium>(lat, map, load, ctx, opt, rep, &factored);
+    eq_ptr->restore(*rs);
+  } else {
+    eq_ptr = std::make_unique<Equilibrium>(lat, map, load, ctx, opt, rep);
+  }
+  Equilibrium& eq = *eq_ptr;
 
   // Rate state: the states of all rate effects, concatenated.
   std::vector<std::size_t> offset;
@@ -317,23 +483,54 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
     return emax / (opt.tolerance * scale());
   };
 
-  double t = 0;
-  eq.solve(t);
+  if (!rs) eq.solve(t);
   auto output = [&](double time) {
     if (!opt.on_output) return;
     TimeLoopFrame fr{time, ctx.temperature, &eq.u(), &eq.stress(), &eq.bond_forces(), &effects, &ctx};
     opt.on_output(fr);
   };
+  auto where = [&]() {
+    std::ostringstream os;
+    os << "t = " << fmt(ctx.time) << " s, T = " << fmt(ctx.temperature) << " degC, increment " << rep.steps + 1;
+    return os.str();
+  };
+  auto checkpoint = [&]() {
+    Archive a;
+    for (std::size_t k = 0; k < effects.size(); ++k) effects[k]->save(a, effect_prefix(k));
+    save_lattice(lat, a);
+    if (!ctx.half_reference.empty()) {
+      std::vector<double> h(2 * lat.bonds.size());
+      for (std::size_t k = 0; k < lat.bonds.size(); ++k) h[2 * k] = ctx.half_reference[k][0], h[2 * k + 1] = ctx.half_reference[k][1];
+      a.put("context/half_reference", std::move(h));
+    }
+    if (!ctx.creep_ezz.empty()) a.put("context/creep_ezz", ctx.creep_ezz);
+    a.put("context/clock", {ctx.time, ctx.temperature});
+    a.put_ints("context/flags", {ctx.sections_changed, ctx.geometry_changed});
+    eq.save(a);
+    a.put("loop/state", {t, dt_try, h_min, h_max, wall_before + clock.seconds()});
+    a.put_ints("loop/position", {std::int64_t(next_out), std::int64_t(steps_here)});
+    a.put_ints("report/counts", {std::int64_t(rep.steps), std::int64_t(rep.rejected), std::int64_t(rep.solves),
+                                 std::int64_t(rep.factorisations), std::int64_t(rep.refinement_iterations), std::int64_t(rep.stages)});
+    a.put("report/step_end", rep.step_end);
+    a.put("report/step_size", rep.step_size);
+    a.put_ints("report/interval_steps", std::vector<std::int64_t>(rep.interval_steps.begin(), rep.interval_steps.end()));
+    a.put("report/extremes", {rep.smallest_step, rep.largest_step});
+    std::string notes;
+    for (const auto& n : rep.notes) notes += n + "\n";
+    a.put_text("report/notes", notes);
+    opt.on_checkpoint(a);
+  };
+
   const auto& breaks = history.times();
-  double dt_try = opt.first_step;
-  for (double t_out : opt.output_times) {
-    if (t_out <= t) {
+  std::string last_rejection;  // where the last rejected step went non-finite, for the min_step message
+  while (next_out < opt.output_times.size()) {
+    const double t_out = opt.output_times[next_out];
+    if (t_out <= t) {  // an output at the current time (t = 0), or one already passed
       if (t_out == t) output(t);
+      ++next_out;
       continue;
     }
-    std::size_t steps_here = 0;
-    double h_min = std::numeric_limits<double>::infinity(), h_max = 0;
-    while (t < t_out) {
+    try {
       // End the increment at the next output time or temperature table point.
       double t_end = t_out;
       auto b = std::upper_bound(breaks.begin(), breaks.end(), t * (1 + 1e-14) + 1e-12);
@@ -359,14 +556,22 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
           dt = std::min(dt, rkc_largest_step(rho));
           if (t + dt > t_end - 1e-9 * dt) dt = t_end - t;
         }
+        auto note_rejection = [&](double e) {
+          ++rep.rejected;
+          if (std::isfinite(e)) return;
+          const std::size_t q = first_non_finite(y);
+          std::size_t r = on_rate.size() - 1;
+          while (r > 0 && offset[r] > q) --r;
+          if (q < y.size()) last_rejection = "; the last rejected step went non-finite in effect " + on_rate[r]->name() + ", " + on_rate[r]->state_entry(q - offset[r]);
+        };
         for (;;) {
           if (dt < opt.min_step)
             throw NumericalError("time loop: step " + fmt(dt) + " s at t = " + fmt(t) +
-                                 " s is below min_step (error control cannot meet the tolerance)");
+                                 " s is below min_step (error control cannot meet the tolerance)" + last_rejection);
           if (rkc) {
             err = rkc_step(t, dt, rho, y0);
             if (std::isfinite(err) && err <= 1.0) break;
-            ++rep.rejected;
+            note_rejection(err);
             dt *= std::isfinite(err) ? std::max(0.1, 0.8 / std::cbrt(err)) : 0.1;
             set_temperature(t);
             set_state(y0);
@@ -387,7 +592,7 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
           }
           err = emax / (opt.tolerance * scale());
           if (std::isfinite(err) && err <= 1.0) break;
-          ++rep.rejected;
+          note_rejection(err);
           dt *= std::max(0.2, 0.9 / std::sqrt(err));
           if (!std::isfinite(err)) dt *= 0.2;
           set_temperature(t);
@@ -414,6 +619,9 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
         if (!on_rate.empty()) get_state(y);
       }
       for (Effect* e : on_update) e->update_state(ctx);
+      // NaN / Inf anywhere stops the run here, before a checkpoint could keep the bad state.
+      const std::string bad = non_finite_state(lat, eq.u(), eq.stress(), on_rate, y, offset);
+      if (!bad.empty()) throw NumericalError("non-finite " + bad);
       ++rep.steps;
       if (rep.steps > opt.max_steps) throw NumericalError("time loop: more than max_steps increments");
       ++steps_here;
@@ -421,16 +629,29 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
       rep.step_size.push_back(t - t0);
       h_min = std::min(h_min, t - t0);
       h_max = std::max(h_max, t - t0);
+    } catch (const NumericalError& e) {
+      throw NumericalError(std::string(e.what()) + " (time loop at " + where() + ")");
     }
-    rep.interval_steps.push_back(steps_here);
-    rep.smallest_step = std::min(rep.smallest_step, h_min);
-    rep.largest_step = std::max(rep.largest_step, h_max);
-    if (steps_here > 1)
-      rep.notes.push_back("output interval to " + fmt(t_out) + " s split into " + std::to_string(steps_here) +
-                          " steps (" + fmt(h_min) + " .. " + fmt(h_max) + " s)");
-    output(t);
+    if (t >= t_out) {  // the output interval is complete
+      rep.interval_steps.push_back(steps_here);
+      rep.smallest_step = std::min(rep.smallest_step, h_min);
+      rep.largest_step = std::max(rep.largest_step, h_max);
+      if (steps_here > 1)
+        rep.notes.push_back("output interval to " + fmt(t_out) + " s split into " + std::to_string(steps_here) +
+                            " steps (" + fmt(h_min) + " .. " + fmt(h_max) + " s)");
+      output(t);
+      ++next_out;
+      steps_here = 0;
+      h_min = std::numeric_limits<double>::infinity(), h_max = 0;
+    }
+    // A consistent state between increments: checkpoint when due, stop when asked to.
+    const int sig = opt.stop_requested ? opt.stop_requested() : 0;
+    if (opt.on_checkpoint && (sig || (opt.checkpoint_due && opt.checkpoint_due(rep.steps)))) checkpoint();
+    if (sig)
+      throw Interrupted(sig, std::string("stopped by ") + signal_name(sig) + " after increment " + std::to_string(rep.steps) +
+                                 " at t = " + fmt(t) + " s" + (opt.on_checkpoint ? " (checkpoint written)" : " (no checkpoint)"));
   }
-  rep.wall_seconds = clock.seconds();
+  rep.wall_seconds = wall_before + clock.seconds();
   return rep;
 }
 

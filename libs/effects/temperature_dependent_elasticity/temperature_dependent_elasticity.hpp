@@ -23,6 +23,11 @@ class TemperatureDependentElasticity : public Effect {
   void init(EffectContext& ctx) override;
   void on_temperature(EffectContext& ctx, double T) override;
   std::vector<std::string> describe() const override;
+  void save(Archive& a, const std::string& prefix) const override { a.put(prefix + "last_T", {last_T_, first_ ? 1.0 : 0.0}); }
+  void restore(EffectContext&, const Archive& a, const std::string& prefix) override {
+    const auto& v = a.reals(prefix + "last_T", 2);
+    last_T_ = v[0], first_ = v[1] != 0;
+  }
 
  private:
   EffectParams params_;

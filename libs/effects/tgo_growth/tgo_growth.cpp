@@ -93,6 +93,23 @@ void TgoGrowth::init(EffectContext& ctx) {
 
 void TgoGrowth::on_temperature(EffectContext&, double) {}
 
+// The distances and the conversion order follow from the initial lattice (init); what changes is
+// the oxidation clock and how far down the order the front has gone.
+void TgoGrowth::save(Archive& a, const std::string& prefix) const {
+  a.put(prefix + "clock", {t_ox_, h_, last_T_, last_t_, h_batch_});
+  a.put_ints(prefix + "front", {std::int64_t(converted_), std::int64_t(next_)});
+}
+
+void TgoGrowth::restore(EffectContext&, const Archive& a, const std::string& prefix) {
+  const auto& c = a.reals(prefix + "clock", 5);
+  t_ox_ = c[0], h_ = c[1], last_T_ = c[2], last_t_ = c[3], h_batch_ = c[4];
+  const auto& f = a.ints(prefix + "front");
+  if (f.size() != 2 || f[1] < 0 || std::size_t(f[1]) > order_.size())
+    throw IoError(a.source + ": " + prefix + "front: not a state of this lattice's oxide front");
+  converted_ = std::size_t(f[0]);
+  next_ = std::size_t(f[1]);
+}
+
 void TgoGrowth::end_increment(EffectContext& ctx, double t0, double t1) {
   // Oxidation time: the part of [t0, t1] at T >= onset (T linear over an increment).
   const double Ta = last_T_, Tb = ctx.temperature;

@@ -27,6 +27,8 @@ class TgoGrowth : public Effect {
   void on_temperature(EffectContext& ctx, double T) override;
   void end_increment(EffectContext& ctx, double t0, double t1) override;
   std::vector<std::string> describe() const override;
+  void save(Archive& a, const std::string& prefix) const override;
+  void restore(EffectContext& ctx, const Archive& a, const std::string& prefix) override;
 
   /// Thickening h [m] after an oxidation time t_ox [s].
   double thickening(double t_ox) const;

@@ -1,6 +1,7 @@
 // HDF5 C API wrapper: datasets are 1-D, attributes scalar. Time tracking off for reproducibility.
 #include "tbc/io/h5.hpp"
 
+#include <algorithm>
 #include <type_traits>
 
 #include "tbc/core/errors.hpp"
@@ -89,6 +90,27 @@ void File::ensure_group(const std::string& group_path) {
   H5Pset_obj_track_times(gcpl.id, false);
   Handle g{H5Gcreate2(id_, group_path.c_str(), H5P_DEFAULT, gcpl.id, H5P_DEFAULT), H5Gclose};
   if (g.id < 0) throw IoError(name_ + ": cannot create group " + group_path);
+}
+
+std::vector<std::string> File::members(const std::string& group_path) const {
+  std::vector<std::string> names;
+  if (group_path != "/" && !has(group_path)) return names;
+  Handle g{H5Gopen2(id_, group_path.c_str(), H5P_DEFAULT), H5Gclose};
+  if (g.id < 0) return names;
+  auto cb = [](hid_t, const char* name, const H5L_info_t*, void* data) -> herr_t {
+    static_cast<std::vector<std::string>*>(data)->push_back(name);
+    return 0;
+  };
+  H5Literate(g.id, H5_INDEX_NAME, H5_ITER_INC, nullptr, cb, &names);
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+void File::copy_from(const File& src, const std::string& src_path, const std::string& dst_path) {
+  if (!src.has(src_path)) throw IoError(src.name_ + ": missing object " + src_path);
+  ensure_group(parent_of(dst_path));
+  if (H5Ocopy(src.id_, src_path.c_str(), id_, dst_path.c_str(), H5P_DEFAULT, H5P_DEFAULT) < 0)
+    throw IoError(name_ + ": cannot copy " + src.name_ + ":" + src_path + " to " + dst_path);
 }
 
 hid_t File::open_object(const std::string& object_path) const {

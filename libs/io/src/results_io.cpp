@@ -11,6 +11,7 @@
 
 #include "tbc/core/atomic_file.hpp"
 #include "tbc/core/errors.hpp"
+#include "tbc/core/log.hpp"
 #include "tbc/io/h5.hpp"
 
 namespace tbc {
@@ -304,22 +305,9 @@ ProbeSeries ResultsFile::read_probe(const std::string& name) const {
 }
 
 // ---
-struct ResultsWriter::Impl {
-  AtomicOutput out;  // declared first: destroyed after the file is closed
-  h5::File file;
-  std::filesystem::path target;
-  bool committed = false;
-  Impl(const std::filesystem::path& t) : out(t), file(h5::File::create(out.temp_path())), target(t) {}
-};
+namespace {
 
-ResultsWriter::ResultsWriter(const std::filesystem::path& target, const ResultsParticles& p, double thickness,
-                             const std::map<std::string, std::string>& attributes) {
-  const std::size_t n = p.x.size();
-  if (p.y.size() != n || p.radius.size() != n || p.layer.size() != n)
-    throw InputError(target.string() + ": particle arrays x, y, radius, layer differ in length");
-  impl_ = std::make_unique<Impl>(target);
-  particles_ = n;
-  h5::File& h = impl_->file;
+void write_header(h5::File& h, const ResultsParticles& p, double thickness, const std::map<std::string, std::string>& attributes) {
   h.write_attribute("/", "format", std::string(kResultsFormat));
   h.write_attribute("/", "format_version", kResultsFormatVersion);
   h.write_attribute("/", "tool", std::string("simulate"));
@@ -332,69 +320,182 @@ ResultsWriter::ResultsWriter(const std::filesystem::path& target, const ResultsP
   h.ensure_group("/frames");
 }
 
-ResultsWriter::~ResultsWriter() = default;
-
-void ResultsWriter::write_frame(const FrameInfo& info, const std::map<std::string, std::vector<double>>& fields,
-                                const std::vector<std::uint8_t>& layer,
-                                const std::map<std::string, std::vector<double>>& bond_fields) {
-  const std::string g = frame_group(frames_);
-  for (const auto& s : results_field_specs())
-    if (s.required && !fields.count(s.name))
-      throw InputError(impl_->target.string() + ": frame " + std::to_string(frames_) + ": missing required field '" + s.name + "'");
-  for (const auto& [name, v] : fields) {
-    if (name == "layer" || name.empty() || name.find('/') != std::string::npos)
-      throw InputError(impl_->target.string() + ": bad field name '" + name + "'");
-    if (v.size() != particles_)
-      throw InputError(impl_->target.string() + ": frame " + std::to_string(frames_) + " field '" + name + "' has " +
-                       std::to_string(v.size()) + " values, expected " + std::to_string(particles_));
-  }
-  if (!layer.empty() && layer.size() != particles_)
-    throw InputError(impl_->target.string() + ": frame " + std::to_string(frames_) + ": layer needs one label per particle");
-  h5::File& h = impl_->file;
+void write_frame_group(h5::File& h, const std::string& g, const FrameInfo& info,
+                       const std::map<std::string, std::vector<double>>& fields, const std::vector<std::uint8_t>& layer,
+                       const std::map<std::string, std::vector<double>>& bond_fields) {
   for (const auto& [name, v] : fields) h.write(g + "/" + name, v);
   if (!layer.empty()) h.write(g + "/layer", layer);
-  std::size_t m = 0;
-  for (const auto& [name, v] : bond_fields) {
-    if (name.empty() || name.find('/') != std::string::npos) throw InputError(impl_->target.string() + ": bad bond field name '" + name + "'");
-    if (m && v.size() != m) throw InputError(impl_->target.string() + ": bond field '" + name + "' differs in length from the others");
-    m = v.size();
-    h.write(g + "/bonds/" + name, v);
-  }
+  for (const auto& [name, v] : bond_fields) h.write(g + "/bonds/" + name, v);
   h.ensure_group(g);
   h.write_attribute(g, "time", info.time);
   h.write_attribute(g, "load_factor", info.load_factor);
   if (info.temperature) h.write_attribute(g, "temperature", *info.temperature);
+}
+
+void write_probe_group(h5::File& h, const ProbeSeries& p) {
+  const std::string g = "/probes/" + p.name;
+  for (const auto& [s, v] : p.series) h.write(g + "/" + s, v);
+  h.write_attribute(g, "particle", p.particle);
+  h.write_attribute(g, "x", p.x);
+  h.write_attribute(g, "y", p.y);
+  if (p.radius > 0) {
+    h.write_attribute(g, "radius", p.radius);
+    h.write_attribute(g, "layer", p.layer);
+  }
+}
+
+/// frame_<k>.h5, six digits: the folder lists in frame order.
+std::filesystem::path spool_frame(const std::filesystem::path& folder, std::size_t k) {
+  std::string n = std::to_string(k);
+  if (n.size() < 6) n.insert(0, 6 - n.size(), '0');
+  return folder / ("frame_" + n + ".h5");
+}
+
+/// Index of a spooled frame file name, or -1 for anything else (temporary files of a killed write).
+long spool_index(const std::filesystem::path& file) {
+  const std::string n = file.filename().string();
+  if (n.size() != 15 || n.rfind("frame_", 0) != 0 || n.substr(12) != ".h5") return -1;
+  for (std::size_t c = 6; c < 12; ++c)
+    if (n[c] < '0' || n[c] > '9') return -1;
+  return std::stol(n.substr(6, 6));
+}
+
+}  // namespace
+
+struct ResultsWriter::Impl {
+  std::filesystem::path target;
+  ResultsParticles particles;  // spool: each frame file repeats them (a complete results file)
+  double thickness = 1;
+  std::map<std::string, std::string> attributes;
+  std::filesystem::path spool;  // empty: frames go straight into the temporary target
+  std::unique_ptr<AtomicOutput> out;
+  std::unique_ptr<h5::File> file;
+  std::vector<ProbeSeries> probes;  // spool: written at commit, after the frames
+  bool committed = false;
+};
+
+std::filesystem::path ResultsWriter::spool_folder(const std::filesystem::path& target) {
+  std::filesystem::path f = target;
+  f += ".frames";
+  return f;
+}
+
+ResultsWriter::ResultsWriter(const std::filesystem::path& target, const ResultsParticles& p, double thickness,
+                             const std::map<std::string, std::string>& attributes, const ResultsSpool& spool) {
+  const std::size_t n = p.x.size();
+  if (p.y.size() != n || p.radius.size() != n || p.layer.size() != n)
+    throw InputError(target.string() + ": particle arrays x, y, radius, layer differ in length");
+  impl_ = std::make_unique<Impl>();
+  impl_->target = target;
+  impl_->thickness = thickness;
+  impl_->attributes = attributes;
+  particles_ = n;
+  if (!spool.enabled) {
+    impl_->out = std::make_unique<AtomicOutput>(target);
+    impl_->file = std::make_unique<h5::File>(h5::File::create(impl_->out->temp_path()));
+    write_header(*impl_->file, p, thickness, attributes);
+    return;
+  }
+  namespace fs = std::filesystem;
+  impl_->particles = p;
+  impl_->spool = spool_folder(target);
+  check_output_path(target, "results");
+  if (!spool.resume && fs::exists(impl_->spool))
+    log_info("removing the frames of an earlier run left in " + impl_->spool.string());
+  fs::create_directories(impl_->spool);
+  // Resume: frames 0..resume_frames-1 must be there, complete; later ones (written after the
+  // checkpoint) and temporary files of an interrupted write are removed.
+  const std::size_t keep = spool.resume ? spool.resume_frames : 0;
+  for (std::size_t k = 0; k < keep; ++k) {
+    const fs::path f = spool_frame(impl_->spool, k);
+    if (!fs::exists(f))
+      throw IoError(f.string() + ": frame " + std::to_string(k) + " of the interrupted run is missing; cannot resume " + target.string());
+    const ResultsFile check(f);
+    if (check.frames() != 1 || check.particles().size() != n)
+      throw IoError(f.string() + ": not a frame of this run (" + std::to_string(check.particles().size()) + " particles)");
+  }
+  for (const auto& e : fs::directory_iterator(impl_->spool)) {
+    const long k = spool_index(e.path());
+    if (k < 0 || std::size_t(k) >= keep) fs::remove(e.path());
+  }
+  frames_ = keep;
+}
+
+ResultsWriter::~ResultsWriter() {
+  if (!impl_ || impl_->committed || impl_->spool.empty()) return;
+  std::error_code ec;  // a spool without frames is of no use: nothing is left behind
+  if (frames_ == 0 && std::filesystem::is_empty(impl_->spool, ec)) std::filesystem::remove(impl_->spool, ec);
+}
+
+void ResultsWriter::write_frame(const FrameInfo& info, const std::map<std::string, std::vector<double>>& fields,
+                                const std::vector<std::uint8_t>& layer,
+                                const std::map<std::string, std::vector<double>>& bond_fields) {
+  const std::string& t = impl_->target.string();
+  for (const auto& s : results_field_specs())
+    if (s.required && !fields.count(s.name))
+      throw InputError(t + ": frame " + std::to_string(frames_) + ": missing required field '" + s.name + "'");
+  for (const auto& [name, v] : fields) {
+    if (name == "layer" || name.empty() || name.find('/') != std::string::npos) throw InputError(t + ": bad field name '" + name + "'");
+    if (v.size() != particles_)
+      throw InputError(t + ": frame " + std::to_string(frames_) + " field '" + name + "' has " + std::to_string(v.size()) +
+                       " values, expected " + std::to_string(particles_));
+  }
+  if (!layer.empty() && layer.size() != particles_)
+    throw InputError(t + ": frame " + std::to_string(frames_) + ": layer needs one label per particle");
+  std::size_t m = 0;
+  for (const auto& [name, v] : bond_fields) {
+    if (name.empty() || name.find('/') != std::string::npos) throw InputError(t + ": bad bond field name '" + name + "'");
+    if (m && v.size() != m) throw InputError(t + ": bond field '" + name + "' differs in length from the others");
+    m = v.size();
+  }
+  if (impl_->spool.empty()) {
+    write_frame_group(*impl_->file, frame_group(frames_), info, fields, layer, bond_fields);
+  } else {  // a complete one-frame results file, published atomically
+    write_file_atomic(spool_frame(impl_->spool, frames_), [&](const std::filesystem::path& tmp) {
+      h5::File h = h5::File::create(tmp);
+      write_header(h, impl_->particles, impl_->thickness, impl_->attributes);
+      h.write_attribute("/", "spool_frame", std::int64_t(frames_));
+      write_frame_group(h, frame_group(0), info, fields, layer, bond_fields);
+      h.write_attribute("/", "frames", std::int64_t(1));
+      h.close();
+    });
+  }
   ++frames_;
 }
 
 void ResultsWriter::write_probe(const ProbeSeries& p) {
-  if (p.name.empty() || p.name.find('/') != std::string::npos)
-    throw InputError(impl_->target.string() + ": bad probe name '" + p.name + "'");
-  if (!p.series.count("time")) throw InputError(impl_->target.string() + ": probe '" + p.name + "' needs a time series");
-  if (!(p.radius >= 0) || !std::isfinite(p.radius))
-    throw InputError(impl_->target.string() + ": probe '" + p.name + "': radius must be >= 0");
-  const std::string g = "/probes/" + p.name;
-  for (const auto& [s, v] : p.series) {
+  const std::string& t = impl_->target.string();
+  if (p.name.empty() || p.name.find('/') != std::string::npos) throw InputError(t + ": bad probe name '" + p.name + "'");
+  if (!p.series.count("time")) throw InputError(t + ": probe '" + p.name + "' needs a time series");
+  if (!(p.radius >= 0) || !std::isfinite(p.radius)) throw InputError(t + ": probe '" + p.name + "': radius must be >= 0");
+  for (const auto& [s, v] : p.series)
     if (v.size() != frames_)
-      throw InputError(impl_->target.string() + ": probe '" + p.name + "' series '" + s + "' has " + std::to_string(v.size()) +
+      throw InputError(t + ": probe '" + p.name + "' series '" + s + "' has " + std::to_string(v.size()) +
                        " values, expected one per frame (" + std::to_string(frames_) + ")");
-    impl_->file.write(g + "/" + s, v);
-  }
-  impl_->file.write_attribute(g, "particle", p.particle);
-  impl_->file.write_attribute(g, "x", p.x);
-  impl_->file.write_attribute(g, "y", p.y);
-  if (p.radius > 0) {
-    impl_->file.write_attribute(g, "radius", p.radius);
-    impl_->file.write_attribute(g, "layer", p.layer);
-  }
+  if (impl_->spool.empty()) write_probe_group(*impl_->file, p);
+  else impl_->probes.push_back(p);
 }
 
 void ResultsWriter::commit() {
   if (impl_->committed) return;
-  impl_->file.write_attribute("/", "frames", std::int64_t(frames_));
-  impl_->file.close();
-  impl_->out.commit();
+  if (!impl_->spool.empty()) {  // gather the spooled frames into the target
+    impl_->out = std::make_unique<AtomicOutput>(impl_->target);
+    impl_->file = std::make_unique<h5::File>(h5::File::create(impl_->out->temp_path()));
+    write_header(*impl_->file, impl_->particles, impl_->thickness, impl_->attributes);
+    for (std::size_t k = 0; k < frames_; ++k) {
+      const h5::File src = h5::File::open_read(spool_frame(impl_->spool, k));
+      impl_->file->copy_from(src, frame_group(0), frame_group(k));
+    }
+    for (const auto& p : impl_->probes) write_probe_group(*impl_->file, p);
+  }
+  impl_->file->write_attribute("/", "frames", std::int64_t(frames_));
+  impl_->file->close();
+  impl_->out->commit();
   impl_->committed = true;
+  if (!impl_->spool.empty()) {
+    std::error_code ec;
+    std::filesystem::remove_all(impl_->spool, ec);
+  }
 }
 
 }  // namespace tbc

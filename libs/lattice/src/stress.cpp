@@ -47,6 +47,21 @@ ParticleStress zhou_stress(const Lattice& lat, const std::vector<double>& u,
   return s;
 }
 
+BondResultants bond_resultants(const Lattice& lat, const std::vector<BondForces>& bond_forces, std::size_t count) {
+  if (count > lat.bonds.size() || bond_forces.size() < count)
+    throw InputError("bond_resultants: " + std::to_string(count) + " bonds asked of " + std::to_string(bond_forces.size()));
+  BondResultants r;
+  r.axial.resize(count), r.shear.resize(count), r.moment.resize(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    const double c = std::cos(lat.bonds[k].angle0), s = std::sin(lat.bonds[k].angle0);
+    const BondForces& f = bond_forces[k];
+    r.axial[k] = f[0] * c + f[1] * s;
+    r.shear[k] = -f[3] * s + f[4] * c;
+    r.moment[k] = 0.5 * (f[5] - f[2]);
+  }
+  return r;
+}
+
 double von_mises(double sxx, double syy, double sxy) {
   return std::sqrt(std::max(0.0, sxx * sxx - sxx * syy + syy * syy + 3.0 * sxy * sxy));
 }

@@ -8,11 +8,15 @@
 #include <limits>
 #include <sstream>
 
+#include "tbc/core/archive.hpp"
+#include "tbc/core/atomic_file.hpp"
 #include "tbc/core/errors.hpp"
+#include "tbc/core/stop_signal.hpp"
 #include "tbc/core/log.hpp"
 #include "tbc/core/version.hpp"
 #include "tbc/effects/registry.hpp"
 #include "tbc/effects/time_loop.hpp"
+#include "tbc/io/checkpoint_io.hpp"
 #include "tbc/io/results_io.hpp"
 #include "tbc/scene/mirror_conditions.hpp"
 #include "tbc/materials/material_file.hpp"
@@ -134,6 +138,21 @@ class ProbeRecorder {
       out["scatter_von_mises"].push_back(mean_std(fields.at("von_mises")).second);
     }
   }
+  /// Checkpoint: the series so far, under "probe/<name>/<series>".
+  void save(Archive& a) const {
+    for (std::size_t q = 0; q < ids_.size(); ++q)
+      for (const auto& [name, v] : series_[q]) a.put("probe/" + scene_.probes[q].name + "/" + name, v);
+  }
+  void restore(const Archive& a, std::size_t frames) {
+    for (std::size_t q = 0; q < ids_.size(); ++q) {
+      const std::string prefix = "probe/" + scene_.probes[q].name + "/";
+      for (auto it = a.all_reals().lower_bound(prefix); it != a.all_reals().end() && it->first.rfind(prefix, 0) == 0; ++it) {
+        if (it->second.size() != frames) throw IoError(a.source + ": " + it->first + ": expected one value per frame written (" + std::to_string(frames) + ")");
+        series_[q][it->first.substr(prefix.size())] = it->second;
+      }
+      if (frames && !series_[q].count("time")) throw IoError(a.source + ": no series of probe \"" + scene_.probes[q].name + "\" (" + prefix + "time)");
+    }
+  }
   void write(ResultsWriter& out) {
     for (std::size_t q = 0; q < ids_.size(); ++q) {
       const Probe& pr = scene_.probes[q];
@@ -160,55 +179,203 @@ TemperatureHistory scene_temperature(const Scene& scene) {
   return TemperatureHistory::constant(t.kind == "constant" ? t.constant : 25.0);
 }
 
+/// FNV-1a over the packing's particle arrays: a resumed run must continue on the same packing.
+std::int64_t packing_fingerprint(const Lattice& lat) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const void* data, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < n; ++k) h = (h ^ b[k]) * 1099511628211ull;
+  };
+  mix(lat.x0.data(), lat.x0.size() * sizeof(double));
+  mix(lat.y0.data(), lat.y0.size() * sizeof(double));
+  mix(lat.radius.data(), lat.radius.size() * sizeof(double));
+  for (const BeamBond& b : lat.bonds) mix(&b.i, sizeof b.i), mix(&b.j, sizeof b.j);
+  return std::int64_t(h >> 1);
+}
+
+/// When and where checkpoints are written, and what identifies the run in them.
+class Checkpointer {
+ public:
+  Checkpointer(const Scene& scene, const RunOptions& run, const Lattice& lat, std::string route)
+      : scene_(scene), run_(run), latest_(run.checkpoint.empty() ? default_checkpoint_path(run.results) : run.checkpoint),
+        previous_(previous_checkpoint_path(latest_)), fingerprint_(packing_fingerprint(lat)), route_(std::move(route)),
+        particles_(lat.particles()), bonds_(lat.bonds.size()) {
+    check_output_path(latest_, "checkpoint");
+    if (run.resume) {
+      check_identity(*run.resume);
+    } else if (std::filesystem::exists(latest_) || std::filesystem::exists(previous_)) {
+      log_info("removing the checkpoints of an earlier run: " + latest_.string());  // they would mix with this run's
+      remove_files();
+    }
+  }
+  bool due(std::size_t steps) {
+    const CheckpointSpec& c = scene_.checkpoint;
+    return (c.every_steps > 0 && steps >= last_steps_ + std::size_t(c.every_steps)) ||
+           (c.every_minutes > 0 && since_.seconds() >= 60.0 * c.every_minutes);
+  }
+  /// Adds the run's identity and writes the file (the previous one kept as *.prev.h5).
+  void write(Archive& a, std::size_t steps, double t) {
+    a.put_text("run/scene_file", scene_.file.string());
+    a.put_text("run/scene_text", scene_.text);
+    a.put_text("run/results", run_.results.string());
+    a.put_text("run/route", route_);
+    a.put_text("run/checkpoint", latest_.string());
+    a.put_ints("run/identity", {fingerprint_, std::int64_t(particles_), std::int64_t(bonds_)});
+    a.put("run/time", t);
+    write_checkpoint(latest_, a, previous_);
+    last_steps_ = steps;
+    since_ = Stopwatch();
+    last_time_ = t;
+    std::ostringstream os;
+    os << "checkpoint at t = " << t << " s (increment " << steps << "): " << latest_.string();
+    log_info(os.str());
+  }
+  /// A note for an error message: where the last good checkpoint is, if any.
+  std::string last_good() const {
+    if (last_time_ < 0 && !run_.resume) return "; no checkpoint was written (scene table [checkpoint])";
+    std::ostringstream os;
+    os << "; the last good checkpoint is " << latest_.string();
+    if (last_time_ >= 0) os << " (t = " << last_time_ << " s)";
+    os << ": simulate --resume " << latest_.string();
+    return os.str();
+  }
+  /// After a complete run the checkpoints are of no further use.
+  void remove_files() const {
+    std::error_code ec;
+    std::filesystem::remove(latest_, ec);
+    std::filesystem::remove(previous_, ec);
+  }
+  const std::filesystem::path& path() const { return latest_; }
+
+ private:
+  void check_identity(const Archive& a) const {
+    const std::string& f = a.source;
+    if (a.text("run/route") != route_)
+      throw InputError(f + ": a checkpoint of the " + a.text("run/route") + " route; this scene runs the " + route_ + " route");
+    if (a.text("run/scene_text") != scene_.text)
+      throw InputError(f + ": the scene " + scene_.file.string() + " differs from the one the checkpoint was written with (" +
+                       a.text("run/scene_file") + "); a resume needs the same scene");
+    const auto& id = a.ints("run/identity");
+    if (id.size() != 3 || id[1] != std::int64_t(particles_) || id[2] != std::int64_t(bonds_) || id[0] != fingerprint_)
+      throw InputError(f + ": the packing " + scene_.packing.string() + " is not the one the checkpoint was written with");
+    if (a.text("run/results") != run_.results.string())
+      throw InputError(f + ": the checkpoint continues the results file " + a.text("run/results") + ", not " + run_.results.string());
+  }
+  const Scene& scene_;
+  const RunOptions& run_;
+  std::filesystem::path latest_, previous_;
+  std::int64_t fingerprint_;
+  std::string route_;
+  std::size_t particles_, bonds_, last_steps_ = 0;
+  Stopwatch since_;
+  double last_time_ = -1;
+};
+
+/// The bond resultants of a frame for the results file (the packing's bonds; none if switched off).
+std::map<std::string, std::vector<double>> frame_bond_fields(const Scene& scene, const Lattice& lat,
+                                                             const std::vector<BondForces>& bf, std::size_t packing_bonds) {
+  if (!scene.bond_fields) return {};
+  BondResultants r = bond_resultants(lat, bf, packing_bonds);
+  return {{"bond_axial_force", std::move(r.axial)}, {"bond_shear_force", std::move(r.shear)}, {"bond_moment", std::move(r.moment)}};
+}
+
 /// The effects route: libs/effects' time loop over the output times; frames carry the temperature.
-nlohmann::json run_scene_with_effects(const Scene& scene, Lattice& lat, const DofMap& map,
+nlohmann::json run_scene_with_effects(const Scene& scene, const RunOptions& run, Lattice& lat, const DofMap& map,
                                       const std::vector<double>& f1, const std::vector<std::int32_t>& probe_ids,
-                                      const std::map<std::uint8_t, MicroMaterial>& micro,
-                                      const std::filesystem::path& results) {
+                                      const std::map<std::uint8_t, MicroMaterial>& micro, std::size_t packing_bonds) {
   auto effects = parse_effects(scene.text, scene.file.string());
   for (const auto& e : effects) log_info("Selecting " + e->name());
   const MaterialSet materials = read_material_set(scene.material_tables);
   const TemperatureHistory history = scene_temperature(scene);
   MechanicalLoad load{f1, [&scene](double t) { return scene.load_function(t, scene.end_time); }};
-  ResultsWriter out(results, {lat.x0, lat.y0, lat.radius, lat.layer}, scene.thickness,
-                    {{"version", std::string(version())}, {"solver", scene.solver}, {"kinematics", std::string("linear")}});
+  Checkpointer ckpt(scene, run, lat, "effects");
   const std::vector<std::uint8_t> initial_layer = lat.layer;
   const std::size_t n = lat.particles(), nt = scene.output_times.size();
   ProbeRecorder probes(scene, lat, probe_ids, true);
-  std::size_t k = 0;
+  std::size_t k = 0;  // frames written
+  if (run.resume) {
+    k = std::size_t(run.resume->integer("run/frames"));
+    probes.restore(*run.resume, k);
+  }
+  ResultsSpool spool{true, run.resume != nullptr, k};
+  ResultsWriter out(run.results, {lat.x0, lat.y0, lat.radius, lat.layer}, scene.thickness,
+                    {{"version", std::string(version())}, {"solver", scene.solver}, {"kinematics", std::string("linear")}}, spool);
   TimeLoopOptions opt;
   opt.output_times = scene.output_times;
   opt.tolerance = scene.step_tolerance;
   opt.plane_strain = scene.plane_strain;
   opt.integrator = scene.creep_integrator == "heun" ? CreepIntegrator::kHeun : CreepIntegrator::kRungeKuttaChebyshev;
+  opt.resume = run.resume;
   opt.on_output = [&](const TimeLoopFrame& fr) {
     auto fields = frame_fields(*fr.u, *fr.stress);
     add_effect_fields(fr, fields);  // creep strain; szz and von Mises with it in plane strain
     probes.record(fr.time, fields, lat.layer, fr.temperature);
     out.write_frame({fr.time, load.factor(fr.time), fr.temperature}, std::move(fields),
-                    lat.layer != initial_layer ? lat.layer : std::vector<std::uint8_t>{});
+                    lat.layer != initial_layer ? lat.layer : std::vector<std::uint8_t>{},
+                    frame_bond_fields(scene, lat, *fr.bond_forces, packing_bonds));
     std::ostringstream os;
     os << "t = " << fr.time << " s, T = " << fr.temperature << " degC, output " << k + 1 << "/" << nt;
     log_info(os.str());
     ++k;
   };
-  const TimeLoopReport report = run_time_loop(lat, map, materials, micro, load, history, effects, opt);
+  std::size_t steps_now = 0;
+  opt.checkpoint_due = [&](std::size_t steps) {
+    steps_now = steps;
+    return scene.checkpoint.enabled() && ckpt.due(steps);
+  };
+  opt.on_checkpoint = [&](Archive& a) {
+    probes.save(a);
+    a.put_int("run/frames", std::int64_t(k));
+    ckpt.write(a, steps_now, a.reals("loop/state")[0]);
+  };
+  opt.stop_requested = [] { return stop_signal(); };
+  TimeLoopReport report;
+  try {
+    report = run_time_loop(lat, map, materials, micro, load, history, effects, opt);
+  } catch (const Interrupted& e) {
+    throw Interrupted(e.signal(), std::string(e.what()) + "; " + std::to_string(k) + " frames complete in " +
+                                      ResultsWriter::spool_folder(run.results).string() + "; continue with: simulate --resume " +
+                                      ckpt.path().string());
+  } catch (const NumericalError& e) {
+    throw NumericalError(std::string(e.what()) + ckpt.last_good());
+  }
   for (const auto& note : report.notes) log_info(note);
   probes.write(out);
   out.commit();
+  ckpt.remove_files();
   nlohmann::json j = summary_json(report);
   j["particles"] = n;
   j["bonds"] = lat.bonds.size();
   j["solver"] = "implicit/" + ImplicitSolver::backend();
   j["steps"] = report.steps;
   j["frames"] = nt;
+  if (run.resume) j["resumed_from"] = run.resume->source;
   return j;
 }
 
 }  // namespace
 
+std::filesystem::path default_checkpoint_path(const std::filesystem::path& results) {
+  std::filesystem::path p = results;
+  p.replace_extension(".checkpoint.h5");
+  return p;
+}
+
+std::filesystem::path previous_checkpoint_path(const std::filesystem::path& checkpoint) {
+  std::filesystem::path p = checkpoint;
+  p.replace_extension(".prev.h5");
+  return p;
+}
+
 nlohmann::json run_scene(const Scene& scene, const std::filesystem::path& results) {
+  RunOptions run;
+  run.results = results;
+  return run_scene(scene, run);
+}
+
+nlohmann::json run_scene(const Scene& scene, const RunOptions& run) {
   const auto t0 = std::chrono::steady_clock::now();
+  const std::filesystem::path& results = run.results;
   const Packing packing = read_packing(scene.packing);
   std::map<std::uint8_t, MicroMaterial> micro;
   Lattice lat = scene_lattice(scene, packing, &micro);
@@ -231,7 +398,7 @@ nlohmann::json run_scene(const Scene& scene, const std::filesystem::path& result
   }
   if (scene.has_effects) {
     check_rigid_body_modes(lat, map);
-    nlohmann::json j = run_scene_with_effects(scene, lat, map, f1, probe_ids, micro, results);
+    nlohmann::json j = run_scene_with_effects(scene, run, lat, map, f1, probe_ids, micro, packing.bonds());
     j["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return j;
   }
@@ -253,54 +420,93 @@ nlohmann::json run_scene(const Scene& scene, const std::filesystem::path& result
   }
   const std::size_t n = lat.particles(), nt = scene.output_times.size();
   ProbeRecorder probes(scene, lat, probe_ids, false);
+  Checkpointer ckpt(scene, run, lat, "elastic");
   std::int64_t steps = 0;  // explicit: time steps; implicit co-rotational: Newton iterations
   double last_residual = 0;
   std::vector<double> u_prev;
+  std::size_t k0 = 0;  // the first output to solve: each output time is one increment
+  if (run.resume) {
+    const Archive& a = *run.resume;
+    k0 = std::size_t(a.integer("run/frames"));
+    if (k0 > nt) throw IoError(a.source + ": run/frames = " + std::to_string(k0) + " exceeds the scene's " + std::to_string(nt) + " output times");
+    probes.restore(a, k0);
+    steps = a.integer("elastic/steps");
+    last_residual = a.real("elastic/residual");
+    u_prev = a.reals("elastic/u");
+    if (!u_prev.empty() && u_prev.size() != lat.dofs()) throw IoError(a.source + ": elastic/u does not match the lattice");
+    if (exp && !u_prev.empty()) exp->set_displacement(u_prev);
+  }
   // The results schema lives in one place, tbc::ResultsWriter (libs/io, docs/formats.md).
   ResultsWriter out(results, {lat.x0, lat.y0, lat.radius, lat.layer}, scene.thickness,
                     {{"version", std::string(version())},
                      {"solver", scene.solver},
-                     {"kinematics", std::string(scene.kinematics == Kinematics::kLinear ? "linear" : "corotational")}});
-  for (std::size_t k = 0; k < nt; ++k) {
+                     {"kinematics", std::string(scene.kinematics == Kinematics::kLinear ? "linear" : "corotational")}},
+                    ResultsSpool{true, run.resume != nullptr, k0});
+  auto checkpoint = [&](std::size_t frames, double t) {
+    Archive a;
+    probes.save(a);
+    a.put_int("run/frames", std::int64_t(frames));
+    a.put_int("elastic/steps", steps);
+    a.put("elastic/residual", last_residual);
+    a.put("elastic/u", u_prev);
+    ckpt.write(a, frames, t);
+  };
+  for (std::size_t k = k0; k < nt; ++k) {
     const double t = scene.output_times[k];
     const double a = scene.load_function(t, scene.end_time);
     std::vector<double> f(f1.size());
     for (std::size_t d = 0; d < f.size(); ++d) f[d] = a * f1[d];
     std::vector<double> u;
-    if (imp && scene.kinematics == Kinematics::kCorotational) {
-      int it = 0;  // Newton from the previous output's state: the output times are the load increments
-      u = imp->solve_corotational(f, a, u_prev, scene.tolerance, 50, &it);
-      steps += it;
-      u_prev = u;
-    } else if (imp) {
-      u = imp->solve(f, a);
-    } else {
-      const RelaxResult r = exp->relax(f, a);
-      steps += r.steps;
-      last_residual = r.residual;
-      if (!r.converged) {
-        std::ostringstream os;
-        os << "dynamic relaxation did not reach the tolerance " << scene.tolerance << " at t = " << t
-           << " s within " << scene.max_steps << " steps (residual " << r.residual << ")";
-        throw NumericalError(os.str());
+    try {
+      if (imp && scene.kinematics == Kinematics::kCorotational) {
+        int it = 0;  // Newton from the previous output's state: the output times are the load increments
+        u = imp->solve_corotational(f, a, u_prev, scene.tolerance, 50, &it);
+        steps += it;
+      } else if (imp) {
+        u = imp->solve(f, a);
+      } else {
+        const RelaxResult r = exp->relax(f, a);
+        steps += r.steps;
+        last_residual = r.residual;
+        if (!r.converged) {
+          std::ostringstream os;
+          os << "dynamic relaxation did not reach the tolerance " << scene.tolerance << " at t = " << t
+             << " s within " << scene.max_steps << " steps (residual " << r.residual << ")";
+          throw NumericalError(os.str());
+        }
+        u = exp->displacement();
       }
-      u = exp->displacement();
+    } catch (const NumericalError& e) {
+      std::ostringstream os;
+      os << e.what() << " (increment " << k + 1 << ", t = " << t << " s)" << ckpt.last_good();
+      throw NumericalError(os.str());
     }
+    u_prev = u;
     std::vector<double> fint;
     std::vector<BondForces> bf;
     internal_forces(lat, u, scene.kinematics, fint, &bf);
     auto fields = frame_fields(u, zhou_stress(lat, u, bf));
     probes.record(t, fields, lat.layer);
-    out.write_frame({t, a, std::nullopt}, std::move(fields));
+    out.write_frame({t, a, std::nullopt}, std::move(fields), {}, frame_bond_fields(scene, lat, bf, packing.bonds()));
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::ostringstream os;
     os << "t = " << t << " s, increment " << k + 1 << "/" << nt << ", load factor " << a;
     if (exp) os << ", residual " << last_residual;
-    os << ", ETA " << el / double(k + 1) * double(nt - k - 1) << " s";
+    os << ", ETA " << el / double(k + 1 - k0) * double(nt - k - 1) << " s";
     log_info(os.str());
+    const int sig = stop_signal();
+    if (sig || (scene.checkpoint.enabled() && ckpt.due(k + 1))) checkpoint(k + 1, t);
+    if (sig) {
+      std::ostringstream m;
+      m << "stopped by " << signal_name(sig) << " after output " << k + 1 << "/" << nt << " (t = " << t << " s); "
+        << k + 1 << " frames complete in " << ResultsWriter::spool_folder(results).string()
+        << "; continue with: simulate --resume " << ckpt.path().string();
+      throw Interrupted(sig, m.str());
+    }
   }
   probes.write(out);
   out.commit();
+  ckpt.remove_files();
   nlohmann::json j;
   j["particles"] = n;
   j["bonds"] = lat.bonds.size();
@@ -311,6 +517,7 @@ nlohmann::json run_scene(const Scene& scene, const std::filesystem::path& result
     j["time_step"] = exp->time_step();
     j["final_residual"] = last_residual;
   }
+  if (run.resume) j["resumed_from"] = run.resume->source;
   j["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return j;
 }

@@ -95,6 +95,12 @@ struct Ctx {
     }
     return *v;
   }
+  bool boolean(const toml::table& t, const std::string& path, const char* key) const {
+    const toml::node* n = t.get(key);
+    auto v = n->value<bool>();
+    if (!v) fail(*n, path + key, "expected true or false");
+    return *v;
+  }
   std::vector<double> numbers(const toml::table& t, const std::string& path, const char* key) const {
     const toml::node* n = t.get(key);
     const toml::array* a = n->as_array();
@@ -143,7 +149,7 @@ Scene read_scene(const std::filesystem::path& path) {
   Scene s;
   s.file = path;
   const auto dir = path.parent_path();
-  c.check_keys(root, "", {"packing", "calibration", "thickness", "plane", "materials", "bc", "load", "time", "solver", "output",
+  c.check_keys(root, "", {"packing", "calibration", "thickness", "plane", "materials", "bc", "load", "time", "solver", "output", "checkpoint",
                           "probe", "effects", "temperature", "material_tables"});
   {
     std::ifstream in(path, std::ios::binary);
@@ -270,7 +276,8 @@ Scene read_scene(const std::filesystem::path& path) {
     if (t->contains("max_steps")) s.max_steps = std::int64_t(c.number(*t, p, "max_steps", true));
   }
   if (const toml::table* t = root["output"].as_table()) {
-    c.check_keys(*t, "[output] ", {"times"});
+    c.check_keys(*t, "[output] ", {"times", "bond_fields"});
+    if (t->contains("bond_fields")) s.bond_fields = c.boolean(*t, "[output] ", "bond_fields");
     if (t->contains("times")) {
       s.output_times = c.numbers(*t, "[output] ", "times");
       for (std::size_t k = 0; k < s.output_times.size(); ++k)
@@ -280,6 +287,18 @@ Scene read_scene(const std::filesystem::path& path) {
           c.fail(*t->get("times"), "[output] times", m.str());
         }
     }
+  }
+  if (const toml::table* t = root["checkpoint"].as_table()) {
+    const std::string p = "[checkpoint] ";
+    c.check_keys(*t, p, {"every_steps", "every_minutes"});
+    if (t->contains("every_steps")) {
+      const double v = c.number(*t, p, "every_steps", true);
+      if (v != std::floor(v) || v > 1e15) c.fail(*t->get("every_steps"), p + "every_steps", "expected a whole number >= 1 of increments");
+      s.checkpoint.every_steps = std::int64_t(v);
+    }
+    if (t->contains("every_minutes")) s.checkpoint.every_minutes = c.number(*t, p, "every_minutes", true);
+    if (!s.checkpoint.every_steps && !s.checkpoint.every_minutes)
+      c.fail(*t, "[checkpoint]", "give every_steps (increments) or every_minutes (wall-clock minutes), or both");
   }
   if (s.output_times.empty()) s.output_times = {s.end_time};
   if (s.has_effects && (s.solver != "implicit" || s.kinematics != Kinematics::kLinear))

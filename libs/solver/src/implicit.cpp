@@ -101,6 +101,22 @@ void ImplicitSolver::assemble_and_factorise(const std::vector<double>* u) {
   if (impl_->llt.info() != Eigen::Success)
     throw NumericalError("the stiffness matrix could not be factorised (" + backend() +
                          "): not positive definite; a part of the lattice is not held");
+#ifdef TBC_HAVE_CHOLMOD
+  factorisation_flops_ = impl_->llt.cholmod().fl;
+  solve_flops_ = 4.0 * impl_->llt.cholmod().lnz;
+#else
+  {  // sum over the columns of L of (nonzeros below the diagonal)^2
+    const auto& L = impl_->llt.matrixL().nestedExpression();
+    double fl = 0, nnz = 0;
+    for (Eigen::Index c = 0; c < L.outerSize(); ++c) {
+      const double cc = double(L.outerIndexPtr()[c + 1] - L.outerIndexPtr()[c]);
+      fl += cc * cc;
+      nnz += cc;
+    }
+    factorisation_flops_ = fl;
+    solve_flops_ = 4.0 * nnz;
+  }
+#endif
 }
 
 std::vector<double> ImplicitSolver::solve_corotational(const std::vector<double>& f_ext, double factor,

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "tbc/core/errors.hpp"
 #include "tbc/lattice/beam_bond.hpp"
+#include "tbc/lattice/stress.hpp"
 
 namespace {
 
@@ -128,3 +130,34 @@ TEST(BeamBond, KernelsAgreeForSmallMotion) {
 }
 
 }  // namespace
+
+// Section resultants of a single inclined beam against Euler-Bernoulli theory (exact in the linear
+// kernel; tolerance 1e-12 relative): stretch delta along e gives N = E A delta / L; a transverse
+// end offset delta (no end rotations) gives V = 12 E I delta / L^3 with zero midpoint moment; equal
+// and opposite end rotations +-theta (pure bending) give M = E I 2 theta / L and no force.
+TEST(BeamBond, ResultantsMatchBeamTheory) {
+  const double L = 2.5e-6, a = 0.6435, c = std::cos(a), s = std::sin(a);
+  tbc::Lattice lat;
+  lat.bonds.push_back(make_bond(0, 0, L * c, L * s));
+  const auto& b = lat.bonds[0];
+  const double E = b.section.E, A = b.section.A, I = b.section.I, d = 1e-9, th = 1e-4;
+  auto resultants = [&](const double* ui, const double* uj) {
+    return tbc::bond_resultants(lat, {tbc::beam_forces_linear(b, ui, uj)}, 1);
+  };
+  const double zero[3] = {0, 0, 0};
+  const double stretch[3] = {d * c, d * s, 0}, offset[3] = {-d * s, d * c, 0};
+  auto r = resultants(zero, stretch);
+  EXPECT_NEAR(r.axial[0], E * A * d / L, kRel * E * A * d / L);
+  EXPECT_NEAR(r.shear[0], 0, kRel * E * A * d / L);
+  r = resultants(zero, offset);
+  const double V = 12 * E * I * d / (L * L * L);
+  EXPECT_NEAR(std::abs(r.shear[0]), V, kRel * V);
+  EXPECT_NEAR(r.moment[0], 0, kRel * V * L);
+  EXPECT_NEAR(r.axial[0], 0, kRel * V);
+  const double ri[3] = {0, 0, -th}, rj[3] = {0, 0, th};
+  r = resultants(ri, rj);
+  const double M = E * I * 2 * th / L;
+  EXPECT_NEAR(std::abs(r.moment[0]), M, kRel * M);
+  EXPECT_NEAR(r.shear[0], 0, kRel * M / L);
+  EXPECT_THROW(tbc::bond_resultants(lat, {}, 1), tbc::InputError);
+}

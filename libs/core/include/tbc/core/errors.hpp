@@ -29,6 +29,17 @@ class NumericalError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A run stopped on request (SIGINT / SIGTERM) after writing a checkpoint; the message says where
+/// the checkpoint is and how to resume. run_tool returns 128 + signal.
+class Interrupted : public std::runtime_error {
+ public:
+  Interrupted(int signal, const std::string& what) : std::runtime_error(what), signal_(signal) {}
+  int signal() const { return signal_; }
+
+ private:
+  int signal_;
+};
+
 /// Always-on check of a runtime invariant; throws NumericalError-free std::logic_error.
 #define TBC_VERIFY(cond, msg)                                                             \
   do {                                                                                    \

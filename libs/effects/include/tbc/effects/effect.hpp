@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "tbc/core/archive.hpp"
 #include "tbc/lattice/lattice.hpp"
 #include "tbc/lattice/stress.hpp"
 #include "tbc/materials/material_table.hpp"
@@ -148,6 +149,16 @@ class Effect {
   virtual void update_state(EffectContext&) {}
   /// Per-particle fields this effect adds to every output frame (name -> values; docs/formats.md).
   virtual void frame_fields(const EffectContext&, std::map<std::string, std::vector<double>>& /*out*/) const {}
+  /// kHookRate: what entry i of the state is, for messages ("particle 12, creep strain xy").
+  virtual std::string state_entry(std::size_t i) const { return "state entry " + std::to_string(i); }
+  /// Checkpoint: puts the effect's own state under `prefix` ("effect/0_norton_creep/"): what
+  /// it keeps beyond the lattice and the context, which the time loop saves itself. The default
+  /// saves the rate state (get_state).
+  virtual void save(Archive& a, const std::string& prefix) const;
+  /// Restores what save() wrote, after init() on the initial lattice; the loop restores the
+  /// lattice and the context after this (so changes set_state makes to the bonds are overwritten
+  /// by their saved values). The default restores the rate state (set_state).
+  virtual void restore(EffectContext& ctx, const Archive& a, const std::string& prefix);
   /// Resolved parameters with units, one "key = value unit" per entry (for the log/provenance).
   virtual std::vector<std::string> describe() const { return {}; }
 };

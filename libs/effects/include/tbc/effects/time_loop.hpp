@@ -62,6 +62,20 @@ struct TimeLoopOptions {
   double max_temperature_step = 25;
   double refinement_tolerance = 1e-11;  ///< |du|_inf / |u|_inf of iterative refinement
   std::function<void(const TimeLoopFrame&)> on_output;  ///< called at every output time
+  /// Checkpoints (docs/formats.md, "Checkpoint file"). Between increments, when
+  /// checkpoint_due(accepted increments) is true or a stop was requested, the loop puts its whole
+  /// state into an Archive (the bonds and labels, the context, the effects' states, the last
+  /// equilibrium and the sections of its factor, the step control and the report so far) and
+  /// hands it to on_checkpoint, which adds its own and writes the file. Saving changes nothing,
+  /// so a run with checkpoints equals one without, and a resumed run the uninterrupted one.
+  std::function<bool(std::size_t steps)> checkpoint_due;
+  std::function<void(Archive&)> on_checkpoint;
+  /// Polled between increments: a non-zero signal number (tbc::stop_signal) writes a checkpoint
+  /// (when on_checkpoint is set) and throws Interrupted.
+  std::function<int()> stop_requested;
+  /// Continue from a state on_checkpoint received (same lattice, effects, history and options);
+  /// the effects must have been created afresh. nullptr: start at t = 0.
+  const Archive* resume = nullptr;
 };
 
 /// What ran and how: for the summary JSON (effects, creep_steps, the step history).
@@ -81,7 +95,10 @@ struct TimeLoopReport {
   std::vector<std::string> notes;
 };
 
-/// Runs the effects over the temperature history and the load to the last output time.
+/// Runs the effects over the temperature history and the load to the last output time. After each
+/// accepted increment, NaN or Inf in the displacements, the stress, the rate states or the bonds
+/// stops the run with a NumericalError naming the field, the particle or bond, and the time
+/// (before any checkpoint could keep the bad state).
 /// `lattice` is changed in place (rest lengths, eigen-displacements, sections, layers); `micro`
 /// are the beam parameters per layer the lattice was built with (at 25 degC). Throws
 /// NumericalError (step too small, too many steps, no convergence) and InputError (effects).

@@ -41,6 +41,11 @@ class File {
 
   /// Creates the group (and its parents) if missing.
   void ensure_group(const std::string& group_path);
+  /// Names of the links (datasets and groups) in a group, sorted; empty if the group is absent.
+  std::vector<std::string> members(const std::string& group_path) const;
+  /// Copies the object `src_path` of `src` (a group with everything in it, or a dataset) to
+  /// `dst_path` here (parents created), data and attributes unchanged (H5Ocopy).
+  void copy_from(const File& src, const std::string& src_path, const std::string& dst_path);
   /// Closes the file, flushing everything; IoError on failure.
   void close();
 

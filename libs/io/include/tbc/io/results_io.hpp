@@ -129,15 +129,30 @@ class ResultsFile {
 /// Opens and validates a results file (same as the constructor).
 ResultsFile read_results(const std::filesystem::path& path);
 
+/// Spooling of a long run's frames (simulate): each frame is written at once, atomically, as a
+/// complete one-frame results file `<target>.frames/frame_<k>.h5` (six digits), so that a crash
+/// or a kill leaves every frame finished before it readable by any tool. commit() gathers them
+/// into the target (frame k of the target is frame 0 of file k) and removes the folder.
+struct ResultsSpool {
+  bool enabled = false;
+  /// Continue an interrupted run: frames 0..resume_frames-1 must be in the folder (checked);
+  /// later ones, written after the checkpoint, are removed and written again.
+  bool resume = false;
+  std::size_t resume_frames = 0;
+};
+
 /// Writes a results file in the schema above, frame by frame (nothing is kept in memory but the
-/// open file), atomically: the data go to a temporary file that commit() fsyncs and renames. If
-/// the writer is destroyed without commit() the temporary file is removed and no output is left.
+/// open file, or with a spool the probes), atomically: the data go to a temporary file that
+/// commit() fsyncs and renames. If the writer is destroyed without commit() the temporary file is
+/// removed and no output is left; a spool keeps its complete frames (for a resume).
 class ResultsWriter {
  public:
   /// Root attributes such as solver, kinematics, version: written as strings. `thickness` [m].
   ResultsWriter(const std::filesystem::path& target, const ResultsParticles& particles, double thickness,
-                const std::map<std::string, std::string>& attributes = {});
+                const std::map<std::string, std::string>& attributes = {}, const ResultsSpool& spool = {});
   ~ResultsWriter();
+  /// The spool folder of a target: "<target>.frames".
+  static std::filesystem::path spool_folder(const std::filesystem::path& target);
   ResultsWriter(const ResultsWriter&) = delete;
   ResultsWriter& operator=(const ResultsWriter&) = delete;
 

@@ -19,6 +19,15 @@ struct ParticleStress {
 ParticleStress zhou_stress(const Lattice& lat, const std::vector<double>& u,
                            const std::vector<BondForces>& bond_forces);
 
+/// A bond's section resultants (reference direction e = (cos angle0, sin angle0), normal n = e
+/// turned by +90 degrees): axial force N = f_i . e (tension positive), shear force V = f_j . n,
+/// bending moment at the midpoint 0.5 (m_j - m_i), with f and m what the beam exerts on its ends.
+struct BondResultants {
+  std::vector<double> axial, shear, moment;  ///< [N], [N], [N m]
+};
+/// Resultants of the first `count` bonds (the packing's bonds; mirror bonds follow them).
+BondResultants bond_resultants(const Lattice& lat, const std::vector<BondForces>& bond_forces, std::size_t count);
+
 /// Von Mises stress in plane stress, sqrt(sxx^2 - sxx syy + syy^2 + 3 sxy^2).
 double von_mises(double sxx, double syy, double sxy);
 /// Von Mises stress with an out-of-plane normal stress szz (plane strain).

@@ -8,13 +8,31 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tbc/core/archive.hpp"
 #include "tbc/scene/scene.hpp"
 
 namespace tbc {
 
+/// Where a run writes and from what it continues.
+struct RunOptions {
+  std::filesystem::path results;     ///< the results file (HDF5)
+  std::filesystem::path checkpoint;  ///< checkpoint file; empty: default_checkpoint_path(results)
+  const Archive* resume = nullptr;   ///< continue this checkpoint (read_checkpoint): same scene and packing
+};
+
 /// Runs the scene and writes `results` (HDF5, docs/formats.md "Results file") atomically.
+/// Frames are spooled as they are finished (ResultsSpool: `<results>.frames/`, each a complete
+/// one-frame results file) and gathered into `results` at the end. Checkpoints ([checkpoint]
+/// every_steps / every_minutes, and always on SIGINT / SIGTERM, which then end the run with
+/// Interrupted) go to the checkpoint path, the one before kept as `*.prev.h5`; both are removed
+/// when the run completes. A NumericalError names the last good checkpoint.
 /// Returns the summary (particles, bonds, solver, steps, seconds, ...).
+nlohmann::json run_scene(const Scene& scene, const RunOptions& run);
 nlohmann::json run_scene(const Scene& scene, const std::filesystem::path& results);
+
+/// "<results stem>.checkpoint.h5" beside the results file; the previous one: "*.checkpoint.prev.h5".
+std::filesystem::path default_checkpoint_path(const std::filesystem::path& results);
+std::filesystem::path previous_checkpoint_path(const std::filesystem::path& checkpoint);
 
 /// The lattice of a scene (materials resolved through the calibration when E and nu are given);
 /// `micro_out`, if given, receives the beam parameters per layer it was built with.

@@ -51,6 +51,14 @@ struct Probe {
   std::uint8_t layer = 0;              ///< 1 BC, 2 TGO, 3 TC; 0: the layer of the particle nearest to (x, y)
 };
 
+/// [checkpoint]: how often `simulate` writes its restart file (docs/formats.md, "Checkpoint
+/// file"); a checkpoint is due after an accepted increment once either count is reached.
+struct CheckpointSpec {
+  std::int64_t every_steps = 0;  ///< accepted increments between checkpoints; 0: not by count
+  double every_minutes = 0;      ///< wall-clock minutes between checkpoints; 0: not by time
+  bool enabled() const { return every_steps > 0 || every_minutes > 0; }
+};
+
 struct Scene {
   std::filesystem::path file;        ///< the scene file itself
   std::filesystem::path packing;     ///< resolved against the scene's folder
@@ -70,6 +78,10 @@ struct Scene {
   std::int64_t max_steps = 10'000'000;
   double end_time = 1.0;             ///< [s]
   std::vector<double> output_times;  ///< default {end_time}
+  /// [output] bond_fields: write each frame's bond resultants (axial and shear force, midpoint
+  /// moment) of the packing's bonds (docs/formats.md); default true.
+  bool bond_fields = true;
+  CheckpointSpec checkpoint;
   std::vector<Probe> probes;
   // Effects (docs/effects.md): on iff the scene has an [effects] table; then the quasi-static time
   // loop of libs/effects runs instead of the elastic load loop.

@@ -47,6 +47,12 @@ class ImplicitSolver {
   /// "cholmod-supernodal" or "eigen-simplicial-ldlt".
   static std::string backend();
   const ImplicitTimings& timings() const { return timings_; }
+  /// Operation counts of the current factor: floating-point operations of the factorisation and
+  /// of one solve (forward and back substitution, 4 per nonzero of L). Deterministic, unlike the
+  /// timings, so that decisions taken on them repeat exactly (a resumed run equals an
+  /// uninterrupted one).
+  double factorisation_flops() const { return factorisation_flops_; }
+  double solve_flops() const { return solve_flops_; }
   std::size_t nonzeros() const;
   const DofMap& dof_map() const { return map_; }
 
@@ -57,6 +63,7 @@ class ImplicitSolver {
   DofMap map_;
   std::unique_ptr<Impl> impl_;
   ImplicitTimings timings_;
+  double factorisation_flops_ = 0, solve_flops_ = 0;
 };
 
 }  // namespace tbc
