@@ -24,6 +24,8 @@
 #include "results_commands.hpp"
 
 #include <array>
+#include <functional>
+#include <initializer_list>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -103,67 +105,71 @@ struct ResultsCommands::Args {
   bool no_bonds = false, temperature = false, layers = false, probes_csv = false;
 };
 
+namespace {
+// The options several subcommands share, each defined once: which frame(s), which times, which probes.
+enum class Shared { kFrame, kFrames, kTimes, kProbes };
+
+/// A subcommand with the results positional, the shared options listed (in that order) and -o:
+/// the one place where `results`, --frame, --frames, --times, --probes and -o are defined.
+CLI::App* results_subcommand(CLI::App& app, ResultsCommands::Args& a, const char* name, const char* help,
+                             std::initializer_list<Shared> shared, const char* output_help,
+                             const std::function<void(CLI::App*)>& own = {}) {
+  CLI::App* c = app.add_subcommand(name, help);
+  c->add_option("results", a.results, "results file of simulate (.h5)")->required()->check(CLI::ExistingFile);
+  for (Shared s : shared) switch (s) {
+      case Shared::kFrame: c->add_option("--frame", a.frame, "last, first, K or time=T [s]")->capture_default_str(); break;
+      case Shared::kFrames: c->add_option("--frames", a.frames, "all, or a list of last|first|K|time=T")->capture_default_str(); break;
+      case Shared::kTimes:
+        c->add_option("--times", a.times, "reference (A=300,B=18300,C=36300,D=36600) or NAME=T,...")->capture_default_str();
+        break;
+      case Shared::kProbes: c->add_option("--probes", a.probes, "probe names, comma-separated (default: all)"); break;
+    }
+  if (own) own(c);
+  c->add_option("-o,--output", a.output, output_help)->required();
+  return c;
+}
+}  // namespace
+
 ResultsCommands::ResultsCommands(CLI::App& app) : a_(std::make_unique<Args>()) {
   Args& a = *a_;
-  auto common = [&](CLI::App* c) {
-    c->add_option("results", a.results, "results file of simulate (.h5)")->required()->check(CLI::ExistingFile);
-  };
-  a.vtk = app.add_subcommand("vtk", "ParaView files: one .vtp per frame and a .pvd time series");
-  common(a.vtk);
-  a.vtk->add_option("--packing", a.packing, "the run's packing (.h5): adds bonds and boundary flags")->check(CLI::ExistingFile);
-  a.vtk->add_option("--frames", a.frames, "all, or a list of last|first|K|time=T")->capture_default_str();
-  a.vtk->add_option("--halo", a.halo_radius, "also write halo_sxx, halo_syy, halo_sxy over this radius [m]");
-  a.vtk->add_flag("--no-bonds", a.no_bonds, "points only, even with --packing");
-  a.vtk->add_option("-o,--output", a.output, ".pvd; the .vtp files go beside it as <stem>_<frame>.vtp")->required();
-
-  a.map = app.add_subcommand("map", "PNG field map of one frame");
-  common(a.map);
-  a.map->add_option("--field", a.field, "sxx, syy, sxy, von_mises, s1, s2, ux, uy, umag, theta, creep_*")->capture_default_str();
-  a.map->add_option("--frame", a.frame, "last, first, K or time=T [s]")->capture_default_str();
-  a.map->add_option("--zoom", a.zoom, "x0,y0,x1,y1 [um]");
-  a.map->add_option("--range", a.range, "lo,hi colour range in the display unit (MPa for stresses)");
-  a.map->add_option("--halo", a.halo_radius, "colour by the halo-smoothed stress over this radius [m]");
-  a.map->add_option("-o,--output", a.output, "PNG")->required();
-
-  a.plot = app.add_subcommand("plot", "PNG time histories of probe values, or of the temperature");
-  common(a.plot);
-  a.plot->add_option("--probes", a.probes, "probe names, comma-separated (default: all)");
-  a.plot->add_option("--field", a.field, "sxx, syy, sxy, von_mises, ux, uy, ...")->capture_default_str();
-  a.plot->add_flag("--temperature", a.temperature, "plot the temperature history instead");
-  a.plot->add_option("--cycle", a.cycle, "markers: reference (A..D of conventions.md), none, or A=300,B=...")->capture_default_str();
-  a.plot->add_option("-o,--output", a.output, "PNG")->required();
-
-  a.table = app.add_subcommand("table", "CSV/JSON tables: probe series, per-layer statistics, region averages");
-  common(a.table);
-  a.table->add_flag("--probes-csv", a.probes_csv, "probe time series (CSV)");
-  a.table->add_option("--probes", a.probes, "with --probes-csv: which probes (default: all)");
-  a.table->add_flag("--layers", a.layers, "per-layer min/max/mean of each stress component (CSV, or JSON if -o ends in .json)");
-  a.table->add_option("--frames", a.frames, "with --layers: all, or a list of last|first|K|time=T")->capture_default_str();
-  a.table->add_option("--region", a.region, "x0,y0,x1,y1[:LAYER] [m]: area-weighted means over the box at each frame (CSV)");
-  a.table->add_option("-o,--output", a.output, "CSV or JSON")->required();
-
-  a.values = app.add_subcommand("values", "probe values and layer statistics at named times (JSON)");
-  common(a.values);
-  a.values->add_option("--times", a.times, "reference (A=300,B=18300,C=36300,D=36600) or NAME=T,...")->capture_default_str();
-  a.values->add_option("-o,--output", a.output, "JSON")->required();
-
-  a.halo = app.add_subcommand("halo", "mesoscale halo stress: coefficient of variation raw vs smoothed (JSON)");
-  common(a.halo);
-  a.halo->add_option("--radius", a.halo_radius, "halo radius [m]")->required();
-  a.halo->add_option("--frame", a.frame, "last, first, K or time=T [s]")->capture_default_str();
-  a.halo->add_option("-o,--output", a.output, "JSON")->required();
-
-  a.report = app.add_subcommand("report", "report of a thermal-cycle run: probes and layer extremes at A..D, stage times, paper and FEM beside (JSON + Markdown)");
-  common(a.report);
-  a.report->add_option("--stage", a.stages, "NAME=summary.json (a 'seconds' key), repeatable, in stage order");
-  a.report->add_option("--fem", a.fem, "FEM probe JSON of post fem-probes, put beside ours")->check(CLI::ExistingFile);
-  a.report->add_option("--run", a.run_file, "JSON object describing the run (name, effects, ...), copied into the report")->check(CLI::ExistingFile);
-  a.report->add_option("--times", a.times, "reference (A=300,B=18300,C=36300,D=36600) or NAME=T,...")->capture_default_str();
-  a.report->add_option("--probes", a.probes, "probes, comma-separated (default P1..P6 where present, else all)");
-  a.report->add_option("--title", a.title, "title of report.md")->capture_default_str();
-  a.report->add_option("--edge-margin", a.edge_margin, "interior layer extremes: farther than this from the left, right, bottom edges [m]; default 6 mean radii");
-  a.report->add_option("-o,--output", a.output, "report JSON")->required();
-  a.report->add_option("--markdown", a.markdown, "report Markdown (default: the JSON's name with .md)");
+  a.vtk = results_subcommand(app, a, "vtk", "ParaView files: one .vtp per frame and a .pvd time series", {Shared::kFrames},
+                             ".pvd; the .vtp files go beside it as <stem>_<frame>.vtp", [&](CLI::App* c) {
+    c->add_option("--packing", a.packing, "the run's packing (.h5): adds the bond lines (with the run's bond forces and moments) and boundary flags")
+        ->check(CLI::ExistingFile);
+    c->add_option("--halo", a.halo_radius, "also write halo_sxx, halo_syy, halo_sxy over this radius [m]");
+    c->add_flag("--no-bonds", a.no_bonds, "points only, even with --packing");
+  });
+  a.map = results_subcommand(app, a, "map", "PNG field map of one frame", {Shared::kFrame}, "PNG", [&](CLI::App* c) {
+    c->add_option("--field", a.field, "sxx, syy, sxy, von_mises, s1, s2, ux, uy, umag, theta, creep_*")->capture_default_str();
+    c->add_option("--zoom", a.zoom, "x0,y0,x1,y1 [um]");
+    c->add_option("--range", a.range, "lo,hi colour range in the display unit (MPa for stresses)");
+    c->add_option("--halo", a.halo_radius, "colour by the halo-smoothed stress over this radius [m]");
+  });
+  a.plot = results_subcommand(app, a, "plot", "PNG time histories of probe values, or of the temperature", {Shared::kProbes}, "PNG",
+                              [&](CLI::App* c) {
+    c->add_option("--field", a.field, "sxx, syy, sxy, von_mises, ux, uy, ...")->capture_default_str();
+    c->add_flag("--temperature", a.temperature, "plot the temperature history instead");
+    c->add_option("--cycle", a.cycle, "markers: reference (A..D of conventions.md), none, or A=300,B=...")->capture_default_str();
+  });
+  a.table = results_subcommand(app, a, "table", "CSV/JSON tables: probe series, per-layer statistics, region averages",
+                               {Shared::kProbes, Shared::kFrames}, "CSV or JSON", [&](CLI::App* c) {
+    c->add_flag("--probes-csv", a.probes_csv, "probe time series (CSV; --probes: which)");
+    c->add_flag("--layers", a.layers, "per-layer min/max/mean of each stress component at --frames (CSV, or JSON if -o ends in .json)");
+    c->add_option("--region", a.region, "x0,y0,x1,y1[:LAYER] [m]: area-weighted means over the box at each frame (CSV)");
+  });
+  a.values = results_subcommand(app, a, "values", "probe values and layer statistics at named times (JSON)", {Shared::kTimes}, "JSON");
+  a.halo = results_subcommand(app, a, "halo", "mesoscale halo stress: coefficient of variation raw vs smoothed (JSON)", {Shared::kFrame},
+                              "JSON", [&](CLI::App* c) { c->add_option("--radius", a.halo_radius, "halo radius [m]")->required(); });
+  a.report = results_subcommand(app, a, "report",
+                                "report of a thermal-cycle run: probes and layer extremes at A..D, stage times, paper and FEM beside (JSON + Markdown)",
+                                {Shared::kTimes, Shared::kProbes}, "report JSON", [&](CLI::App* c) {
+    c->add_option("--stage", a.stages, "NAME=summary.json (a 'seconds' key), repeatable, in stage order");
+    c->add_option("--fem", a.fem, "FEM probe JSON of post fem-probes, put beside ours")->check(CLI::ExistingFile);
+    c->add_option("--run", a.run_file, "JSON object describing the run (name, effects, ...), copied into the report")->check(CLI::ExistingFile);
+    c->add_option("--title", a.title, "title of report.md")->capture_default_str();
+    c->add_option("--edge-margin", a.edge_margin, "interior layer extremes: farther than this from the left, right, bottom edges [m]; default 6 mean radii");
+    c->add_option("--markdown", a.markdown, "report Markdown (default: the JSON's name with .md)");
+  });
 }
 
 ResultsCommands::~ResultsCommands() = default;
@@ -185,9 +191,34 @@ int ResultsCommands::run() const {
     o.packing = pk ? &*pk : nullptr;
     o.bonds = !a.no_bonds;
     o.halo_radius = a.halo_radius;
-    const auto files = post::write_time_series(a.output, res, o, frame_list(res, a.frames));
-    log_info(std::to_string(files.size()) + " frames (.vtp" + std::string(pk && o.bonds ? ", with bonds" : ", no bonds") +
-             ") -> " + a.output);
+    const auto ks = frame_list(res, a.frames);
+    // Which of these frames carry per-bond fields (bond_axial_force, bond_shear_force, bond_moment).
+    std::size_t with_fields = 0;
+    std::string names;
+    for (auto k : ks) {
+      const auto f = res.bond_fields(k);
+      if (f.empty()) continue;
+      ++with_fields;
+      if (names.empty())
+        for (const auto& n : f) names += (names.empty() ? "" : ", ") + n;
+    }
+    const auto files = post::write_time_series(a.output, res, o, ks);
+    std::string bonds = ", no bonds";
+    if (pk && o.bonds) {
+      bonds = ", " + std::to_string(pk->bonds()) + " bond lines";
+      if (with_fields == 0)
+        log_info(a.results + ": no per-bond fields in the frames (a run without [output] bond_fields): the bond lines carry "
+                 "interface, material and layer_pair only, no forces or moments");
+      else if (with_fields < ks.size())
+        log_info(a.results + ": per-bond fields in " + std::to_string(with_fields) + " of " + std::to_string(ks.size()) +
+                 " frames; the others' bond lines carry interface, material and layer_pair only");
+      if (with_fields) bonds += " with " + names;
+    } else if (with_fields) {
+      log_info(a.results + ": the frames carry per-bond fields (" + names + "), but " +
+               (pk ? std::string("--no-bonds was given") : std::string("no --packing: give the run's packing")) +
+               " to write them as bond lines");
+    }
+    log_info(std::to_string(files.size()) + " frames (.vtp" + bonds + ") -> " + a.output);
   } else if (a.map->parsed()) {
     post::MapOptions o;
     o.field = a.field;

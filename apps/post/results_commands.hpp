@@ -16,8 +16,9 @@ class ResultsCommands {
   /// Runs it; returns the exit code. Throws tbc errors (caught by run_tool).
   int run() const;
 
+  struct Args;  ///< the parsed options (opaque; defined in results_commands.cpp)
+
  private:
-  struct Args;
   std::unique_ptr<Args> a_;
 };
 

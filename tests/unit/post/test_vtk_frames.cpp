@@ -17,6 +17,7 @@
 #include "post_test_util.hpp"
 #include "tbc/core/errors.hpp"
 #include "tbc/core/packing.hpp"
+#include "tbc/io/packing_io.hpp"
 #include "tbc/post/vtk_frames.hpp"
 
 namespace {
@@ -185,6 +186,17 @@ TEST(PostVtk, WrongPackingIsAnInputError) {
   const auto out = scratch("bad.vtp");
   EXPECT_NE(tbc::post::test::message_of([&] { write_frame_vtp(out, res, 0, opt); }).find("not the packing of this run"), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// Writes the inputs of the CLI case vtk_bond_field_length (tests/cli/post.cases): a 3 x 3 grid
+// packing (12 bonds) and a results file of the same particles whose bond fields hold 5 values.
+//   build-post/bin/test_post --gtest_also_run_disabled_tests --gtest_filter='*WriteBondCliInputs*'
+TEST(PostVtk, DISABLED_WriteBondCliInputs) {
+  const auto dir = std::filesystem::path(TBC_SOURCE_DIR) / "tests/cli/inputs";
+  tbc::post::test::write_grid_results(dir / "post_bonds_results.h5", 3, 3, {0.0, 300.0}, false, 5);
+  tbc::Packing pk = grid_packing(tbc::post::test::grid_particles(3, 3), 3);
+  pk.domain.kind = "rectangle", pk.domain.x_max = 3e-6, pk.domain.y_max = 3e-6, pk.domain.material_area = 9e-12;
+  tbc::write_packing(dir / "post_bonds_packing.h5", pk);
 }
 
 }  // namespace
