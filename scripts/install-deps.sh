@@ -5,6 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libopencv-dev          # images (sem2mesh, masks)
+  libtiff-dev            # TIFF tags (sem2mesh: pixel size from FEI/Zeiss/ImageJ/resolution tags)
   libcgal-dev            # Delaunay triangulation (pack)
   libeigen3-dev          # linear algebra, sparse solvers
   libsuitesparse-dev     # CHOLMOD behind Eigen's CholmodSupport

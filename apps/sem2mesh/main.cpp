@@ -6,14 +6,17 @@
 //   (libs/image/src/sem_segment.cpp), and writes the label mask (0 pore, 1 BC, 2 TGO, 3 TC, one byte
 //   per pixel), the JSON metadata beside it, the interface profiles in metres and an overlay PNG of
 //   the interfaces on the image (docs/formats.md, "sem2mesh").
+//   The pixel size is --pixel-size when given, else read from the image metadata
+//   (libs/image/include/tbc/image/pixel_size.hpp), else an error.
 //
 // Usage:
-//   sem2mesh IMAGE --pixel-size P -o labels.png [--crop X,Y,W,H] [--orientation bottom|top|left|right]
+//   sem2mesh IMAGE [--pixel-size P] -o labels.png [--crop X,Y,W,H] [--orientation bottom|top|left|right]
 //            [--min-pore-area N] [--classes K] [-q]
 //
 // Sample runs:
 //   sem2mesh data/sem/synthetic_tbc.png --pixel-size 5e-8 -o labels.png
 //   sem2mesh cross_section.tif --pixel-size 1e-7 --crop 0,0,1024,900 --orientation top -o out/labels.png
+//   sem2mesh fei_image.tif -o labels.png      # pixel size from the FEI tag (or Zeiss, ImageJ, TIFF resolution)
 #include <CLI/CLI.hpp>
 #include <optional>
 #include <sstream>
@@ -21,6 +24,7 @@
 #include "tbc/core/atomic_file.hpp"
 #include "tbc/core/errors.hpp"
 #include "tbc/core/log.hpp"
+#include "tbc/image/pixel_size.hpp"
 #include "tbc/image/sem_report.hpp"
 #include "tbc/image/sem_segment.hpp"
 
@@ -47,7 +51,7 @@ int sem2mesh_main(int argc, char** argv) {
   CLI::App app{"sem2mesh: SEM cross-section -> layer label mask (0 pore, 1 BC, 2 TGO, 3 TC) for pack (SI units)"};
   Args a;
   app.add_option("image", a.image, "SEM image (PNG, TIFF, JPEG; 8/16-bit, grey or colour)")->required();
-  app.add_option("--pixel-size", a.pixel_size, "edge of one pixel [m]");
+  app.add_option("--pixel-size", a.pixel_size, "edge of one pixel [m]; default: from the image metadata (FEI/Zeiss tags, ImageJ, TIFF/PNG/JPEG resolution)");
   app.add_option("-o,--output", a.output, "label mask (.png); labels.json, labels_interfaces.csv, labels_overlay.png go beside it")
       ->required();
   app.add_option("--crop", a.crop, "X,Y,WIDTH,HEIGHT in pixels of the file");
@@ -64,9 +68,7 @@ int sem2mesh_main(int argc, char** argv) {
   tbc::set_log_prefix("sem2mesh");
   tbc::set_quiet(a.quiet);
   // Validate every flag before reading the image or writing anything.
-  if (!a.pixel_size)
-    throw tbc::InputError(a.image + ": no pixel size given; pass --pixel-size P (metres; the image carries no scale that sem2mesh reads)");
-  if (!(*a.pixel_size > 0) || !std::isfinite(*a.pixel_size))
+  if (a.pixel_size && (!(*a.pixel_size > 0) || !std::isfinite(*a.pixel_size)))
     throw tbc::InputError("--pixel-size " + std::to_string(*a.pixel_size) + ": expected a positive length in metres");
   if (a.min_pore_area < 1) throw tbc::InputError("--min-pore-area " + std::to_string(a.min_pore_area) + ": expected at least 1 pixel");
   if (a.classes < 3 || a.classes > 8) throw tbc::InputError("--classes " + std::to_string(a.classes) + ": expected 3..8");
@@ -79,6 +81,19 @@ int sem2mesh_main(int argc, char** argv) {
 
   tbc::Stopwatch clock;
   const tbc::SemImage img = tbc::read_sem_image(a.image, crop, orient);
+  // --pixel-size wins; otherwise the file's metadata (tbc/image/pixel_size.hpp), else an error.
+  std::string pixel_source = "--pixel-size";
+  if (!a.pixel_size) {
+    const tbc::PixelSizeLookup found = tbc::read_pixel_size(a.image);
+    if (!found.metres)
+      throw tbc::InputError(a.image + ": no pixel size given (--pixel-size) and none found in the image metadata" +
+                            (found.ignored.empty() ? std::string() : " (" + found.ignored + ")") +
+                            "; looked for FEI and Zeiss SEM tags, ImageJ and TIFF resolution tags, PNG pHYs, JPEG "
+                            "JFIF density; pass --pixel-size P in metres");
+    a.pixel_size = found.metres;
+    pixel_source = found.source;
+    tbc::log_info("pixel size " + std::to_string(*a.pixel_size) + " m from the image metadata: " + found.source);
+  }
   tbc::SegmentOptions opt;
   opt.min_pore_area = a.min_pore_area;
   opt.classes = a.classes;
@@ -86,6 +101,7 @@ int sem2mesh_main(int argc, char** argv) {
   const tbc::SemMetrics m = tbc::measure_segmentation(seg, *a.pixel_size);
   const auto paths = tbc::sem_output_paths(out);
   nlohmann::json meta = tbc::sem_metadata(img, seg, m, *a.pixel_size, paths);
+  meta["pixel_size_source"] = pixel_source;
   meta["seconds"] = clock.seconds();
   tbc::write_sem_outputs(paths, img, seg, meta);
 
