@@ -133,6 +133,20 @@ fem-compare: $(CELL_DIR)/post.json $(FEM_PROBES)
 	@$(call run,$(call REPORT,$(CELL_DIR),--fem $(FEM_PROBES)),$(CELL_DIR)/log.post-report)
 	@echo "report with the FEM beside: $(CELL_DIR)/report.md"
 
+# --- ParaView screenshot of the reference cell at A: screenshot.py under pvpython, offscreen (xvfb-run
+# without a display); skipped, exit 0, where there is no pvpython (scripts/install-deps.sh --with-paraview)
+PVPYTHON ?= $(firstword $(shell command -v pvpython 2>/dev/null) $(wildcard /opt/tbc-paraview/bin/pvpython))
+XVFB_RUN   = $(if $(DISPLAY),,$(shell command -v xvfb-run 2>/dev/null))
+.PHONY: screenshot
+ifeq ($(strip $(PVPYTHON)),)
+screenshot:
+	@echo "screenshot: skipped: no pvpython (scripts/install-deps.sh --with-paraview, or PVPYTHON=/path/to/pvpython)"
+else
+screenshot: $(CELL_DIR)/post.json
+	@$(if $(XVFB_RUN),$(XVFB_RUN) -a) $(PVPYTHON) screenshot.py $(CELL_DIR)/vtk/run.pvd \
+	  --time $$(tr ',' '\n' < $(CELL_DIR)/points | sed -n 's/^A=//p') -o $(CELL_DIR)/paraview_sxx_A.png
+endif
+
 FORCE:
 # Keep the results and the scene (intermediate files of pattern chains would be deleted).
 .SECONDARY:
