@@ -72,3 +72,14 @@ add_test(NAME pipeline.tbc.physical_checks
                  ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} $<TARGET_FILE:check_physics>)
 set_tests_properties(pipeline.tbc.physical_checks PROPERTIES LABELS pipeline TIMEOUT 900
                      RESOURCE_LOCK pipelines_tbc_out)
+
+# Crashes and restarts lose nothing (issue 9; tests/pipeline/checkpoint_kill.sh): SIGKILL at random
+# moments and resumes give bit-identical results to an uninterrupted run; spooled frames stay
+# readable; SIGTERM checkpoints and exits 143. About 20 s on one core.
+add_executable(compare_results pipeline/compare_results.cpp)
+target_link_libraries(compare_results PRIVATE tbc_io)
+add_test(NAME pipeline.checkpoint.kill_and_resume
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/checkpoint_kill.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} $<TARGET_FILE:compare_results>)
+set_tests_properties(pipeline.checkpoint.kill_and_resume PROPERTIES LABELS pipeline TIMEOUT 300
+                     RESOURCE_LOCK pipelines_tbc_out)

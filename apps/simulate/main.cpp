@@ -70,7 +70,6 @@ int calibrate(const Args& a) {
 }
 
 int run_and_report(const Args& a, const tbc::Scene& scene, const tbc::RunOptions& run) {
-  tbc::install_stop_signal_handlers();
   nlohmann::json summary = tbc::run_scene(scene, run);
   summary["scene"] = scene.file.string();
   summary["results"] = run.results.string();
@@ -103,6 +102,8 @@ int resume(const Args& a) {
 }
 
 int simulate_main(int argc, char** argv) {
+  // From the start: a SIGINT / SIGTERM during set-up stops the run after its first increment.
+  tbc::install_stop_signal_handlers();
   CLI::App app{"simulate: beam-lattice mechanics of a packing (SI units)"};
   Args a;
   app.add_option("scene", a.scene, "scene file (TOML)");
