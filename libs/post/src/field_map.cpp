@@ -85,8 +85,24 @@ MapInfo write_field_map(const std::filesystem::path& png, const ResultsFile& res
   }
   const double s = std::min(o.max_width / (X1 - X0), o.max_height / (Y1 - Y0));  // px per m
   const int pw = std::max(1, int(std::lround((X1 - X0) * s))), ph = std::max(1, int(std::lround((Y1 - Y0) * s)));
-  const int left = 80, right = 150, top = 60, bottom = 70;
-  const int W = left + std::max(pw, 360) + right, H = top + std::max(ph, 300) + bottom;
+  const int left = 80, right = 150, bottom = 70;
+  const int W = left + std::max(pw, 360) + right;
+  // Title: field and cycle point, then frame, time and temperature; on two lines where one would
+  // not fit the picture's width (a tall cell gives a narrow picture).
+  const FrameInfo& fi = res.frame_info(k);
+  std::string head = o.field + (o.halo_radius > 0 ? " halo" : "");
+  if (!o.title_suffix.empty()) head += " " + o.title_suffix;
+  std::ostringstream when;
+  when << "frame " << k << ", t = " << draw::fmt(fi.time) << " s";
+  if (fi.time >= 7200) when << " (" << draw::fmt(std::round(fi.time / 36.0) / 100.0) << " h)";
+  if (fi.temperature) when << ", T = " << draw::fmt(*fi.temperature) << " C";
+  constexpr double kTitleScale = 0.7;
+  int base = 0;
+  const std::string one_line = head + "  " + when.str();
+  const bool two_lines =
+      cv::getTextSize(one_line, cv::FONT_HERSHEY_SIMPLEX, kTitleScale, 2, &base).width > W - left - 10;
+  const int top = two_lines ? 88 : 60;
+  const int H = top + std::max(ph, 300) + bottom;
   cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
   const cv::Rect area(left, top, pw, ph);
   constexpr int kShift = 4;  // 1/16 px precision
@@ -155,14 +171,12 @@ MapInfo write_field_map(const std::filesystem::path& png, const ResultsFile& res
     draw::text(img, draw::fmt(t), {bx + bw + 8, y + 5}, 0.5);
   }
   draw::vertical_text(img, o.field + (o.halo_radius > 0 ? " (halo)" : "") + " [" + f.display_unit + "]", {bx + bw + 68, by + bh / 2}, 0.6);
-  // Title: field, frame, time, temperature.
-  const FrameInfo& fi = res.frame_info(k);
-  std::ostringstream t;
-  t << o.field << (o.halo_radius > 0 ? " halo" : "") << "  frame " << k << ", t = " << draw::fmt(fi.time) << " s";
-  if (fi.time >= 7200) t << " (" << draw::fmt(std::round(fi.time / 36.0) / 100.0) << " h)";
-  if (fi.temperature) t << ", T = " << draw::fmt(*fi.temperature) << " C";
-  if (!o.title_suffix.empty()) t << " " << o.title_suffix;
-  draw::text(img, t.str(), {left, 38}, 0.7, draw::Align::kLeft, {0, 0, 0}, 2);
+  if (two_lines) {  // from the left edge of the picture, so that a narrow one holds the longer line
+    draw::text(img, head, {left / 2, 34}, kTitleScale, draw::Align::kLeft, {0, 0, 0}, 2);
+    draw::text(img, when.str(), {left / 2, 64}, 0.6, draw::Align::kLeft, {0, 0, 0}, 1);
+  } else {
+    draw::text(img, one_line, {left, 38}, kTitleScale, draw::Align::kLeft, {0, 0, 0}, 2);
+  }
   draw::write_png(png, img);
   info.width = W, info.height = H;
   return info;

@@ -40,6 +40,40 @@ std::vector<NamedTime> parse_named_times(const std::string& text, const std::str
   return out;
 }
 
+std::vector<TimePanel> time_panels(double x0, double x1, const std::vector<NamedTime>& markers, int width) {
+  // Pieces between consecutive marker times (and the ends); those under 3 % of the range get a
+  // panel of their own, 18 % of the width; the pieces between them are merged into the others.
+  std::vector<double> cuts = {x0};
+  for (const auto& m : markers)
+    if (m.time > x0 && m.time < x1) cuts.push_back(m.time);
+  cuts.push_back(x1);
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  const double span = x1 - x0;
+  std::vector<std::pair<double, double>> pieces;  // [t0, t1] of each panel
+  std::vector<bool> is_short;
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+    const bool sh = cuts[i + 1] - cuts[i] < 0.03 * span;
+    if (!pieces.empty() && !sh && !is_short.back()) pieces.back().second = cuts[i + 1];
+    else pieces.push_back({cuts[i], cuts[i + 1]}), is_short.push_back(sh);
+  }
+  std::vector<TimePanel> panels;
+  const std::size_t n_short = std::size_t(std::count(is_short.begin(), is_short.end(), true));
+  if (n_short == 0 || n_short == pieces.size()) return {{x0, x1, 0, width}};
+  double long_span = 0;
+  for (std::size_t i = 0; i < pieces.size(); ++i)
+    if (!is_short[i]) long_span += pieces[i].second - pieces[i].first;
+  const double short_w = 0.18 * width, long_w = width - short_w * double(n_short);
+  double at = 0;
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    const double w = is_short[i] ? short_w : long_w * (pieces[i].second - pieces[i].first) / long_span;
+    panels.push_back({pieces[i].first, pieces[i].second, int(std::lround(at)), int(std::lround(at + w))});
+    at += w;
+  }
+  panels.back().px1 = width;
+  return panels;
+}
+
 void write_line_plot(const std::filesystem::path& png, const LinePlot& pl) {
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
   for (const auto& s : pl.series)
@@ -50,18 +84,48 @@ void write_line_plot(const std::filesystem::path& png, const LinePlot& pl) {
   if (!(y1 > y0)) y0 -= 0.5 + std::abs(y0) * 0.1, y1 += 0.5 + std::abs(y1) * 0.1;
   const double pad = 0.05 * (y1 - y0);
   y0 -= pad, y1 += pad;
-  const bool hours = x1 > 7200;
-  const double xs = hours ? 1.0 / 3600 : 1.0;
-  const int left = 95, right = 30, top = 55, bottom = 70;
+  // The legend goes right of the plot area (never over the data), the cycle-point names in a
+  // strip above it (never under the legend or clipped at the edges).
+  const bool legend = pl.series.size() > 1 || !pl.series.front().label.empty();
+  int lw = 0;
+  for (const auto& s : pl.series) {
+    int base = 0;
+    lw = std::max(lw, cv::getTextSize(s.label, cv::FONT_HERSHEY_SIMPLEX, 0.55, 1, &base).width);
+  }
+  const int left = 95, right = legend ? lw + 70 : 30, top = pl.markers.empty() ? 55 : 80, bottom = 70;
   const int W = pl.width, H = pl.height, pw = W - left - right, ph = H - top - bottom;
+  if (pw < 100 || ph < 100) throw InputError("plot '" + pl.title + "': " + std::to_string(W) + " x " + std::to_string(H) + " px is too small");
   cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
-  auto px = [&](double x) { return left + int(std::lround((x - x0) / (x1 - x0) * pw)); };
+  const std::vector<TimePanel> panels = time_panels(x0, x1, pl.markers, pw);
+  auto px = [&](double x) {  // piecewise linear over the panels (continuous, increasing)
+    for (const auto& p : panels)
+      if (x <= p.t1 || &p == &panels.back())
+        return left + p.px0 + int(std::lround((x - p.t0) / (p.t1 - p.t0) * (p.px1 - p.px0)));
+    return left + pw;
+  };
   auto py = [&](double y) { return top + int(std::lround((y1 - y) / (y1 - y0) * ph)); };
-  for (double t : draw::nice_ticks(x0 * xs, x1 * xs, 8)) {
-    const int x = px(t / xs);
-    cv::line(img, {x, top}, {x, top + ph}, {230, 230, 230}, 1);
-    cv::line(img, {x, top + ph}, {x, top + ph + 6}, {0, 0, 0}, 1);
-    draw::text(img, draw::fmt(t), {x, top + ph + 24}, 0.55, draw::Align::kCentre);
+  for (const auto& p : panels) {  // ticks per panel: seconds in a short one, hours past 2 h
+    const bool hours = p.t1 - p.t0 > 7200;
+    const double xs = hours ? 1.0 / 3600 : 1.0;
+    int last = -1000;
+    for (double t : draw::nice_ticks(p.t0 * xs, p.t1 * xs, std::max(2, (p.px1 - p.px0) / 90))) {
+      const int x = left + p.px0 + int(std::lround((t / xs - p.t0) / (p.t1 - p.t0) * (p.px1 - p.px0)));
+      cv::line(img, {x, top}, {x, top + ph}, {230, 230, 230}, 1);
+      cv::line(img, {x, top + ph}, {x, top + ph + 6}, {0, 0, 0}, 1);
+      const std::string label = draw::fmt(t);
+      int base = 0;
+      const int w = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, 0.55, 1, &base).width;
+      if (x - w / 2 < last + 20) continue;  // too close to the previous label (at a panel boundary)
+      draw::text(img, label, {x, top + ph + 24}, 0.55, draw::Align::kCentre);
+      last = x + w / 2;
+    }
+    const std::string unit = hours ? "time [h]" : "time [s]";
+    draw::text(img, unit, {left + (p.px0 + p.px1) / 2, H - 18}, 0.6, draw::Align::kCentre);
+  }
+  for (std::size_t i = 1; i < panels.size(); ++i) {  // panel boundaries: solid, with a break mark on the axis
+    const int x = left + panels[i].px0;
+    cv::line(img, {x, top}, {x, top + ph}, {120, 120, 120}, 1);
+    for (int dx : {-3, 3}) cv::line(img, {x + dx - 3, top + ph + 6}, {x + dx + 3, top + ph - 6}, {0, 0, 0}, 1, cv::LINE_AA);
   }
   for (double t : draw::nice_ticks(y0, y1, 7)) {
     const int y = py(t);
@@ -70,7 +134,6 @@ void write_line_plot(const std::filesystem::path& png, const LinePlot& pl) {
     draw::text(img, draw::fmt(t), {left - 9, y + 6}, 0.55, draw::Align::kRight);
   }
   if (y0 < 0 && y1 > 0) cv::line(img, {left, py(0)}, {left + pw, py(0)}, {150, 150, 150}, 1);
-  draw::text(img, hours ? "time [h]" : "time [s]", {left + pw / 2, H - 18}, 0.6, draw::Align::kCentre);
   draw::vertical_text(img, pl.y_label, {20, top + ph / 2}, 0.6);
   // Cycle points: dashed verticals with their names at the top.
   for (const auto& m : pl.markers) {
@@ -88,32 +151,35 @@ void write_line_plot(const std::filesystem::path& png, const LinePlot& pl) {
     if (pts.size() <= 40)
       for (const auto& q : pts) cv::circle(plot, q, 3, draw::series_colour(k), cv::FILLED, cv::LINE_AA);
   }
-  int last_x = -1000, row = 0;
-  for (const auto& m : pl.markers) {  // names on top of the lines, stacked where close (C, D)
+  // Cycle-point names centred over their lines, pushed apart where close (C and D are 300 s apart
+  // on a 10 h axis) and kept inside the picture; a leader line joins a moved name to its line.
+  struct Label {
+    std::string name;
+    int x, w, l;
+  };
+  std::vector<Label> labels;
+  for (const auto& m : pl.markers) {
     if (m.time < x0 || m.time > x1) continue;
-    const int x = px(m.time);
-    row = x - last_x < 30 ? row + 1 : 0;
-    last_x = x;
-    const cv::Point at{x + (row ? -20 : 4), top + 20 + 22 * row};
-    cv::rectangle(img, cv::Rect(at.x - 2, at.y - 16, 18, 20), {255, 255, 255}, cv::FILLED);
-    draw::text(img, m.name, at, 0.6, draw::Align::kLeft, {60, 60, 60}, 2);
+    int base = 0;
+    const int w = cv::getTextSize(m.name, cv::FONT_HERSHEY_SIMPLEX, 0.6, 2, &base).width;
+    labels.push_back({m.name, px(m.time), w, px(m.time) - w / 2});
+  }
+  std::sort(labels.begin(), labels.end(), [](const Label& a, const Label& b) { return a.x < b.x; });
+  constexpr int kGap = 10;
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    labels[i].l = std::max(i ? labels[i - 1].l + labels[i - 1].w + kGap : 4, labels[i].l);
+  for (std::size_t i = labels.size(); i-- > 0;)
+    labels[i].l = std::min(labels[i].l, (i + 1 < labels.size() ? labels[i + 1].l - kGap : W - 4) - labels[i].w);
+  const int label_y = top - 14;
+  for (const auto& lb : labels) {
+    const int centre = lb.l + lb.w / 2;
+    if (std::abs(centre - lb.x) > 2) cv::line(img, {centre, label_y + 3}, {lb.x, top}, {60, 60, 60}, 1, cv::LINE_AA);
+    draw::text(img, lb.name, {lb.l, label_y}, 0.6, draw::Align::kLeft, {60, 60, 60}, 2);
   }
   cv::rectangle(img, cv::Rect(left, top, pw, ph), {0, 0, 0}, 1);
-  // Legend in the top corner (left or right) holding fewer data points.
-  if (pl.series.size() > 1 || !pl.series.front().label.empty()) {
-    int lw = 0;
-    for (const auto& s : pl.series) {
-      int base = 0;
-      lw = std::max(lw, cv::getTextSize(s.label, cv::FONT_HERSHEY_SIMPLEX, 0.55, 1, &base).width);
-    }
-    std::size_t in_left = 0, in_right = 0;
-    for (const auto& sr : pl.series)
-      for (std::size_t i = 0; i < sr.x.size(); ++i)
-        if (std::isfinite(sr.y[i]) && py(sr.y[i]) < top + 40 + 24 * int(pl.series.size()))
-          (px(sr.x[i]) < left + lw + 120 ? in_left : in_right) += px(sr.x[i]) < left + lw + 120 || px(sr.x[i]) > left + pw - lw - 120;
-    const int lx = in_right <= in_left ? left + pw - lw - 60 : left + 60, ly = top + 48;
-    cv::rectangle(img, cv::Rect(lx - 8, ly - 18, lw + 60, 24 * int(pl.series.size()) + 8), {255, 255, 255}, cv::FILLED);
-    cv::rectangle(img, cv::Rect(lx - 8, ly - 18, lw + 60, 24 * int(pl.series.size()) + 8), {160, 160, 160}, 1);
+  if (legend) {
+    const int lx = left + pw + 22, ly = top + 22;
+    cv::rectangle(img, cv::Rect(lx - 8, ly - 18, lw + 56, 24 * int(pl.series.size()) + 8), {160, 160, 160}, 1);
     for (std::size_t k = 0; k < pl.series.size(); ++k) {
       const int y = ly + 24 * int(k);
       cv::line(img, {lx, y - 5}, {lx + 30, y - 5}, draw::series_colour(k), 2, cv::LINE_AA);

@@ -73,4 +73,44 @@ TEST(PostPlot, ProbeAndTemperatureHistories) {
   EXPECT_NE(message_of([&] { probe_plot(r, {"P1"}, "creep_eq", {}); }).find("probe 'P1' has no series 'creep_eq'"), std::string::npos);
 }
 
+// The reference cycle's time axis: heating (0..A) and cooling (C..D) get panels of their own,
+// 18 % of the width each; the axis is continuous and increasing. Without short pieces: one panel.
+TEST(PostPlot, TimePanelsForTheThermalCycle) {
+  const auto panels = time_panels(0.0, 36600.0, reference_cycle_points(), 1000);
+  ASSERT_EQ(panels.size(), 3u);
+  EXPECT_EQ(panels[0].t0, 0.0);
+  EXPECT_EQ(panels[0].t1, 300.0);
+  EXPECT_EQ(panels[1].t0, 300.0);
+  EXPECT_EQ(panels[1].t1, 36300.0);  // A..B..C merged: neither piece is short
+  EXPECT_EQ(panels[2].t1, 36600.0);
+  EXPECT_EQ(panels[0].px0, 0);
+  EXPECT_EQ(panels[0].px1, 180);
+  EXPECT_EQ(panels[1].px0, 180);
+  EXPECT_EQ(panels[2].px0, 820);
+  EXPECT_EQ(panels[2].px1, 1000);
+  const auto one = time_panels(0.0, 600.0, reference_cycle_points(), 800);  // A only, not short
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].px1, 800);
+  EXPECT_EQ(time_panels(0.0, 36600.0, {}, 500).size(), 1u);
+}
+
+// A tall cell gives a narrow map: the title goes on two lines rather than off the picture.
+TEST(PostMap, TitleFitsTheNarrowMapOfATallCell) {
+  const auto h5 = scratch("map_title.h5");
+  tbc::post::test::write_grid_results(h5, 12, 36, {0.0, 36300.0});
+  const tbc::ResultsFile r(h5);
+  MapOptions o;
+  o.title_suffix = "(C)";
+  const auto png = scratch("map_title.png");
+  const MapInfo info = write_field_map(png, r, 1, o);
+  const cv::Mat img = cv::imread(png.string(), cv::IMREAD_GRAYSCALE);
+  ASSERT_LT(info.width, 700);
+  int dark_right = -1;  // rightmost dark pixel of the title rows
+  for (int y = 0; y < 72; ++y)
+    for (int x = 0; x < img.cols; ++x)
+      if (img.at<unsigned char>(y, x) < 100) dark_right = std::max(dark_right, x);
+  EXPECT_GT(dark_right, 200);              // the title is there
+  EXPECT_LT(dark_right, img.cols - 12);    // and ends inside the picture
+}
+
 }  // namespace

@@ -24,7 +24,18 @@ struct Series {
   std::string label;
   std::vector<double> x, y;
 };
-/// A line plot; x is time in seconds (shown in hours past 2 h).
+/// A panel of a plot's time axis: times [t0, t1] [s] drawn over pixels [px0, px1] of the plot area.
+struct TimePanel {
+  double t0 = 0, t1 = 0;
+  int px0 = 0, px1 = 0;
+};
+/// The time axis of a plot `width` px wide over [x0, x1] s: one panel, or, where the markers cut
+/// off short pieces (under 3 % of the range: the 300 s heating before A and cooling from C to D
+/// of a 10 h cycle), a panel of 18 % of the width for each short piece and the rest for the long.
+std::vector<TimePanel> time_panels(double x0, double x1, const std::vector<NamedTime>& markers, int width);
+
+/// A line plot; x is time in seconds (shown in hours past 2 h). The time axis is split into
+/// panels (time_panels) so that the short heating and cooling are as readable as the dwell.
 struct LinePlot {
   std::string title, y_label;
   std::vector<Series> series;
