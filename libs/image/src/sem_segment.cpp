@@ -219,7 +219,10 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
   const int W = grey.cols, H = grey.rows;
   Segmentation s;
   cv::Mat smooth;
-  cv::GaussianBlur(grey, smooth, cv::Size(0, 0), opt.smooth_sigma);
+  // Denoising scale: a larger image of the same cross-section spreads each boundary line over more
+  // pixels (a 1024 px NASA EBC image scaled up 4x lost its oxide/bond-coat line at 1.5 px).
+  const double sigma = opt.smooth_sigma > 0 ? opt.smooth_sigma : 1.5 * std::sqrt(std::max(1.0, std::min(W, H) / 1024.0));
+  cv::GaussianBlur(grey, smooth, cv::Size(0, 0), sigma);
   s.otsu = multi_otsu(smooth, std::min(opt.classes, 256));
   s.level_pore = s.otsu.class_means.front();
 
@@ -290,14 +293,14 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
     cv::min(cv::max(smooth, lo), hi, clipped);
     cv::Sobel(clipped, edge, CV_32F, 0, 1, 3);
   }
-  edge = cv::abs(edge);
+  cv::absdiff(edge, cv::Scalar::all(0), edge);  // in place (cv::abs would allocate another W x H float image)
   const int bw = std::max(3, by_intensity ? W / 100 : W / 25) | 1;
   cv::blur(edge, edge, cv::Size(bw, 1));
   cv::Mat edge_t;
   cv::transpose(edge, edge_t);
 
   // Edge-only mode keeps clear of the blurred TGO/TC edge (smoothing + Sobel reach about 4 sigma).
-  const int gap = by_intensity ? 1 : std::max(static_cast<int>(4 * opt.smooth_sigma) + 2, static_cast<int>(opt.edge_gap * H));
+  const int gap = by_intensity ? 1 : std::max(static_cast<int>(4 * sigma) + 2, static_cast<int>(opt.edge_gap * H));
   {
     std::vector<float> allowed;
     for (int x = 0; x < W; x += std::max(1, W / 512)) {  // a sample of columns is enough for percentiles
@@ -318,23 +321,29 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
     // are the medians in a strip under the TGO/TC path (clear of its edge) and in the bottom band.
     // Used as a second two-level region fit, truncated at the level gap, when the levels differ by a
     // quarter of the larger or more.
+    // The texture is smooth on the scale of its window, so it is computed on the denoised image
+    // reduced to about 1024 px (factor tf; same measure at every image size, 1/16 of the work at
+    // 4096 px) and read back at (x / tf, y / tf).
     cv::Mat tex_t;
     bool by_texture = false;
+    const int tf = std::max(1, std::min(W, H) / 1024);
+    const int tws = tf > 1 ? W / tf : W, ths = tf > 1 ? H / tf : H;
     if (!by_intensity && opt.texture_weight > 0) {
-      cv::Mat gx, gy, mag;
-      cv::Sobel(smooth, gx, CV_32F, 1, 0, 3);
-      cv::Sobel(smooth, gy, CV_32F, 0, 1, 3);
+      cv::Mat small = smooth, gx, gy, mag;
+      if (tf > 1) cv::resize(smooth, small, cv::Size(tws, ths), 0, 0, cv::INTER_AREA);
+      cv::Sobel(small, gx, CV_32F, 1, 0, 3);
+      cv::Sobel(small, gy, CV_32F, 0, 1, 3);
       cv::magnitude(gx, gy, mag);
-      const int tw = std::max(5, H / 25) | 1;
+      const int tw = std::max(5, ths / 25) | 1;
       cv::blur(mag, mag, cv::Size(tw, tw));
       cv::transpose(mag, tex_t);
       std::vector<float> vo, vb;
       const int depth = std::max(6, H / 25);
       for (int x = 0; x < W; x += std::max(1, W / 512)) {
-        const float* f = tex_t.ptr<float>(x);
-        const int y0 = s.tgo_top[x] + gap + tw / 2;
-        for (int y = y0; y < std::min(H - band, y0 + depth); ++y) vo.push_back(f[y]);
-        for (int y = H - band; y < H; ++y) vb.push_back(f[y]);
+        const float* f = tex_t.ptr<float>(std::min(x / tf, tws - 1));
+        const int y0 = s.tgo_top[x] + gap + tw * tf / 2;
+        for (int y = y0; y < std::min(H - band, y0 + depth); y += tf) vo.push_back(f[std::min(y / tf, ths - 1)]);
+        for (int y = H - band; y < H; y += tf) vb.push_back(f[std::min(y / tf, ths - 1)]);
       }
       auto median = [](std::vector<float>& v) {
         std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
@@ -349,10 +358,13 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
     }
     std::vector<float> tox(H + 1, 0.0f), tbc(H + 1, 0.0f);
     auto texture_prefix = [&](int x) {  // prefix sums of the weighted texture misfits of column x
-      const float* f = tex_t.ptr<float>(x);
-      const float w = static_cast<float>(opt.texture_weight), tt = static_cast<float>(std::abs(s.texture_tgo - s.texture_bc));
+      // Per pixel of the reduced image: the region term keeps its weight against the edge reward
+      // (per column) at every image size.
+      const float* f = tex_t.ptr<float>(std::min(x / tf, tws - 1));
+      const float w = static_cast<float>(opt.texture_weight / tf), tt = static_cast<float>(std::abs(s.texture_tgo - s.texture_bc));
       for (int y = 0; y < H; ++y) {
-        const float dox = (f[y] - static_cast<float>(s.texture_tgo)) / tt, dbc = (f[y] - static_cast<float>(s.texture_bc)) / tt;
+        const float v = f[std::min(y / tf, ths - 1)];
+        const float dox = (v - static_cast<float>(s.texture_tgo)) / tt, dbc = (v - static_cast<float>(s.texture_bc)) / tt;
         tox[y + 1] = tox[y] + w * std::min(1.0f, dox * dox);
         tbc[y + 1] = tbc[y] + w * std::min(1.0f, dbc * dbc);
       }

@@ -46,7 +46,8 @@ void check_sem_image(const cv::Mat& grey, const std::string& source);
 /// Tuning of the segmentation (defaults work for the synthetic and the NASA EBC images).
 struct SegmentOptions {
   int classes = 4;               ///< multi-level Otsu classes (pores, oxide, bond coat, top coat)
-  double smooth_sigma = 1.5;     ///< Gaussian denoising before classification [px]
+  double smooth_sigma = 0;       ///< Gaussian denoising before classification [px]; 0: 1.5 px up to 1024 px of
+                                 ///< the shorter side, growing as its square root beyond (3 px at 4096)
   int max_step = 3;              ///< largest jump of an interface between neighbouring columns [px]
   double step_penalty = 0.3;     ///< cost per pixel of jump (in misclassified-pixel units)
   double edge_weight = 4;        ///< weight of the horizontal-edge term on the BC/TGO interface
