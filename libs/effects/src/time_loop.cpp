@@ -38,7 +38,13 @@ class Equilibrium {
     solver_ = std::make_unique<ImplicitSolver>(lat, map);
     remember_moduli();
     ++rep_.factorisations;
+    std::ostringstream os;
+    os << "first factorisation: " << solver_->factorisation_flops() << " flop in " << solver_->timings().factorisation
+       << " s; a solve " << solver_->solve_flops() << " flop";
+    rep_.notes.push_back(os.str());
   }
+  /// A solve's wall time, for the note on the cost model (called after the first solve).
+  double solve_seconds() const { return solver_->timings().solve; }
 
   /// Checkpoint: the last equilibrium, the sections of the factor and the reuse flags.
   void save(Archive& a) const {
@@ -483,7 +489,10 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
     return emax / (opt.tolerance * scale());
   };
 
-  if (!rs) eq.solve(t);
+  if (!rs) {
+    eq.solve(t);
+    rep.notes.back() += " in " + fmt(eq.solve_seconds()) + " s";
+  }
   auto output = [&](double time) {
     if (!opt.on_output) return;
     TimeLoopFrame fr{time, ctx.temperature, &eq.u(), &eq.stress(), &eq.bond_forces(), &effects, &ctx};
