@@ -190,8 +190,8 @@ class Equilibrium {
         // A stale factor serves every later solve until the sections change again (a whole
         // dwell): once CG needs more than a few iterations, or costs more than a factorisation,
         // the next solve refactorises.
-        // Costs by operation counts, not timings, so that the decision repeats exactly; a
-        // substitution runs at a few times lower rate than the factorisation's dense kernels.
+        // Costs by operation counts, not timings, so that the decision repeats exactly (a
+        // resumed run equals the uninterrupted one); kSolveRate converts substitution flops.
         const double iteration = kSolveRate * solver_->solve_flops() + 200.0 * double(lat_.bonds.size());
         refactor_next_ = it + 1 > kCheapCg || double(it + 1) * iteration > solver_->factorisation_flops();
         return true;
@@ -213,8 +213,10 @@ class Equilibrium {
   std::unique_ptr<ImplicitSolver> solver_;
   static constexpr int kMaxCg = 60;
   static constexpr int kCheapCg = 15;
-  /// Flops of the factorisation per flop of a substitution at equal time (measured, see docs/effects.md).
-  static constexpr double kSolveRate = 4.0;
+  /// Time of a substitution flop over that of a factorisation flop (dense kernels run faster):
+  /// 1.3 on the 45k reference cell (factorisation 1.86 Gflop in 1.09 s, solve 32.5 Mflop in
+  /// 0.025 s, one OpenBLAS thread), rounded up.
+  static constexpr double kSolveRate = 1.5;
   std::vector<BeamSection> factored_;  ///< the sections the factor was built from
   std::vector<std::size_t> rep_dof_;
   bool stale_ = false, refactor_next_ = false;

@@ -199,7 +199,15 @@ std::vector<double> ImplicitSolver::solve(const std::vector<double>& f_ext, doub
   y = impl_->scale.cwiseProduct(y);
   std::vector<double> u_red(y.data(), y.data() + y.size()), u;
   for (std::size_t k = 0; k < u_red.size(); ++k)
-    if (!std::isfinite(u_red[k])) throw NumericalError("non-finite displacement in reduced unknown " + std::to_string(k));
+    if (!std::isfinite(u_red[k])) {
+      std::size_t d = 0;  // the first full DOF of this unknown (a coupled set shares one)
+      while (d < map_.index.size() && map_.index[d] != std::int64_t(k)) ++d;
+      static const char* comp[] = {"ux", "uy", "theta"};
+      const std::size_t n = lat_.particles();
+      throw NumericalError("non-finite displacement: field '" + std::string(d < 3 * n ? comp[d % 3] : "mirror line") + "' of " +
+                           (d < 3 * n ? "particle " + std::to_string(d / 3) : "extra DOF " + std::to_string(d - 3 * n)) +
+                           " (reduced unknown " + std::to_string(k) + "; a NaN or Inf in the loads or the bonds' eigen-elongations)");
+    }
   expand(map_, u_red, factor, u);
   timings_.solve = seconds_since(t0);
   return u;
