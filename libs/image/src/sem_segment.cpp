@@ -162,13 +162,13 @@ std::vector<int> top_coat_path(const cv::Mat& smooth_t, double level_tc, std::op
   if (below) {
     const auto [level_ox, level_bc] = *below;
     crest = misfit_lut(level_ox, t);
-    // Voids darker than oxide and bond coat (midway to the pore level and beyond) belong above the
+    // Voids darker than oxide and bond coat (by void_split of the way to the pore level or more) belong above the
     // path at no cost and below it at opt.void_weight: a gap or pore row between top coat and oxide
     // is not oxide (the path goes under it), a pore enclosed by oxide stays oxide (going under it
     // costs its oxide roof at full weight). Other grey levels far from both weigh the same on
     // either side.
     const double darkest = std::min(level_ox, level_bc);
-    const double dark = darkest - 0.5 * std::max(0.0, darkest - level_pore);
+    const double dark = darkest - opt.void_split * std::max(0.0, darkest - level_pore);
     for (int v = 0; v < 256; ++v) {
       if (v < dark && darkest - level_pore > 10) {
         ctc[v] = 0.0f;

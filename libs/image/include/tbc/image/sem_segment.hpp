@@ -55,6 +55,7 @@ struct SegmentOptions {
   int min_pore_area = 9;         ///< smaller dark components are not pores (px)
   double pore_margin = 40;       ///< pores only in layers at least this much brighter than pores (grey)
   double void_weight = 0.5;      ///< TGO/TC fit: cost of a void pixel (darker than the oxide) counted as oxide
+  double void_split = 0.2;       ///< TGO/TC fit: voids are darker than oxide - void_split (oxide - pore level)
   double texture_weight = 0.02;  ///< edge-only BC/TGO: weight per pixel of the texture region fit
 };
 
