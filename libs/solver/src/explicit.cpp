@@ -118,7 +118,7 @@ RelaxResult ExplicitSolver::relax(const std::vector<double>& f_ext, double facto
     else fext += (w * f_ext[d]) * (w * f_ext[d]);
     r_full[d] = fint[d] + f_ext[d];
   }
-  const double ref = std::max({std::sqrt(fext), std::sqrt(react), 1e-300});
+  const double ref = opt_.reference_force > 0 ? opt_.reference_force : std::max({std::sqrt(fext), std::sqrt(react), 1e-300});
   restrict_to(map_, r_full, r_red);
   RelaxResult res;
   double c = 0;

@@ -23,6 +23,9 @@ struct ExplicitOptions {
   double tolerance = 1e-8;      ///< relative residual of a relaxed increment
   std::int64_t max_steps = 10'000'000;
   bool damping = true;          ///< false: plain dynamics (energy conserved up to O(dt^2))
+  /// > 0: the force scale [N] of relax()'s relative residual; else the external forces and the
+  /// prescribed DOFs' reactions at the start (a thermal load with mirror conditions has neither).
+  double reference_force = 0;
 };
 
 struct RelaxResult {
