@@ -152,10 +152,10 @@ std::vector<int> best_path(const cv::Mat& cost, int max_step, float penalty, cv:
 }
 
 /// TGO/TC path. With `below` (oxide and bond-coat levels): top coat and voids above it, oxide
-/// below it, only rows within `window` of `around` when given. Without: the one-sided first fit,
+/// below it, only rows from `up` above to `down` below `around` when given. Without: the one-sided first fit,
 /// top-coat level above against one minus the top-coat misfit below, over the whole column.
 std::vector<int> top_coat_path(const cv::Mat& smooth_t, double level_tc, std::optional<std::pair<double, double>> below,
-                               double level_pore, double t, const std::vector<int>& around, int window,
+                               double level_pore, double t, const std::vector<int>& around, int up, int down,
                                const SegmentOptions& opt, cv::Mat& cost, cv::Mat& back) {
   const int W = smooth_t.rows, H = smooth_t.cols;
   std::vector<float> ctc = misfit_lut(level_tc, t), crest(256);
@@ -195,7 +195,7 @@ std::vector<int> top_coat_path(const cv::Mat& smooth_t, double level_tc, std::op
     }
     float* c = cost.ptr<float>(x);
     std::fill(c, c + H, kInf);
-    const int lo = around.empty() ? 1 : std::max(1, around[x] - window), hi = around.empty() ? H - 2 : std::min(H - 2, around[x] + window);
+    const int lo = around.empty() ? 1 : std::max(1, around[x] - up), hi = around.empty() ? H - 2 : std::min(H - 2, around[x] + down);
     for (int y = lo; y <= hi; ++y) c[y] = pa[y] + (pb[H] - pb[y]);
   }
   return best_path(cost, opt.max_step, static_cast<float>(opt.step_penalty), back);
@@ -240,7 +240,7 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
   cv::transpose(smooth, smooth_t);
 
   // Stage 1: TGO/TC, the top-coat level against everything that is not top-coat-like.
-  s.tgo_top = top_coat_path(smooth_t, s.level_tc, std::nullopt, s.level_pore, std::clamp(0.5 * std::abs(s.level_tc - s.level_bc), 8.0, 40.0), {}, 0,
+  s.tgo_top = top_coat_path(smooth_t, s.level_tc, std::nullopt, s.level_pore, std::clamp(0.5 * std::abs(s.level_tc - s.level_bc), 8.0, 40.0), {}, 0, 0,
                             opt, cost, back);
 
   // Oxide level: the most frequent grey in a strip below the TGO/TC path (from 3 px, clear of the
@@ -266,16 +266,18 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
 
   // Stage 1b: with the oxide level known, redo TGO/TC as a two-level fit (top coat and voids vs
   // oxide); the truncation is the full level gap so that the split sits at the midpoint grey level
-  // (the first, one-sided fit places it nearer the top coat). Where oxide and bond coat share a
-  // grey level nothing under the oxide looks like top coat, so the fit searches the whole column
-  // (a window around the first path missed oxide under gaps up to 100 px high in the NASA EBC
-  // images); otherwise a bond coat nearer the top-coat grey than the oxide could pull the path into
-  // it, so it searches a window around the first path.
+  // (the first, one-sided fit places it nearer the top coat). It searches from a window w above the
+  // first path (a top coat with an oxide-grey second phase, as in the NASA S879 image, must not
+  // draw it up) to w below it; where oxide and bond coat share a grey level nothing under the
+  // oxide looks like top coat, so it may go down the whole column (w missed oxide under gaps up to
+  // 100 px high in the NASA EBC images); otherwise a bond coat nearer the top-coat grey than the
+  // oxide could pull the path into it.
   if (std::abs(s.level_tc - s.level_tgo) >= 20) {
     const bool shared_level = std::abs(s.level_tgo - s.level_bc) < 20;
+    const int w = std::max(40, H / 20);
     s.tgo_top = top_coat_path(smooth_t, s.level_tc, std::make_pair(s.level_tgo, s.level_bc), s.level_pore,
-                              std::max(8.0, std::abs(s.level_tc - s.level_tgo)), s.tgo_top,
-                              shared_level ? H : std::max(40, H / 20), opt, cost, back);
+                              std::max(8.0, std::abs(s.level_tc - s.level_tgo)), s.tgo_top, w, shared_level ? H : w,
+                              opt, cost, back);
   }
 
   // Stage 2: BC/TGO below the TGO/TC path.
