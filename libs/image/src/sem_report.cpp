@@ -4,6 +4,7 @@
 #include "tbc/image/sem_report.hpp"
 
 #include <cmath>
+#include <future>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -157,6 +158,14 @@ nlohmann::json sem_metadata(const SemImage& img, const Segmentation& s, const Se
 }
 
 void write_sem_outputs(const SemOutputPaths& out, const SemImage& img, const Segmentation& s, const nlohmann::json& meta) {
+  // Encode to memory (the overlay, the larger, on a second thread while the mask and the profiles
+  // are made), then write each through the atomic helpers.
+  const std::vector<int> fast = {cv::IMWRITE_PNG_COMPRESSION, 1};
+  auto overlay_job = std::async(std::launch::async, [&] {
+    std::vector<std::uint8_t> png;
+    const bool ok = cv::imencode(".png", make_overlay(img.grey, s), png, fast);
+    return std::make_pair(ok, std::move(png));
+  });
   const double p = meta.at("pixel_size").get<double>();
   const int H = s.labels.rows;
   std::ostringstream csv;
@@ -165,12 +174,11 @@ void write_sem_outputs(const SemOutputPaths& out, const SemImage& img, const Seg
   csv << "x,y_bc_tgo,y_tgo_tc\n";
   for (int x = 0; x < s.labels.cols; ++x)
     csv << (x + 0.5) * p << ',' << (H - s.bc_top[x]) * p << ',' << (H - s.tgo_top[x]) * p << '\n';
-  const cv::Mat overlay = make_overlay(img.grey, s);
-  // Encode to memory, then write each through the atomic helpers.
-  std::vector<std::uint8_t> mask_png, overlay_png;
-  const std::vector<int> fast = {cv::IMWRITE_PNG_COMPRESSION, 1};
-  if (!cv::imencode(".png", s.labels, mask_png, fast)) throw IoError(out.mask.string() + ": PNG encoding failed");
-  if (!cv::imencode(".png", overlay, overlay_png, fast)) throw IoError(out.overlay.string() + ": PNG encoding failed");
+  std::vector<std::uint8_t> mask_png;
+  const bool mask_ok = cv::imencode(".png", s.labels, mask_png, fast);
+  auto [overlay_ok, overlay_png] = overlay_job.get();
+  if (!mask_ok) throw IoError(out.mask.string() + ": PNG encoding failed");
+  if (!overlay_ok) throw IoError(out.overlay.string() + ": PNG encoding failed");
   write_text_atomic(out.mask, std::string(mask_png.begin(), mask_png.end()));
   write_text_atomic(out.interfaces, csv.str());
   write_text_atomic(out.overlay, std::string(overlay_png.begin(), overlay_png.end()));
