@@ -1,1 +1,1 @@
-target_link_libraries(bench_lattice PRIVATE tbc_solver tbc_lattice tbc_packing)
+target_link_libraries(bench_lattice PRIVATE tbc_solver tbc_lattice tbc_packing tbc_io)

@@ -33,12 +33,6 @@ BondForces local_to_global(const BeamBond& b, double du, double t1, double t2, d
   return {-fjx, -fjy, -M1, fjx, fjy, -M2};
 }
 
-double wrap_angle(double a) {
-  constexpr double pi = std::numbers::pi;
-  a = std::fmod(a + pi, 2.0 * pi);
-  if (a < 0) a += 2.0 * pi;
-  return a - pi;
-}
 }  // namespace
 
 BondForces beam_forces_linear(const BeamBond& b, const double* ui, const double* uj) {
@@ -52,21 +46,22 @@ BondForces beam_forces_linear(const BeamBond& b, const double* ui, const double*
 
 BondForces beam_forces_corotational(const BeamBond& b, double xi, double yi, double ti, double xj,
                                     double yj, double tj) {
-  const double dx = xj - xi, dy = yj - yi;
-  const double L = std::sqrt(dx * dx + dy * dy);
-  const double c = dx / L, s = dy / L;
-  const double rot = wrap_angle(std::atan2(dy, dx) - b.angle0 - b.eigen_transverse / b.length0);
-  const double du = L - b.rest_length - b.eigen_axial;
-  return local_to_global(b, du, wrap_angle(ti - rot), wrap_angle(tj - rot), c, s, L);
+  return detail::corotational_relative(b, b.length0 * std::cos(b.angle0), b.length0 * std::sin(b.angle0), xj - xi,
+                                       yj - yi, ti, tj);
 }
 
 double beam_energy_corotational(const BeamBond& b, double xi, double yi, double ti, double xj,
                                 double yj, double tj) {
   const double dx = xj - xi, dy = yj - yi;
   const double L = std::sqrt(dx * dx + dy * dy);
-  const double rot = wrap_angle(std::atan2(dy, dx) - b.angle0 - b.eigen_transverse / b.length0);
+  const double r0x = std::cos(b.angle0), r0y = std::sin(b.angle0);
+  const double cross = r0x * dy - r0y * dx, dot = r0x * dx + r0y * dy;
+  const double sin_turn = cross / L;
+  const double turn =
+      std::abs(sin_turn) <= 0.0625 && dot > 0 ? detail::asin_small(sin_turn) : std::atan2(cross, dot);
+  const double rot = turn - b.eigen_transverse / b.length0;
   const double du = L - b.rest_length - b.eigen_axial;
-  const double t1 = wrap_angle(ti - rot), t2 = wrap_angle(tj - rot);
+  const double t1 = detail::wrap_pi(ti - rot), t2 = detail::wrap_pi(tj - rot);
   const double ka = b.section.E * b.section.A / b.length0, kb = b.section.E * b.section.I / b.length0;
   return 0.5 * ka * du * du + kb * (2 * t1 * t1 + 2 * t1 * t2 + 2 * t2 * t2);
 }

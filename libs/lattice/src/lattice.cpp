@@ -1,8 +1,9 @@
 // Building the lattice from a packing and the whole-lattice internal force loop.
-// The bond loop scatters into per-particle forces; with OpenMP each thread accumulates into its own
-// buffer only when the lattice is large enough to pay for it.
+// The bond loop computes every bond's end forces, then each particle gathers its bond ends in bond
+// order (OpenMP over both loops for large lattices; the same bits for any number of threads).
 #include "tbc/lattice/lattice.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -147,64 +148,190 @@ int add_mirror_bonds(Lattice& lat, const std::map<std::uint8_t, MicroMaterial>& 
 }
 
 namespace {
-BondForces bond_force_ends(const Lattice& lat, const BeamBond& b, const double* ui, const double* uj,
-                           double xj0, double yj0, Kinematics kin) {
-  if (kin == Kinematics::kLinear) return beam_forces_linear(b, ui, uj);
-  // relative coordinates: the kernel is translation invariant, and this keeps the round-off of
-  // L - rest_length at the size of the bond, not of the domain
-  return beam_forces_corotational(b, 0.0, 0.0, ui[2], (xj0 - lat.x0[b.i]) + (uj[0] - ui[0]),
-                                  (yj0 - lat.y0[b.i]) + (uj[1] - ui[1]), uj[2]);
+/// End forces of bond b as (f_jx, f_jy, M1, M2) (forces on i: (-f_jx, -f_jy, -M1), on j:
+/// (f_jx, f_jy, -M2)); a mirror bond's j end is the image (the gather maps it back).
+template <Kinematics kKin>
+void bond_force(const Lattice& lat, const BeamBond& b, const double* u, const std::vector<double>& uv,
+                double* out) {
+  const double* ui = u + 3 * std::size_t(b.i);
+  GhostEnd g;
+  const double* uj;
+  double xj0, yj0;
+  if (b.mirror < 0) {  // the common case, without the copy of ghost_end
+    uj = u + 3 * std::size_t(b.j);
+    xj0 = lat.x0[std::size_t(b.j)], yj0 = lat.y0[std::size_t(b.j)];
+  } else {
+    g = ghost_end(lat, b, uv);
+    uj = g.u;
+    xj0 = g.x0, yj0 = g.y0;
+  }
+  if constexpr (kKin == Kinematics::kLinear) {
+    const BondForces fe = beam_forces_linear(b, ui, uj);
+    out[0] = fe[3], out[1] = fe[4], out[2] = -fe[2], out[3] = -fe[5];  // exact: fe[0] = -fe[3], ...
+  } else {
+    // relative coordinates: the kernel is translation invariant, and this keeps the round-off of
+    // L - rest_length at the size of the bond, not of the domain
+    const double r0x = xj0 - lat.x0[std::size_t(b.i)], r0y = yj0 - lat.y0[std::size_t(b.i)];
+    detail::corotational_core(detail::corotational_constants(b, r0x, r0y), r0x + (uj[0] - ui[0]),
+                              r0y + (uj[1] - ui[1]), ui[2], uj[2], out);
+  }
 }
 
-/// Forces of bond b; a mirror bond's j-end forces are those on the image (mirror_back maps them).
-BondForces bond_force(const Lattice& lat, const BeamBond& b, const std::vector<double>& u, Kinematics kin) {
-  if (b.mirror < 0)  // the common case, without the copy of ghost_end
-    return bond_force_ends(lat, b, &u[3 * b.i], &u[3 * b.j], lat.x0[b.j], lat.y0[b.j], kin);
-  const GhostEnd g = ghost_end(lat, b, u);
-  return bond_force_ends(lat, b, &u[3 * b.i], g.u, g.x0, g.y0, kin);
-}
-
-/// Adds the image's end forces (fe[3..5]) of mirror bond b to particle j and the line DOF: the
-/// transpose of the map in ghost_end.
-void mirror_back(const Lattice& lat, const BeamBond& b, const BondForces& fe, std::vector<double>& f) {
-  const MirrorLine& m = lat.mirrors[std::size_t(b.mirror)];
-  double* fj = &f[3 * std::size_t(b.j)];
-  fj[0] += m.axis == 0 ? -fe[3] : fe[3];
-  fj[1] += m.axis == 1 ? -fe[4] : fe[4];
-  fj[2] -= fe[5];
-  if (m.line_dof >= 0) f[std::size_t(m.line_dof)] += 2 * fe[3 + m.axis];
-}
 [[noreturn]] void throw_bad_bond(const Lattice& lat, std::size_t k) {
   std::ostringstream os;
   os << "non-finite force in bond " << k << " (particles " << lat.bonds[k].i << ", " << lat.bonds[k].j << ")";
   throw NumericalError(os.str());
 }
+
+std::uint64_t mix64(std::uint64_t x) {  // splitmix64's finaliser
+  x ^= x >> 30;
+  x *= 0xbf58476d1ce4e5b9ULL;
+  x ^= x >> 27;
+  x *= 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+/// A bond's share of the topology fingerprint (ends, mirror line, position in the list); summed
+/// over the bonds, so any partition gives the same sum.
+inline std::uint64_t bond_hash(std::size_t k, const BeamBond& b) {
+  const std::uint64_t e = (std::uint64_t(std::uint32_t(b.i)) << 32 | std::uint32_t(b.j)) + 0x9e3779b97f4a7c15ULL;
+  return (e * (2 * std::uint64_t(k) + 1)) ^ (std::uint64_t(std::uint8_t(b.mirror)) << 48) ^ (e >> 29);
+}
+
+/// Which bond ends act on each particle, in bond order: the gather that sums them reproduces the
+/// serial scatter's additions one for one, so the forces are the same bits for any thread count.
+/// Entry = bond << 2 | kind; kind 0: end i, 1: end j, 2/3: the image end of a mirror bond across
+/// a line x = c / y = c (the normal component and the moment change sign).
+struct Gather {
+  std::size_t particles = 0, bonds = 0, dofs = 0;
+  std::uint64_t hash = 0;
+  std::vector<std::uint32_t> start, entry;
+  struct LineTerm {
+    std::uint32_t bond;
+    std::uint32_t component;  ///< axis: f_jx or f_jy
+    std::int64_t dof;
+  };
+  std::vector<LineTerm> line_terms;  ///< moving mirror lines: f[dof] += 2 f_j[axis], bond order
+};
+
+std::uint64_t topology_hash(const Lattice& lat, std::uint64_t bond_sum) {
+  std::uint64_t h = mix64(bond_sum ^ lat.particles()) ^ mix64(lat.bonds.size() + 7 * lat.dofs());
+  for (const MirrorLine& m : lat.mirrors) h = mix64(h ^ (std::uint64_t(m.axis) << 62) ^ std::uint64_t(m.line_dof + 2));
+  return h;
+}
+
+void build_gather(const Lattice& lat, std::uint64_t hash, Gather& g) {
+  const std::size_t np = lat.particles(), nb = lat.bonds.size();
+  if (nb >= (std::size_t(1) << 30)) throw NumericalError("internal_forces: more than 2^30 bonds");
+  g.particles = np, g.bonds = nb, g.dofs = lat.dofs(), g.hash = hash;
+  g.start.assign(np + 1, 0);
+  g.line_terms.clear();
+  for (const BeamBond& b : lat.bonds) ++g.start[std::size_t(b.i) + 1], ++g.start[std::size_t(b.j) + 1];
+  for (std::size_t p = 0; p < np; ++p) g.start[p + 1] += g.start[p];
+  g.entry.resize(g.start[np]);
+  std::vector<std::uint32_t> next(g.start.begin(), g.start.end() - 1);
+  for (std::size_t k = 0; k < nb; ++k) {
+    const BeamBond& b = lat.bonds[k];
+    g.entry[next[std::size_t(b.i)]++] = std::uint32_t(k << 2);
+    std::uint32_t kind = 1;
+    if (b.mirror >= 0) {
+      const MirrorLine& m = lat.mirrors[std::size_t(b.mirror)];
+      kind = 2 + std::uint32_t(m.axis);
+      if (m.line_dof >= 0) g.line_terms.push_back({std::uint32_t(k), std::uint32_t(m.axis), m.line_dof});
+    }
+    g.entry[next[std::size_t(b.j)]++] = std::uint32_t(k << 2) | kind;
+  }
+}
+
+/// Per calling thread: the gathers of the last few lattices, and the bond-force scratch.
+struct ForceCache {
+  std::vector<Gather> gathers;
+  std::size_t next_slot = 0;
+  std::vector<double> scratch;  ///< 4 a bond: f_jx, f_jy, M1, M2
+  const Gather& get(const Lattice& lat, std::uint64_t hash) {
+    for (const Gather& g : gathers)
+      if (g.hash == hash && g.particles == lat.particles() && g.bonds == lat.bonds.size() && g.dofs == lat.dofs())
+        return g;
+    constexpr std::size_t kSlots = 4;
+    if (gathers.size() < kSlots) gathers.emplace_back();
+    Gather& g = gathers.size() < kSlots ? gathers.back() : gathers[next_slot++ % kSlots];
+    build_gather(lat, hash, g);
+    return g;
+  }
+};
+ForceCache& force_cache() {
+  thread_local ForceCache c;
+  return c;
+}
+/// Below this many bonds the loops stay on the calling thread (the result is the same either way).
+constexpr std::size_t kParallelBonds = 8192;
+
+/// Pass 1: every bond's (f_jx, f_jy, M1, M2) into out (and its six end forces into bf if given).
+template <Kinematics kKin>
+void bond_pass(const Lattice& lat, const std::vector<double>& u, double* out, BondForces* bf,
+               std::uint64_t& hash, std::size_t& bad) {
+  const std::size_t nb = lat.bonds.size();
+  const BeamBond* bonds = lat.bonds.data();
+  const double* up = u.data();
+  std::uint64_t hash_sum = 0;
+  std::size_t bad_k = nb;
+  const bool par = nb >= kParallelBonds;
+  (void)par;
+#pragma omp parallel for schedule(static) reduction(+ : hash_sum) reduction(min : bad_k) if (par)
+  for (std::size_t k = 0; k < nb; ++k) {
+    const BeamBond& b = bonds[k];
+    double* o = out + 4 * k;
+    bond_force<kKin>(lat, b, up, u, o);
+    if (bf) bf[k] = {-o[0], -o[1], -o[2], o[0], o[1], -o[3]};
+    hash_sum += bond_hash(k, b);
+    if (!std::isfinite(o[0] + o[1] + o[2] + o[3])) bad_k = std::min(bad_k, k);
+  }
+  hash = hash_sum;
+  bad = bad_k;
+}
 }  // namespace
 
+// Two passes: every bond's end forces into a buffer (any partition of the bonds gives the same
+// values), then every particle gathers its bond ends in bond order (the additions of the serial
+// scatter, in its order). Both run on OpenMP's static schedule when the lattice is large.
 void internal_forces(const Lattice& lat, const std::vector<double>& u, Kinematics kin,
                      std::vector<double>& f, std::vector<BondForces>* bond_forces) {
-  f.assign(lat.dofs(), 0.0);
-  if (bond_forces) bond_forces->resize(lat.bonds.size());
-  bool bad = false;
-  std::size_t bad_k = 0;
-  for (std::size_t k = 0; k < lat.bonds.size(); ++k) {
-    const BeamBond& b = lat.bonds[k];
-    const BondForces fe = bond_force(lat, b, u, kin);
-    double* fi = &f[3 * b.i];
-    fi[0] += fe[0]; fi[1] += fe[1]; fi[2] += fe[2];
-    if (b.mirror < 0) {
-      double* fj = &f[3 * b.j];
-      fj[0] += fe[3]; fj[1] += fe[4]; fj[2] += fe[5];
-    } else {
-      mirror_back(lat, b, fe, f);
+  const std::size_t nb = lat.bonds.size(), np = lat.particles();
+  ForceCache& cache = force_cache();
+  cache.scratch.resize(4 * nb);
+  double* out = cache.scratch.data();
+  BondForces* bf = nullptr;
+  if (bond_forces) bond_forces->resize(nb), bf = bond_forces->data();
+  f.resize(lat.dofs());
+  std::uint64_t hash_sum = 0;
+  std::size_t bad_k = nb;
+  if (kin == Kinematics::kLinear) bond_pass<Kinematics::kLinear>(lat, u, out, bf, hash_sum, bad_k);
+  else bond_pass<Kinematics::kCorotational>(lat, u, out, bf, hash_sum, bad_k);
+  const Gather& g = cache.get(lat, topology_hash(lat, hash_sum));
+  const std::uint32_t* start = g.start.data();
+  const std::uint32_t* entry = g.entry.data();
+  double* fp = f.data();
+  const bool par = nb >= kParallelBonds;
+  (void)par;
+  // The additions of the former scatter f_i += fe_i, f_j += fe_j (fe_i = (-f_jx, -f_jy, -M1),
+  // fe_j = (f_jx, f_jy, -M2)), one for one: s += -x is s - x.
+#pragma omp parallel for schedule(static) if (par)
+  for (std::size_t p = 0; p < np; ++p) {
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0;
+    for (std::uint32_t q = start[p]; q < start[p + 1]; ++q) {
+      const std::uint32_t e = entry[q];
+      const double* r = out + 4 * std::size_t(e >> 2);
+      switch (e & 3u) {
+        case 0: s0 -= r[0], s1 -= r[1], s2 -= r[2]; break;
+        case 1: s0 += r[0], s1 += r[1], s2 -= r[3]; break;
+        case 2: s0 -= r[0], s1 += r[1], s2 += r[3]; break;   // image across x = c
+        default: s0 += r[0], s1 -= r[1], s2 += r[3]; break;  // image across y = c
+      }
     }
-    if (bond_forces) (*bond_forces)[k] = fe;
-    if (!bad && !std::isfinite(fe[0] + fe[1] + fe[2] + fe[3] + fe[4] + fe[5])) {
-      bad = true;
-      bad_k = k;
-    }
+    fp[3 * p] = s0, fp[3 * p + 1] = s1, fp[3 * p + 2] = s2;
   }
-  if (bad) throw_bad_bond(lat, bad_k);
+  for (std::size_t d = 3 * np; d < f.size(); ++d) f[d] = 0.0;
+  for (const Gather::LineTerm& t : g.line_terms) f[std::size_t(t.dof)] += 2 * out[4 * std::size_t(t.bond) + t.component];
+  if (bad_k < nb) throw_bad_bond(lat, bad_k);
 }
 
 double elastic_energy(const Lattice& lat, const std::vector<double>& u, Kinematics kin) {

@@ -7,7 +7,9 @@
 // and a bond between two materials is two half-beams of length L/2 in series (E_eff = harmonic mean).
 #pragma once
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <numbers>
 
 namespace tbc {
 
@@ -58,6 +60,79 @@ BondForces beam_forces_linear(const BeamBond& b, const double* ui, const double*
 /// A rigid motion of any size gives zero force; for small motions it matches the linear kernel.
 BondForces beam_forces_corotational(const BeamBond& b, double xi, double yi, double ti, double xj,
                                     double yj, double tj);
+
+namespace detail {
+/// asin(x) for |x| <= 1/16 to the last bit or so: the series to x^15 (the first term left out is
+/// below 2^-66 relative).
+inline double asin_small(double x) {
+  const double z = x * x;
+  double p = 143.0 / 10240;
+  p = p * z + 231.0 / 13312;
+  p = p * z + 63.0 / 2816;
+  p = p * z + 35.0 / 1152;
+  p = p * z + 5.0 / 112;
+  p = p * z + 3.0 / 40;
+  p = p * z + 1.0 / 6;
+  return x + x * (z * p);
+}
+
+/// a reduced to [-pi, pi] (a no-op for a in [-pi, pi], which is every bond of a small-strain
+/// lattice; fmod only beyond).
+inline double wrap_pi(double a) {
+  constexpr double pi = std::numbers::pi;
+  if (std::abs(a) <= pi) return a;
+  a = std::fmod(a + pi, 2.0 * pi);
+  if (a < 0) a += 2.0 * pi;
+  return a - pi;
+}
+
+/// The per-bond constants of the co-rotational kernel: the reference chord (r0x, r0y) of length
+/// length0 (x_j - x_i at assembly, the image of j for a mirror bond), 1 / length0, the chord
+/// rotation of the stress-free state eigen_transverse / length0, the stress-free length
+/// (rest_length, eigen_axial) and the stiffnesses E A / L0, E I / L0.
+struct CorotationalConstants {
+  double r0x, r0y, inv_L0, rot0, rest_length, eigen_axial, ka, kb;
+};
+inline CorotationalConstants corotational_constants(const BeamBond& b, double r0x, double r0y) {
+  const double inv_L0 = 1.0 / b.length0;
+  return {r0x, r0y, inv_L0, b.eigen_transverse * inv_L0, b.rest_length, b.eigen_axial,
+          b.section.E * b.section.A * inv_L0, b.section.E * b.section.I * inv_L0};
+}
+
+/// The co-rotational kernel on relative coordinates: (dx, dy) the current chord x_j - x_i, ti, tj
+/// the end rotations. Writes (f_jx, f_jy, M1, M2): the forces on the ends are (-f_jx, -f_jy, -M1)
+/// on i and (f_jx, f_jy, -M2) on j. The chord's rotation from the reference is
+/// atan2(r0 x d, r0 . d); up to asin(1/16) = 3.6 degrees (every bond of a quasi-static step) as
+/// asin((r0 x d) / (L0 L)) by its series, std::atan2 beyond: one square root and one division a
+/// bond, no fmod.
+inline void corotational_core(const CorotationalConstants& k, double dx, double dy, double ti, double tj,
+                              double* out) {
+  const double L = std::sqrt(dx * dx + dy * dy);
+  const double inv_L = 1.0 / L;
+  const double c = dx * inv_L, s = dy * inv_L;
+  const double cross = k.r0x * dy - k.r0y * dx, dot = k.r0x * dx + k.r0y * dy;
+  const double sin_turn = cross * (inv_L * k.inv_L0);
+  const double turn = std::abs(sin_turn) <= 0.0625 && dot > 0 ? asin_small(sin_turn) : std::atan2(cross, dot);
+  const double rot = turn - k.rot0;
+  const double t1 = wrap_pi(ti - rot), t2 = wrap_pi(tj - rot);
+  const double du = L - k.rest_length - k.eigen_axial;
+  const double N = k.ka * du;                      // tension positive
+  const double M1 = k.kb * (4.0 * t1 + 2.0 * t2);  // dU/dt1
+  const double M2 = k.kb * (2.0 * t1 + 4.0 * t2);  // dU/dt2
+  const double V = (M1 + M2) * inv_L;              // transverse force on j along n
+  out[0] = -N * c - V * s;
+  out[1] = -N * s + V * c;
+  out[2] = M1;
+  out[3] = M2;
+}
+
+inline BondForces corotational_relative(const BeamBond& b, double r0x, double r0y, double dx, double dy,
+                                        double ti, double tj) {
+  double o[4];
+  corotational_core(corotational_constants(b, r0x, r0y), dx, dy, ti, tj, o);
+  return {-o[0], -o[1], -o[2], o[0], o[1], -o[3]};
+}
+}  // namespace detail
 
 /// Beam energy [J] of the co-rotational kernel (for the linear kernel pass reference positions + u
 /// with small u: equal to second order).
