@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "tbc/core/errors.hpp"
 
@@ -63,6 +64,46 @@ ExplicitSolver::ExplicitSolver(const Lattice& lattice, DofMap map, ExplicitOptio
   u_red_.assign(nr, 0.0);
   v_red_.assign(nr, 0.0);
   expand(map_, u_red_, 0.0, u_);
+  red_start_.assign(nr + 1, 0);
+  for (std::size_t d = 0; d < map_.index.size(); ++d)
+    if (map_.index[d] >= 0) ++red_start_[std::size_t(map_.index[d]) + 1];
+  for (std::size_t k = 0; k < nr; ++k) red_start_[k + 1] += red_start_[k];
+  red_dofs_.resize(std::size_t(red_start_[nr]));
+  std::vector<std::int64_t> next(red_start_.begin(), red_start_.end() - 1);
+  for (std::size_t d = 0; d < map_.index.size(); ++d)
+    if (map_.index[d] >= 0) red_dofs_[std::size_t(next[std::size_t(map_.index[d])]++)] = std::int64_t(d);
+}
+
+namespace {
+/// Loops over the reduced unknowns go parallel from this size on; sums are taken over fixed
+/// blocks of kBlock unknowns and the block sums added in block order, whatever the threads.
+constexpr std::size_t kParallelDofs = 16384;
+constexpr std::size_t kBlock = 2048;
+}  // namespace
+
+void ExplicitSolver::expand_prescribed(double factor) {
+  u_.resize(map_.index.size());
+  for (std::size_t d = 0; d < map_.index.size(); ++d)
+    if (map_.index[d] < 0) u_[d] = factor * map_.prescribed[d];
+}
+
+// r_red = T^T (f_int + f_ext) (restrict_to's additions, in its order) and, if kick, v += half_dt r / m.
+void ExplicitSolver::restrict_kick(const std::vector<double>& f_ext, double half_dt, bool kick) {
+  const std::size_t nr = u_red_.size();
+  const std::int64_t* start = red_start_.data();
+  const std::int64_t* dofs = red_dofs_.data();
+  const double* fi = fint_.data();
+  const double* fe = f_ext.data();
+  double* r = r_red_.data();
+  double* v = v_red_.data();
+  const double* im = inv_mass_.data();
+#pragma omp parallel for schedule(static) if (nr >= kParallelDofs)
+  for (std::size_t k = 0; k < nr; ++k) {
+    double s = 0.0;
+    for (std::int64_t q = start[k]; q < start[k + 1]; ++q) s += fi[dofs[q]] + fe[dofs[q]];
+    r[k] = s;
+    if (kick) v[k] += half_dt * s * im[k];
+  }
 }
 
 void ExplicitSolver::add_mirror_bond_rows(const BeamBond& b, std::vector<double>& row) const {
@@ -105,33 +146,66 @@ void ExplicitSolver::set_displacement(const std::vector<double>& u_full) {
 RelaxResult ExplicitSolver::relax(const std::vector<double>& f_ext, double factor,
                                   const std::function<void(std::int64_t, double)>& progress) {
   const std::size_t nr = u_red_.size();
-  std::vector<double> fint, r_full(f_ext.size()), r_red, r_prev, du(nr, 0.0);
   // Reference force: the external forces plus the reactions that prescribed DOFs need (the
   // internal force at the first evaluation on the prescribed DOFs), so that pure displacement
   // loading has a scale too.
   expand(map_, u_red_, factor, u_);
-  internal_forces(lat_, u_, opt_.kinematics, fint);
+  internal_forces(lat_, u_, opt_.kinematics, fint_);
   double react = 0, fext = 0;
   for (std::size_t d = 0; d < f_ext.size(); ++d) {
     const double w = d % 3 == 2 && d < 3 * lat_.particles() ? 1.0 / lat_.mean_radius : 1.0;
-    if (map_.index[d] < 0) react += (w * fint[d]) * (w * fint[d]);
+    if (map_.index[d] < 0) react += (w * fint_[d]) * (w * fint_[d]);
     else fext += (w * f_ext[d]) * (w * f_ext[d]);
-    r_full[d] = fint[d] + f_ext[d];
   }
-  const double ref = opt_.reference_force > 0 ? opt_.reference_force : std::max({std::sqrt(fext), std::sqrt(react), 1e-300});
-  restrict_to(map_, r_full, r_red);
+  const double ref = std::max({std::sqrt(fext), std::sqrt(react), 1e-300});
   RelaxResult res;
   double c = 0;
   // fictitious DR masses and unit step (the trajectory is not physical, the equilibrium is)
   const double dt = 2.0 * opt_.safety;
-  std::vector<double> m_dr(nr), inv_m_dr(nr);
-  for (std::size_t k = 0; k < nr; ++k) m_dr[k] = row_[k], inv_m_dr[k] = 1.0 / row_[k];
-  auto rel = [&](const std::vector<double>& r) {
-    double s = 0;
-    for (std::size_t k = 0; k < nr; ++k) s += (rot_weight_[k] * r[k]) * (rot_weight_[k] * r[k]);
-    return std::sqrt(s) / ref;
+  r_red_.resize(nr);
+  du_.assign(nr, 0.0);
+  const std::int64_t* start = red_start_.data();
+  const std::int64_t* dofs = red_dofs_.data();
+  const double* fe = f_ext.data();
+  const double* m_dr = row_.data();
+  std::vector<double> inv_m_dr_v(nr);
+  for (std::size_t k = 0; k < nr; ++k) inv_m_dr_v[k] = 1.0 / row_[k];
+  const double* inv_m_dr = inv_m_dr_v.data();
+  const double* w = rot_weight_.data();
+  double* r = r_red_.data();
+  double* v = v_red_.data();
+  double* ur = u_red_.data();
+  double* du = du_.data();
+  double* uf = u_.data();
+  const std::size_t blocks = (nr + kBlock - 1) / kBlock;
+  std::vector<double> part(3 * blocks);  // per block: du.(r_prev - r), du.M du, |w r|^2
+  const bool par = nr >= kParallelDofs;
+  (void)par;
+  // r_red = T^T (f_int + f_ext); with the Rayleigh sums of the last increment (r[k] still holds
+  // the previous residual when the new one is formed) and the residual norm, by blocks.
+  auto restrict_sums = [&](bool rayleigh) {
+    const double* fi = fint_.data();
+#pragma omp parallel for schedule(static) if (par)
+    for (std::size_t bl = 0; bl < blocks; ++bl) {
+      double num = 0, den = 0, rr = 0;
+      const std::size_t k1 = std::min(nr, (bl + 1) * kBlock);
+      for (std::size_t k = bl * kBlock; k < k1; ++k) {
+        double s = 0.0;
+        for (std::int64_t q = start[k]; q < start[k + 1]; ++q) s += fi[dofs[q]] + fe[dofs[q]];
+        if (rayleigh) {
+          num += -du[k] * (s - r[k]);
+          den += du[k] * m_dr[k] * du[k];
+        }
+        r[k] = s;
+        rr += (w[k] * s) * (w[k] * s);
+      }
+      part[3 * bl] = num, part[3 * bl + 1] = den, part[3 * bl + 2] = rr;
+    }
+    double num = 0, den = 0, rr = 0;
+    for (std::size_t bl = 0; bl < blocks; ++bl) num += part[3 * bl], den += part[3 * bl + 1], rr += part[3 * bl + 2];
+    return std::array<double, 3>{num, den, std::sqrt(rr) / ref};
   };
-  res.residual = rel(r_red);
+  res.residual = restrict_sums(false)[2];
   std::fill(v_red_.begin(), v_red_.end(), 0.0);
   for (std::int64_t n = 0; n < opt_.max_steps; ++n) {
     if (res.residual < opt_.tolerance) {
@@ -140,24 +214,18 @@ RelaxResult ExplicitSolver::relax(const std::vector<double>& f_ext, double facto
     }
     const double a = opt_.damping ? (2.0 - c * dt) / (2.0 + c * dt) : 1.0;
     const double b = opt_.damping ? 2.0 * dt / (2.0 + c * dt) : dt;
+#pragma omp parallel for schedule(static) if (par)
     for (std::size_t k = 0; k < nr; ++k) {
-      v_red_[k] = a * v_red_[k] + b * r_red[k] * inv_m_dr[k];
-      du[k] = dt * v_red_[k];
-      u_red_[k] += du[k];
+      v[k] = a * v[k] + b * r[k] * inv_m_dr[k];
+      du[k] = dt * v[k];
+      ur[k] += du[k];
+      for (std::int64_t q = start[k]; q < start[k + 1]; ++q) uf[dofs[q]] = ur[k];  // expand
     }
-    r_prev = r_red;
-    expand(map_, u_red_, factor, u_);
-    internal_forces(lat_, u_, opt_.kinematics, fint);
-    for (std::size_t d = 0; d < f_ext.size(); ++d) r_full[d] = fint[d] + f_ext[d];
-    restrict_to(map_, r_full, r_red);
+    internal_forces(lat_, u_, opt_.kinematics, fint_);
     // omega_0^2 = du.(K du) / du.M du, K du = -(r_new - r_prev)
-    double num = 0, den = 0;
-    for (std::size_t k = 0; k < nr; ++k) {
-      num += -du[k] * (r_red[k] - r_prev[k]);
-      den += du[k] * m_dr[k] * du[k];
-    }
+    const auto [num, den, residual] = restrict_sums(true);
     if (den > 0 && num > 0) c = std::min(2.0 * std::sqrt(num / den), 1.9 / dt);
-    res.residual = rel(r_red);
+    res.residual = residual;
     res.steps = n + 1;
     if (!std::isfinite(res.residual)) {
       std::ostringstream os;
@@ -171,21 +239,33 @@ RelaxResult ExplicitSolver::relax(const std::vector<double>& f_ext, double facto
 
 void ExplicitSolver::step(const std::vector<double>& f_ext, double factor, std::int64_t nsteps) {
   const std::size_t nr = u_red_.size();
-  std::vector<double> fint, r_full(f_ext.size()), r_red;
-  auto accel = [&]() {
-    expand(map_, u_red_, factor, u_);
-    internal_forces(lat_, u_, opt_.kinematics, fint);
-    for (std::size_t d = 0; d < f_ext.size(); ++d) r_full[d] = fint[d] + f_ext[d];
-    restrict_to(map_, r_full, r_red);
+  r_red_.resize(nr);
+  const std::int64_t* start = red_start_.data();
+  const std::int64_t* dofs = red_dofs_.data();
+  const double* im = inv_mass_.data();
+  double* r = r_red_.data();
+  double* v = v_red_.data();
+  double* ur = u_red_.data();
+  const double dt = dt_, half_dt = 0.5 * dt_;
+  expand_prescribed(factor);
+  double* uf = u_.data();
+  auto expand_free = [&]() {
+#pragma omp parallel for schedule(static) if (nr >= kParallelDofs)
+    for (std::size_t k = 0; k < nr; ++k)
+      for (std::int64_t q = start[k]; q < start[k + 1]; ++q) uf[dofs[q]] = ur[k];
   };
-  accel();
+  expand_free();
+  internal_forces(lat_, u_, opt_.kinematics, fint_);
+  restrict_kick(f_ext, half_dt, false);
   for (std::int64_t n = 0; n < nsteps; ++n) {  // kick-drift-kick velocity Verlet
+#pragma omp parallel for schedule(static) if (nr >= kParallelDofs)
     for (std::size_t k = 0; k < nr; ++k) {
-      v_red_[k] += 0.5 * dt_ * r_red[k] * inv_mass_[k];
-      u_red_[k] += dt_ * v_red_[k];
+      v[k] += half_dt * r[k] * im[k];
+      ur[k] += dt * v[k];
+      for (std::int64_t q = start[k]; q < start[k + 1]; ++q) uf[dofs[q]] = ur[k];  // expand
     }
-    accel();
-    for (std::size_t k = 0; k < nr; ++k) v_red_[k] += 0.5 * dt_ * r_red[k] * inv_mass_[k];
+    internal_forces(lat_, u_, opt_.kinematics, fint_);
+    restrict_kick(f_ext, half_dt, true);
   }
 }
 

@@ -63,6 +63,12 @@ class ExplicitSolver {
   std::vector<double> rot_weight_;       // 1 for translations, 1 / r_mean for rotations (reduced)
   std::vector<double> u_, u_red_, v_red_;
   double dt_ = 0;
+  // The full DOFs of each reduced unknown, ascending (CSR): the fused loops restrict and expand
+  // with them, adding in the order of restrict_to (the same bits for any thread count).
+  std::vector<std::int64_t> red_start_, red_dofs_;
+  std::vector<double> fint_, r_red_, du_;  // scratch of step / relax, kept between calls
+  void expand_prescribed(double factor);
+  void restrict_kick(const std::vector<double>& f_ext, double half_dt, bool kick);
 };
 
 }  // namespace tbc
