@@ -6,3 +6,6 @@ target_link_libraries(tbc_lattice PUBLIC tbc_core)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(tbc_lattice PRIVATE OpenMP::OpenMP_CXX)
 endif()
+# The force kernels: no FMA contraction (every SIMD clone and thread count gives the bits of the
+# scalar kernel) and no errno from sqrt (lets the bond loop vectorise).
+set_source_files_properties(src/lattice.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")

@@ -58,7 +58,7 @@ double beam_energy_corotational(const BeamBond& b, double xi, double yi, double 
   const double cross = r0x * dy - r0y * dx, dot = r0x * dx + r0y * dy;
   const double sin_turn = cross / L;
   const double turn =
-      std::abs(sin_turn) <= 0.0625 && dot > 0 ? detail::asin_small(sin_turn) : std::atan2(cross, dot);
+      std::abs(sin_turn) <= detail::kAsinSmallMax && dot > 0 ? detail::asin_small(sin_turn) : std::atan2(cross, dot);
   const double rot = turn - b.eigen_transverse / b.length0;
   const double du = L - b.rest_length - b.eigen_axial;
   const double t1 = detail::wrap_pi(ti - rot), t2 = detail::wrap_pi(tj - rot);

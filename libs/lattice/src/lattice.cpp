@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -265,6 +266,91 @@ ForceCache& force_cache() {
 /// Below this many bonds the loops stay on the calling thread (the result is the same either way).
 constexpr std::size_t kParallelBonds = 8192;
 
+// The co-rotational pass in chunks of kChunk bonds: the inputs gathered into local arrays (scalar),
+// then the kernel's arithmetic on the arrays without a branch (the compiler vectorises it; clones
+// for AVX-512 / AVX2 are picked at load time; no FMA contraction, so every clone gives the bits of
+// the scalar kernel), then a scalar pass that writes the results and recomputes with
+// corotational_core the bonds the fast form does not cover (mirror bonds, chord turns beyond
+// asin(1/32), end rotations beyond pi, non-finite values): the same function of the inputs.
+constexpr std::size_t kChunk = 128;
+struct CorotChunk {
+  alignas(64) double dx[kChunk], dy[kChunk], ti[kChunk], tj[kChunk], r0x[kChunk], r0y[kChunk], L0[kChunk],
+      et[kChunk], rl[kChunk], ea[kChunk], EA[kChunk], EI[kChunk], fast[kChunk];
+  alignas(64) double o0[kChunk], o1[kChunk], o2[kChunk], o3[kChunk], ok[kChunk];
+};
+
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(TBC_NO_CLONES)
+#define TBC_SIMD_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define TBC_SIMD_CLONES
+#endif
+
+TBC_SIMD_CLONES void corot_chunk_math(CorotChunk& c, std::size_t n) {
+  constexpr double pi = std::numbers::pi;
+  for (std::size_t q = 0; q < n; ++q) {
+    const double dx = c.dx[q], dy = c.dy[q];
+    const double L = std::sqrt(dx * dx + dy * dy);
+    const double inv_L = 1.0 / L;
+    const double cs = dx * inv_L, sn = dy * inv_L;
+    const double cross = c.r0x[q] * dy - c.r0y[q] * dx, dot = c.r0x[q] * dx + c.r0y[q] * dy;
+    const double inv_L0 = 1.0 / c.L0[q];
+    const double sin_turn = cross * (inv_L * inv_L0);
+    const double turn = detail::asin_small(sin_turn);
+    const double rot = turn - c.et[q] * inv_L0;
+    const double t1 = c.ti[q] - rot, t2 = c.tj[q] - rot;
+    const double du = L - c.rl[q] - c.ea[q];
+    const double ka = c.EA[q] * inv_L0, kb = c.EI[q] * inv_L0;
+    const double N = ka * du;
+    const double M1 = kb * (4.0 * t1 + 2.0 * t2);
+    const double M2 = kb * (2.0 * t1 + 4.0 * t2);
+    const double V = (M1 + M2) * inv_L;
+    const double o0 = -N * cs - V * sn, o1 = -N * sn + V * cs;
+    c.o0[q] = o0, c.o1[q] = o1, c.o2[q] = M1, c.o3[q] = M2;
+    const double big = std::numeric_limits<double>::max();
+    const bool good = c.fast[q] > 0 && std::abs(sin_turn) <= detail::kAsinSmallMax && dot > 0 &&
+                      std::abs(t1) <= pi && std::abs(t2) <= pi && std::abs(o0) <= big && std::abs(o1) <= big &&
+                      std::abs(M1) <= big && std::abs(M2) <= big;
+    c.ok[q] = good ? 1.0 : 0.0;
+  }
+}
+
+void corot_range(const Lattice& lat, const std::vector<double>& uv, std::size_t k0, std::size_t k1, double* out,
+                 BondForces* bf, std::uint64_t& hash, std::size_t& bad) {
+  CorotChunk c;
+  const BeamBond* bonds = lat.bonds.data();
+  const double* u = uv.data();
+  const double* x0 = lat.x0.data();
+  const double* y0 = lat.y0.data();
+  for (std::size_t c0 = k0; c0 < k1; c0 += kChunk) {
+    const std::size_t n = std::min(kChunk, k1 - c0);
+    for (std::size_t q = 0; q < n; ++q) {
+      const BeamBond& b = bonds[c0 + q];
+      hash += bond_hash(c0 + q, b);
+      const std::size_t i = std::size_t(b.i), j = std::size_t(b.j);
+      const double r0x = x0[j] - x0[i], r0y = y0[j] - y0[i];
+      c.r0x[q] = r0x, c.r0y[q] = r0y;
+      c.dx[q] = r0x + (u[3 * j] - u[3 * i]);
+      c.dy[q] = r0y + (u[3 * j + 1] - u[3 * i + 1]);
+      c.ti[q] = u[3 * i + 2], c.tj[q] = u[3 * j + 2];
+      c.L0[q] = b.length0, c.et[q] = b.eigen_transverse, c.rl[q] = b.rest_length, c.ea[q] = b.eigen_axial;
+      c.EA[q] = b.section.E * b.section.A, c.EI[q] = b.section.E * b.section.I;
+      c.fast[q] = b.mirror < 0 ? 1.0 : 0.0;
+    }
+    corot_chunk_math(c, n);
+    for (std::size_t q = 0; q < n; ++q) {
+      const std::size_t k = c0 + q;
+      double* o = out + 4 * k;
+      if (c.ok[q] > 0) {
+        o[0] = c.o0[q], o[1] = c.o1[q], o[2] = c.o2[q], o[3] = c.o3[q];
+      } else {
+        bond_force<Kinematics::kCorotational>(lat, bonds[k], u, uv, o);
+        if (!std::isfinite(o[0] + o[1] + o[2] + o[3])) bad = std::min(bad, k);
+      }
+      if (bf) bf[k] = {-o[0], -o[1], -o[2], o[0], o[1], -o[3]};
+    }
+  }
+}
+
 /// Pass 1: every bond's (f_jx, f_jy, M1, M2) into out (and its six end forces into bf if given).
 template <Kinematics kKin>
 void bond_pass(const Lattice& lat, const std::vector<double>& u, double* out, BondForces* bf,
@@ -276,6 +362,15 @@ void bond_pass(const Lattice& lat, const std::vector<double>& u, double* out, Bo
   std::size_t bad_k = nb;
   const bool par = nb >= kParallelBonds;
   (void)par;
+  if constexpr (kKin == Kinematics::kCorotational) {
+    const std::size_t pieces = (nb + kChunk - 1) / kChunk;
+#pragma omp parallel for schedule(static) reduction(+ : hash_sum) reduction(min : bad_k) if (par)
+    for (std::size_t p = 0; p < pieces; ++p)
+      corot_range(lat, u, p * kChunk, std::min(nb, (p + 1) * kChunk), out, bf, hash_sum, bad_k);
+    hash = hash_sum;
+    bad = bad_k;
+    return;
+  }
 #pragma omp parallel for schedule(static) reduction(+ : hash_sum) reduction(min : bad_k) if (par)
   for (std::size_t k = 0; k < nb; ++k) {
     const BeamBond& b = bonds[k];

@@ -62,19 +62,15 @@ BondForces beam_forces_corotational(const BeamBond& b, double xi, double yi, dou
                                     double yj, double tj);
 
 namespace detail {
-/// asin(x) for |x| <= 1/16 to the last bit or so: the series to x^15 (the first term left out is
-/// below 2^-66 relative).
+/// asin(x) for |x| <= 1/32 to the last bit or so: the series to x^11 (the first term left out is
+/// below 2^-65 relative), in Estrin's form (a short dependency chain).
 inline double asin_small(double x) {
-  const double z = x * x;
-  double p = 143.0 / 10240;
-  p = p * z + 231.0 / 13312;
-  p = p * z + 63.0 / 2816;
-  p = p * z + 35.0 / 1152;
-  p = p * z + 5.0 / 112;
-  p = p * z + 3.0 / 40;
-  p = p * z + 1.0 / 6;
+  const double z = x * x, z2 = z * z;
+  const double p = (1.0 / 6 + 3.0 / 40 * z) + z2 * ((5.0 / 112 + 35.0 / 1152 * z) + z2 * (63.0 / 2816));
   return x + x * (z * p);
 }
+/// Largest |sin| of a chord rotation that asin_small takes (1.79 degrees).
+inline constexpr double kAsinSmallMax = 1.0 / 32;
 
 /// a reduced to [-pi, pi] (a no-op for a in [-pi, pi], which is every bond of a small-strain
 /// lattice; fmod only beyond).
@@ -102,7 +98,7 @@ inline CorotationalConstants corotational_constants(const BeamBond& b, double r0
 /// The co-rotational kernel on relative coordinates: (dx, dy) the current chord x_j - x_i, ti, tj
 /// the end rotations. Writes (f_jx, f_jy, M1, M2): the forces on the ends are (-f_jx, -f_jy, -M1)
 /// on i and (f_jx, f_jy, -M2) on j. The chord's rotation from the reference is
-/// atan2(r0 x d, r0 . d); up to asin(1/16) = 3.6 degrees (every bond of a quasi-static step) as
+/// atan2(r0 x d, r0 . d); up to asin(1/32) = 1.8 degrees (every bond of a quasi-static step) as
 /// asin((r0 x d) / (L0 L)) by its series, std::atan2 beyond: one square root and one division a
 /// bond, no fmod.
 inline void corotational_core(const CorotationalConstants& k, double dx, double dy, double ti, double tj,
@@ -112,7 +108,8 @@ inline void corotational_core(const CorotationalConstants& k, double dx, double 
   const double c = dx * inv_L, s = dy * inv_L;
   const double cross = k.r0x * dy - k.r0y * dx, dot = k.r0x * dx + k.r0y * dy;
   const double sin_turn = cross * (inv_L * k.inv_L0);
-  const double turn = std::abs(sin_turn) <= 0.0625 && dot > 0 ? asin_small(sin_turn) : std::atan2(cross, dot);
+  const double turn =
+      std::abs(sin_turn) <= kAsinSmallMax && dot > 0 ? asin_small(sin_turn) : std::atan2(cross, dot);
   const double rot = turn - k.rot0;
   const double t1 = wrap_pi(ti - rot), t2 = wrap_pi(tj - rot);
   const double du = L - k.rest_length - k.eigen_axial;
