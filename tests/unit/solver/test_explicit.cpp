@@ -89,3 +89,51 @@ TEST(Explicit, UndampedEnergyStaysBounded) {
 }
 
 }  // namespace
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+#include <cstring>
+
+namespace {
+// The explicit solver on a lattice large enough for the parallel loops (6,000 discs, 18,000
+// unknowns): dynamic relaxation and plain steps give the same bits with 1, 2 and 3 threads.
+TEST(Explicit, SameBitsForAnyThreadCount) {
+#ifndef _OPENMP
+  GTEST_SKIP() << "built without OpenMP";
+#else
+  tbc::PackOptions opt;
+  opt.rcp.particles = 6000;
+  opt.rcp.seed = 3;
+  const tbc::Packing pk = tbc::make_packing(*tbc::make_rectangle_domain(6e-5, 6e-5), opt);
+  const tbc::Lattice lat = tbc::build_lattice(pk, {{tbc::kBondCoat, {100e9, 0.5, 5000.0}}});
+  const std::vector<tbc::BoundaryCondition> bcs = {{tbc::BcKind::kSymmetry, "left", {}, {}, {}, {}},
+                                                   {tbc::BcKind::kSymmetry, "bottom", {}, {}, {}, {}}};
+  const auto f = tbc::external_forces(lat, {{"right", 1e6, 0.0, true}, {"top", 0.3e6, 0.0, true}});
+  const int before = omp_get_max_threads();
+  std::vector<double> u_relax[3], u_step[3];
+  double residual[3];
+  for (int t = 1; t <= 3; ++t) {
+    omp_set_num_threads(t);
+    tbc::ExplicitOptions o;
+    o.max_steps = 300;
+    o.tolerance = 0;
+    tbc::ExplicitSolver ex(lat, tbc::make_dof_map(lat, bcs), o);
+    ASSERT_GE(ex.displacement().size(), 16384u);
+    residual[t - 1] = ex.relax(f).residual;
+    u_relax[t - 1] = ex.displacement();
+    ex.step(f, 1.0, 50);
+    u_step[t - 1] = ex.displacement();
+  }
+  omp_set_num_threads(before);
+  double umax = 0;
+  for (double v : u_step[0]) umax = std::max(umax, std::abs(v));
+  EXPECT_GT(umax, 0.0);
+  for (int t = 2; t <= 3; ++t) {
+    EXPECT_EQ(std::memcmp(u_relax[0].data(), u_relax[t - 1].data(), u_relax[0].size() * sizeof(double)), 0) << t;
+    EXPECT_EQ(std::memcmp(u_step[0].data(), u_step[t - 1].data(), u_step[0].size() * sizeof(double)), 0) << t;
+    EXPECT_EQ(residual[0], residual[t - 1]) << t;
+  }
+#endif
+}
+}  // namespace
