@@ -409,18 +409,20 @@ void internal_forces(const Lattice& lat, const std::vector<double>& u, Kinematic
   (void)par;
   // The additions of the former scatter f_i += fe_i, f_j += fe_j (fe_i = (-f_jx, -f_jy, -M1),
   // fe_j = (f_jx, f_jy, -M2)), one for one: s += -x is s - x.
+  // Without a branch: the signs as factors +-1 (exact), s + (-x) being s - x.
+  //   kind 0 (end i): -f_jx, -f_jy, -M1;  1 (end j): +f_jx, +f_jy, -M2;
+  //   2 (image across x = c): -f_jx, +f_jy, +M2;  3 (image across y = c): +f_jx, -f_jy, +M2.
+  static constexpr double kSx[4] = {-1, 1, -1, 1}, kSy[4] = {-1, 1, 1, -1}, kSm[4] = {-1, -1, 1, 1};
+  static constexpr std::uint32_t kM[4] = {2, 3, 3, 3};
 #pragma omp parallel for schedule(static) if (par)
   for (std::size_t p = 0; p < np; ++p) {
     double s0 = 0.0, s1 = 0.0, s2 = 0.0;
     for (std::uint32_t q = start[p]; q < start[p + 1]; ++q) {
-      const std::uint32_t e = entry[q];
+      const std::uint32_t e = entry[q], kind = e & 3u;
       const double* r = out + 4 * std::size_t(e >> 2);
-      switch (e & 3u) {
-        case 0: s0 -= r[0], s1 -= r[1], s2 -= r[2]; break;
-        case 1: s0 += r[0], s1 += r[1], s2 -= r[3]; break;
-        case 2: s0 -= r[0], s1 += r[1], s2 += r[3]; break;   // image across x = c
-        default: s0 += r[0], s1 -= r[1], s2 += r[3]; break;  // image across y = c
-      }
+      s0 += kSx[kind] * r[0];
+      s1 += kSy[kind] * r[1];
+      s2 += kSm[kind] * r[kM[kind]];
     }
     fp[3 * p] = s0, fp[3 * p + 1] = s1, fp[3 * p + 2] = s2;
   }
