@@ -10,6 +10,9 @@
 #include <sstream>
 
 #include "tbc/core/errors.hpp"
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace tbc {
 
@@ -198,14 +201,13 @@ inline std::uint64_t bond_hash(std::size_t k, const BeamBond& b) {
   return (e * (2 * std::uint64_t(k) + 1)) ^ (std::uint64_t(std::uint8_t(b.mirror)) << 48) ^ (e >> 29);
 }
 
-/// Which bond ends act on each particle, in bond order: the gather that sums them reproduces the
-/// serial scatter's additions one for one, so the forces are the same bits for any thread count.
-/// Entry = bond << 2 | kind; kind 0: end i, 1: end j, 2/3: the image end of a mirror bond across
-/// a line x = c / y = c (the normal component and the moment change sign).
+/// Which bond ends act on each particle, in bond order, and the first and last bond of each
+/// particle. Entry = bond << 2 | kind; kind 0: end i, 1: end j, 2/3: the image end of a mirror
+/// bond across a line x = c / y = c (the normal component and the moment change sign).
 struct Gather {
   std::size_t particles = 0, bonds = 0, dofs = 0;
   std::uint64_t hash = 0;
-  std::vector<std::uint32_t> start, entry;
+  std::vector<std::uint32_t> start, entry, first, last;  ///< first/last: bond indices (last < first: none)
   struct LineTerm {
     std::uint32_t bond;
     std::uint32_t component;  ///< axis: f_jx or f_jy
@@ -218,6 +220,11 @@ std::uint64_t topology_hash(const Lattice& lat, std::uint64_t bond_sum) {
   std::uint64_t h = mix64(bond_sum ^ lat.particles()) ^ mix64(lat.bonds.size() + 7 * lat.dofs());
   for (const MirrorLine& m : lat.mirrors) h = mix64(h ^ (std::uint64_t(m.axis) << 62) ^ std::uint64_t(m.line_dof + 2));
   return h;
+}
+std::uint64_t full_topology_hash(const Lattice& lat) {
+  std::uint64_t s = 0;
+  for (std::size_t k = 0; k < lat.bonds.size(); ++k) s += bond_hash(k, lat.bonds[k]);
+  return topology_hash(lat, s);
 }
 
 void build_gather(const Lattice& lat, std::uint64_t hash, Gather& g) {
@@ -241,22 +248,35 @@ void build_gather(const Lattice& lat, std::uint64_t hash, Gather& g) {
     }
     g.entry[next[std::size_t(b.j)]++] = std::uint32_t(k << 2) | kind;
   }
+  g.first.assign(np, 1);
+  g.last.assign(np, 0);
+  for (std::size_t p = 0; p < np; ++p)
+    if (g.start[p + 1] > g.start[p]) g.first[p] = g.entry[g.start[p]] >> 2, g.last[p] = g.entry[g.start[p + 1] - 1] >> 2;
 }
 
-/// Per calling thread: the gathers of the last few lattices, and the bond-force scratch.
+/// Per calling thread: the gathers of the last few lattices, and the bond-force buffer.
 struct ForceCache {
   std::vector<Gather> gathers;
   std::size_t next_slot = 0;
-  std::vector<double> scratch;  ///< 4 a bond: f_jx, f_jy, M1, M2
+  const Gather* last_used = nullptr;
+  std::vector<double> scratch;  ///< 4 a bond: f_jx, f_jy, M1, M2 (bonds with an end shared by threads)
   const Gather& get(const Lattice& lat, std::uint64_t hash) {
     for (const Gather& g : gathers)
       if (g.hash == hash && g.particles == lat.particles() && g.bonds == lat.bonds.size() && g.dofs == lat.dofs())
-        return g;
+        return *(last_used = &g);
     constexpr std::size_t kSlots = 4;
-    if (gathers.size() < kSlots) gathers.emplace_back();
-    Gather& g = gathers.size() < kSlots ? gathers.back() : gathers[next_slot++ % kSlots];
+    if (gathers.size() < kSlots) gathers.reserve(kSlots), gathers.emplace_back();
+    Gather& g = gathers.size() < kSlots || next_slot == 0 ? gathers.back() : gathers[next_slot % kSlots];
+    if (gathers.size() == kSlots) ++next_slot;
     build_gather(lat, hash, g);
-    return g;
+    return *(last_used = &g);
+  }
+  /// The gather last used for a lattice of these sizes (its hash is checked after the pass).
+  const Gather& guess(const Lattice& lat) {
+    if (last_used && last_used->particles == lat.particles() && last_used->bonds == lat.bonds.size() &&
+        last_used->dofs == lat.dofs())
+      return *last_used;
+    return get(lat, full_topology_hash(lat));
   }
 };
 ForceCache& force_cache() {
@@ -266,12 +286,12 @@ ForceCache& force_cache() {
 /// Below this many bonds the loops stay on the calling thread (the result is the same either way).
 constexpr std::size_t kParallelBonds = 8192;
 
-// The co-rotational pass in chunks of kChunk bonds: the inputs gathered into local arrays (scalar),
-// then the kernel's arithmetic on the arrays without a branch (the compiler vectorises it; clones
-// for AVX-512 / AVX2 are picked at load time; no FMA contraction, so every clone gives the bits of
-// the scalar kernel), then a scalar pass that writes the results and recomputes with
-// corotational_core the bonds the fast form does not cover (mirror bonds, chord turns beyond
-// asin(1/32), end rotations beyond pi, non-finite values): the same function of the inputs.
+// The bond forces in chunks of kChunk bonds. Co-rotational: the inputs gathered into local arrays
+// (scalar), the kernel's arithmetic on the arrays without a branch (the compiler vectorises it;
+// clones for AVX-512 / AVX2 are picked at load time; no FMA contraction, so every clone gives the
+// bits of the scalar kernel), and corotational_core again for the bonds the fast form does not
+// cover (mirror bonds, chord turns beyond asin(1/32), end rotations beyond pi, non-finite
+// values): the same function of the inputs.
 constexpr std::size_t kChunk = 128;
 struct CorotChunk {
   alignas(64) double dx[kChunk], dy[kChunk], ti[kChunk], tj[kChunk], r0x[kChunk], r0y[kChunk], L0[kChunk],
@@ -314,15 +334,25 @@ TBC_SIMD_CLONES void corot_chunk_math(CorotChunk& c, std::size_t n) {
   }
 }
 
-void corot_range(const Lattice& lat, const std::vector<double>& uv, std::size_t k0, std::size_t k1, double* out,
-                 BondForces* bf, std::uint64_t& hash, std::size_t& bad) {
-  CorotChunk c;
+/// Bonds [c0, c0 + n) into c.o0..o3 (f_jx, f_jy, M1, M2); the topology hash and the first
+/// non-finite bond on the way.
+template <Kinematics kKin>
+void chunk_forces(const Lattice& lat, const std::vector<double>& uv, std::size_t c0, std::size_t n, CorotChunk& c,
+                  std::uint64_t& hash, std::size_t& bad) {
   const BeamBond* bonds = lat.bonds.data();
   const double* u = uv.data();
-  const double* x0 = lat.x0.data();
-  const double* y0 = lat.y0.data();
-  for (std::size_t c0 = k0; c0 < k1; c0 += kChunk) {
-    const std::size_t n = std::min(kChunk, k1 - c0);
+  if constexpr (kKin == Kinematics::kLinear) {
+    for (std::size_t q = 0; q < n; ++q) {
+      const BeamBond& b = bonds[c0 + q];
+      hash += bond_hash(c0 + q, b);
+      double o[4];
+      bond_force<Kinematics::kLinear>(lat, b, u, uv, o);
+      c.o0[q] = o[0], c.o1[q] = o[1], c.o2[q] = o[2], c.o3[q] = o[3];
+      if (!std::isfinite(o[0] + o[1] + o[2] + o[3])) bad = std::min(bad, c0 + q);
+    }
+  } else {
+    const double* x0 = lat.x0.data();
+    const double* y0 = lat.y0.data();
     for (std::size_t q = 0; q < n; ++q) {
       const BeamBond& b = bonds[c0 + q];
       hash += bond_hash(c0 + q, b);
@@ -338,96 +368,132 @@ void corot_range(const Lattice& lat, const std::vector<double>& uv, std::size_t 
     }
     corot_chunk_math(c, n);
     for (std::size_t q = 0; q < n; ++q) {
-      const std::size_t k = c0 + q;
-      double* o = out + 4 * k;
-      if (c.ok[q] > 0) {
-        o[0] = c.o0[q], o[1] = c.o1[q], o[2] = c.o2[q], o[3] = c.o3[q];
-      } else {
-        bond_force<Kinematics::kCorotational>(lat, bonds[k], u, uv, o);
-        if (!std::isfinite(o[0] + o[1] + o[2] + o[3])) bad = std::min(bad, k);
-      }
-      if (bf) bf[k] = {-o[0], -o[1], -o[2], o[0], o[1], -o[3]};
+      if (c.ok[q] > 0) continue;
+      double o[4];
+      bond_force<Kinematics::kCorotational>(lat, bonds[c0 + q], u, uv, o);
+      c.o0[q] = o[0], c.o1[q] = o[1], c.o2[q] = o[2], c.o3[q] = o[3];
+      if (!std::isfinite(o[0] + o[1] + o[2] + o[3])) bad = std::min(bad, c0 + q);
     }
   }
 }
 
-/// Pass 1: every bond's (f_jx, f_jy, M1, M2) into out (and its six end forces into bf if given).
+// The signs of the end forces: kind 0 (end i): -f_jx, -f_jy, -M1; 1 (end j): +f_jx, +f_jy, -M2;
+// 2 (image across x = c): -f_jx, +f_jy, +M2; 3 (image across y = c): +f_jx, -f_jy, +M2; as
+// exact factors +-1 (s + (-x) is s - x).
+constexpr double kSx[4] = {-1, 1, -1, 1}, kSy[4] = {-1, 1, 1, -1}, kSm[4] = {-1, -1, 1, 1};
+
+/// One pass over the bonds, split into as many contiguous ranges as there are threads. A thread
+/// adds the end forces of its bonds, in bond order, straight into the particles all of whose
+/// bonds lie in its range; a particle with bonds in two ranges gathers its bond ends from the
+/// buffer afterwards, in bond order. Either way each particle gets the additions of the serial
+/// scatter f_i += fe_i, f_j += fe_j in its order: the same bits for any number of threads.
+/// Returns the sum of the bond hashes (the caller checks the gather was the right one).
 template <Kinematics kKin>
-void bond_pass(const Lattice& lat, const std::vector<double>& u, double* out, BondForces* bf,
-               std::uint64_t& hash, std::size_t& bad) {
-  const std::size_t nb = lat.bonds.size();
+std::uint64_t fused_pass(const Lattice& lat, const std::vector<double>& u, const Gather& g, double* fp, double* out,
+                         BondForces* bf, std::size_t& bad) {
+  const std::size_t nb = lat.bonds.size(), np = lat.particles();
   const BeamBond* bonds = lat.bonds.data();
-  const double* up = u.data();
+  const std::uint32_t* first = g.first.data();
+  const std::uint32_t* last = g.last.data();
+  const std::uint32_t* start = g.start.data();
+  const std::uint32_t* entry = g.entry.data();
   std::uint64_t hash_sum = 0;
   std::size_t bad_k = nb;
   const bool par = nb >= kParallelBonds;
   (void)par;
-  if constexpr (kKin == Kinematics::kCorotational) {
-    const std::size_t pieces = (nb + kChunk - 1) / kChunk;
-#pragma omp parallel for schedule(static) reduction(+ : hash_sum) reduction(min : bad_k) if (par)
-    for (std::size_t p = 0; p < pieces; ++p)
-      corot_range(lat, u, p * kChunk, std::min(nb, (p + 1) * kChunk), out, bf, hash_sum, bad_k);
-    hash = hash_sum;
-    bad = bad_k;
-    return;
+#pragma omp parallel if (par) reduction(+ : hash_sum) reduction(min : bad_k)
+  {
+    std::size_t T = 1, t = 0;
+#ifdef _OPENMP
+    T = std::size_t(omp_get_num_threads()), t = std::size_t(omp_get_thread_num());
+#endif
+    auto range_start = [&](std::size_t r) { return nb * r / T; };
+    const std::size_t k0 = range_start(t), k1 = range_start(t + 1);
+    // a particle is this thread's if its first and last bond are in [k0, k1)
+    auto mine = [&](std::size_t p) { return first[p] >= k0 && last[p] < k1; };
+    auto shared = [&](std::size_t p) {
+      if (last[p] < first[p]) return false;  // no bond
+      // the ranges of its first and last bond differ
+      const std::size_t a = first[p], b = last[p];
+      std::size_t ra = a * T / nb;  // a guess, corrected to range_start(ra) <= a < range_start(ra + 1)
+      while (ra > 0 && range_start(ra) > a) --ra;
+      while (range_start(ra + 1) <= a) ++ra;
+      return b >= range_start(ra + 1);
+    };
+    CorotChunk c;
+    for (std::size_t c0 = k0; c0 < k1; c0 += kChunk) {
+      const std::size_t n = std::min(kChunk, k1 - c0);
+      chunk_forces<kKin>(lat, u, c0, n, c, hash_sum, bad_k);
+      for (std::size_t q = 0; q < n; ++q) {
+        const std::size_t k = c0 + q;
+        const BeamBond& b = bonds[k];
+        const std::size_t i = std::size_t(b.i), j = std::size_t(b.j);
+        const double o0 = c.o0[q], o1 = c.o1[q], o2 = c.o2[q], o3 = c.o3[q];
+        const bool mi = mine(i), mj = mine(j);
+        // a particle's first bond starts its sum at 0 (no zeroing pass; 0.0 + x as before)
+        if (mi) {
+          double* f = fp + 3 * i;
+          if (first[i] == k) f[0] = 0.0, f[1] = 0.0, f[2] = 0.0;
+          f[0] += -o0, f[1] += -o1, f[2] += -o2;
+        }
+        if (mj) {
+          const unsigned kind = b.mirror < 0 ? 1u : 2u + unsigned(lat.mirrors[std::size_t(b.mirror)].axis);
+          double* f = fp + 3 * j;
+          if (first[j] == k && j != i) f[0] = 0.0, f[1] = 0.0, f[2] = 0.0;
+          f[0] += kSx[kind] * o0, f[1] += kSy[kind] * o1, f[2] += kSm[kind] * o3;
+        }
+        if (!mi || !mj || b.mirror >= 0) {
+          double* r = out + 4 * k;
+          r[0] = o0, r[1] = o1, r[2] = o2, r[3] = o3;
+        }
+        if (bf) bf[k] = {-o0, -o1, -o2, o0, o1, -o3};
+      }
+    }
+#pragma omp barrier
+#pragma omp for schedule(static) nowait
+    for (std::size_t p = 0; p < np; ++p) {
+      if (last[p] < first[p]) {  // no bond
+        fp[3 * p] = 0.0, fp[3 * p + 1] = 0.0, fp[3 * p + 2] = 0.0;
+        continue;
+      }
+      if (!shared(p)) continue;
+      double s0 = 0.0, s1 = 0.0, s2 = 0.0;
+      for (std::uint32_t q = start[p]; q < start[p + 1]; ++q) {
+        const std::uint32_t e = entry[q], kind = e & 3u;
+        const double* r = out + 4 * std::size_t(e >> 2);
+        s0 += kSx[kind] * r[0];
+        s1 += kSy[kind] * r[1];
+        s2 += kSm[kind] * r[kind == 0 ? 2 : 3];
+      }
+      fp[3 * p] = s0, fp[3 * p + 1] = s1, fp[3 * p + 2] = s2;
+    }
   }
-#pragma omp parallel for schedule(static) reduction(+ : hash_sum) reduction(min : bad_k) if (par)
-  for (std::size_t k = 0; k < nb; ++k) {
-    const BeamBond& b = bonds[k];
-    double* o = out + 4 * k;
-    bond_force<kKin>(lat, b, up, u, o);
-    if (bf) bf[k] = {-o[0], -o[1], -o[2], o[0], o[1], -o[3]};
-    hash_sum += bond_hash(k, b);
-    if (!std::isfinite(o[0] + o[1] + o[2] + o[3])) bad_k = std::min(bad_k, k);
-  }
-  hash = hash_sum;
   bad = bad_k;
+  return hash_sum;
 }
 }  // namespace
 
-// Two passes: every bond's end forces into a buffer (any partition of the bonds gives the same
-// values), then every particle gathers its bond ends in bond order (the additions of the serial
-// scatter, in its order). Both run on OpenMP's static schedule when the lattice is large.
 void internal_forces(const Lattice& lat, const std::vector<double>& u, Kinematics kin,
                      std::vector<double>& f, std::vector<BondForces>* bond_forces) {
-  const std::size_t nb = lat.bonds.size(), np = lat.particles();
+  const std::size_t nb = lat.bonds.size();
   ForceCache& cache = force_cache();
   cache.scratch.resize(4 * nb);
   double* out = cache.scratch.data();
   BondForces* bf = nullptr;
   if (bond_forces) bond_forces->resize(nb), bf = bond_forces->data();
   f.resize(lat.dofs());
-  std::uint64_t hash_sum = 0;
+  const Gather* g = &cache.guess(lat);
   std::size_t bad_k = nb;
-  if (kin == Kinematics::kLinear) bond_pass<Kinematics::kLinear>(lat, u, out, bf, hash_sum, bad_k);
-  else bond_pass<Kinematics::kCorotational>(lat, u, out, bf, hash_sum, bad_k);
-  const Gather& g = cache.get(lat, topology_hash(lat, hash_sum));
-  const std::uint32_t* start = g.start.data();
-  const std::uint32_t* entry = g.entry.data();
-  double* fp = f.data();
-  const bool par = nb >= kParallelBonds;
-  (void)par;
-  // The additions of the former scatter f_i += fe_i, f_j += fe_j (fe_i = (-f_jx, -f_jy, -M1),
-  // fe_j = (f_jx, f_jy, -M2)), one for one: s += -x is s - x.
-  // Without a branch: the signs as factors +-1 (exact), s + (-x) being s - x.
-  //   kind 0 (end i): -f_jx, -f_jy, -M1;  1 (end j): +f_jx, +f_jy, -M2;
-  //   2 (image across x = c): -f_jx, +f_jy, +M2;  3 (image across y = c): +f_jx, -f_jy, +M2.
-  static constexpr double kSx[4] = {-1, 1, -1, 1}, kSy[4] = {-1, 1, 1, -1}, kSm[4] = {-1, -1, 1, 1};
-  static constexpr std::uint32_t kM[4] = {2, 3, 3, 3};
-#pragma omp parallel for schedule(static) if (par)
-  for (std::size_t p = 0; p < np; ++p) {
-    double s0 = 0.0, s1 = 0.0, s2 = 0.0;
-    for (std::uint32_t q = start[p]; q < start[p + 1]; ++q) {
-      const std::uint32_t e = entry[q], kind = e & 3u;
-      const double* r = out + 4 * std::size_t(e >> 2);
-      s0 += kSx[kind] * r[0];
-      s1 += kSy[kind] * r[1];
-      s2 += kSm[kind] * r[kM[kind]];
-    }
-    fp[3 * p] = s0, fp[3 * p + 1] = s1, fp[3 * p + 2] = s2;
+  for (;;) {
+    const std::uint64_t hash_sum = kin == Kinematics::kLinear
+                                       ? fused_pass<Kinematics::kLinear>(lat, u, *g, f.data(), out, bf, bad_k)
+                                       : fused_pass<Kinematics::kCorotational>(lat, u, *g, f.data(), out, bf, bad_k);
+    const std::uint64_t h = topology_hash(lat, hash_sum);
+    if (h == g->hash) break;
+    g = &cache.get(lat, h);  // the topology changed: its own gather, and the pass again
   }
-  for (std::size_t d = 3 * np; d < f.size(); ++d) f[d] = 0.0;
-  for (const Gather::LineTerm& t : g.line_terms) f[std::size_t(t.dof)] += 2 * out[4 * std::size_t(t.bond) + t.component];
+  for (std::size_t d = 3 * lat.particles(); d < f.size(); ++d) f[d] = 0.0;
+  for (const Gather::LineTerm& t : g->line_terms) f[std::size_t(t.dof)] += 2 * out[4 * std::size_t(t.bond) + t.component];
   if (bad_k < nb) throw_bad_bond(lat, bad_k);
 }
 

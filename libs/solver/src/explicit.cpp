@@ -87,22 +87,33 @@ void ExplicitSolver::expand_prescribed(double factor) {
     if (map_.index[d] < 0) u_[d] = factor * map_.prescribed[d];
 }
 
-// r_red = T^T (f_int + f_ext) (restrict_to's additions, in its order) and, if kick, v += half_dt r / m.
-void ExplicitSolver::restrict_kick(const std::vector<double>& f_ext, double half_dt, bool kick) {
+// One pass over the reduced unknowns: r_red = T^T (f_int + f_ext) (restrict_to's additions, in its
+// order); if kick, the closing half kick v += dt/2 r / m of the last step; if drift, the next
+// step's opening half kick, the drift u += dt v and the expansion to the full DOFs: each unknown
+// sees the operations of the separate loops, in their order.
+void ExplicitSolver::restrict_kick_drift(const std::vector<double>& f_ext, bool kick, bool drift) {
   const std::size_t nr = u_red_.size();
   const std::int64_t* start = red_start_.data();
   const std::int64_t* dofs = red_dofs_.data();
   const double* fi = fint_.data();
   const double* fe = f_ext.data();
+  const double* im = inv_mass_.data();
   double* r = r_red_.data();
   double* v = v_red_.data();
-  const double* im = inv_mass_.data();
+  double* ur = u_red_.data();
+  double* uf = u_.data();
+  const double dt = dt_, half_dt = 0.5 * dt_;
 #pragma omp parallel for schedule(static) if (nr >= kParallelDofs)
   for (std::size_t k = 0; k < nr; ++k) {
     double s = 0.0;
     for (std::int64_t q = start[k]; q < start[k + 1]; ++q) s += fi[dofs[q]] + fe[dofs[q]];
     r[k] = s;
     if (kick) v[k] += half_dt * s * im[k];
+    if (drift) {
+      v[k] += half_dt * s * im[k];
+      ur[k] += dt * v[k];
+      for (std::int64_t q = start[k]; q < start[k + 1]; ++q) uf[dofs[q]] = ur[k];
+    }
   }
 }
 
@@ -242,31 +253,20 @@ void ExplicitSolver::step(const std::vector<double>& f_ext, double factor, std::
   r_red_.resize(nr);
   const std::int64_t* start = red_start_.data();
   const std::int64_t* dofs = red_dofs_.data();
-  const double* im = inv_mass_.data();
-  double* r = r_red_.data();
-  double* v = v_red_.data();
-  double* ur = u_red_.data();
-  const double dt = dt_, half_dt = 0.5 * dt_;
+  const double* ur = u_red_.data();
   expand_prescribed(factor);
   double* uf = u_.data();
-  auto expand_free = [&]() {
 #pragma omp parallel for schedule(static) if (nr >= kParallelDofs)
-    for (std::size_t k = 0; k < nr; ++k)
-      for (std::int64_t q = start[k]; q < start[k + 1]; ++q) uf[dofs[q]] = ur[k];
-  };
-  expand_free();
+  for (std::size_t k = 0; k < nr; ++k)
+    for (std::int64_t q = start[k]; q < start[k + 1]; ++q) uf[dofs[q]] = ur[k];
   internal_forces(lat_, u_, opt_.kinematics, fint_);
-  restrict_kick(f_ext, half_dt, false);
-  for (std::int64_t n = 0; n < nsteps; ++n) {  // kick-drift-kick velocity Verlet
-#pragma omp parallel for schedule(static) if (nr >= kParallelDofs)
-    for (std::size_t k = 0; k < nr; ++k) {
-      v[k] += half_dt * r[k] * im[k];
-      ur[k] += dt * v[k];
-      for (std::int64_t q = start[k]; q < start[k + 1]; ++q) uf[dofs[q]] = ur[k];  // expand
-    }
+  // kick-drift-kick velocity Verlet; a step's closing kick and the next one's opening kick and
+  // drift in one pass
+  for (std::int64_t n = 0; n < nsteps; ++n) {
+    restrict_kick_drift(f_ext, n > 0, true);
     internal_forces(lat_, u_, opt_.kinematics, fint_);
-    restrict_kick(f_ext, half_dt, true);
   }
+  restrict_kick_drift(f_ext, nsteps > 0, false);
 }
 
 double ExplicitSolver::total_energy(const std::vector<double>& f_ext) const {

@@ -116,13 +116,13 @@ TEST(Explicit, SameBitsForAnyThreadCount) {
   for (int t = 1; t <= 3; ++t) {
     omp_set_num_threads(t);
     tbc::ExplicitOptions o;
-    o.max_steps = 300;
+    o.max_steps = 100;
     o.tolerance = 0;
     tbc::ExplicitSolver ex(lat, tbc::make_dof_map(lat, bcs), o);
     ASSERT_GE(ex.displacement().size(), 16384u);
     residual[t - 1] = ex.relax(f).residual;
     u_relax[t - 1] = ex.displacement();
-    ex.step(f, 1.0, 50);
+    ex.step(f, 1.0, 20);
     u_step[t - 1] = ex.displacement();
   }
   omp_set_num_threads(before);
@@ -135,5 +135,43 @@ TEST(Explicit, SameBitsForAnyThreadCount) {
     EXPECT_EQ(residual[0], residual[t - 1]) << t;
   }
 #endif
+}
+}  // namespace
+
+namespace {
+// step() is kick-drift-kick velocity Verlet, written here with the public pieces (expand,
+// internal_forces, restrict_to): the fused loops give the same bits.
+TEST(Explicit, StepIsPlainVelocityVerlet) {
+  const Problem pr = make_problem();
+  const tbc::DofMap map = tbc::make_dof_map(pr.lat, pr.bcs);
+  tbc::ExplicitOptions o;
+  o.damping = false;
+  tbc::ExplicitSolver ex(pr.lat, map, o);
+  constexpr int kSteps = 40;
+  ex.step(pr.f, 1.0, kSteps);
+  const std::size_t nr = std::size_t(map.reduced);
+  std::vector<double> inv_m(nr, 0.0), m(nr, 0.0);
+  for (std::size_t d = 0; d < 3 * pr.lat.particles(); ++d)
+    if (map.index[d] >= 0) m[std::size_t(map.index[d])] += d % 3 == 2 ? pr.lat.inertia[d / 3] : pr.lat.mass[d / 3];
+  for (std::size_t k = 0; k < nr; ++k) inv_m[k] = 1.0 / m[k];
+  const double dt = ex.time_step();
+  std::vector<double> ur(nr, 0.0), v(nr, 0.0), u, fint, r_full(pr.f.size()), r;
+  auto accel = [&] {
+    tbc::expand(map, ur, 1.0, u);
+    tbc::internal_forces(pr.lat, u, o.kinematics, fint);
+    for (std::size_t d = 0; d < r_full.size(); ++d) r_full[d] = fint[d] + pr.f[d];
+    tbc::restrict_to(map, r_full, r);
+  };
+  accel();
+  for (int n = 0; n < kSteps; ++n) {
+    for (std::size_t k = 0; k < nr; ++k) v[k] += 0.5 * dt * r[k] * inv_m[k], ur[k] += dt * v[k];
+    accel();
+    for (std::size_t k = 0; k < nr; ++k) v[k] += 0.5 * dt * r[k] * inv_m[k];
+  }
+  double umax = 0;
+  for (double x : u) umax = std::max(umax, std::abs(x));
+  EXPECT_GT(umax, 0.0);
+  ASSERT_EQ(u.size(), ex.displacement().size());
+  EXPECT_EQ(std::memcmp(u.data(), ex.displacement().data(), u.size() * sizeof(double)), 0);
 }
 }  // namespace

@@ -68,7 +68,7 @@ class ExplicitSolver {
   std::vector<std::int64_t> red_start_, red_dofs_;
   std::vector<double> fint_, r_red_, du_;  // scratch of step / relax, kept between calls
   void expand_prescribed(double factor);
-  void restrict_kick(const std::vector<double>& f_ext, double half_dt, bool kick);
+  void restrict_kick_drift(const std::vector<double>& f_ext, bool kick, bool drift);
 };
 
 }  // namespace tbc
