@@ -327,9 +327,10 @@ TBC_SIMD_CLONES void corot_chunk_math(CorotChunk& c, std::size_t n) {
     const double o0 = -N * cs - V * sn, o1 = -N * sn + V * cs;
     c.o0[q] = o0, c.o1[q] = o1, c.o2[q] = M1, c.o3[q] = M2;
     const double big = std::numeric_limits<double>::max();
-    const bool good = c.fast[q] > 0 && std::abs(sin_turn) <= detail::kAsinSmallMax && dot > 0 &&
-                      std::abs(t1) <= pi && std::abs(t2) <= pi && std::abs(o0) <= big && std::abs(o1) <= big &&
-                      std::abs(M1) <= big && std::abs(M2) <= big;
+    // bitwise & (no short circuit: no control flow in the loop)
+    const bool good = (c.fast[q] > 0) & (std::abs(sin_turn) <= detail::kAsinSmallMax) & (dot > 0) &
+                      (std::abs(t1) <= pi) & (std::abs(t2) <= pi) & (std::abs(o0) <= big) & (std::abs(o1) <= big) &
+                      (std::abs(M1) <= big) & (std::abs(M2) <= big);
     c.ok[q] = good ? 1.0 : 0.0;
   }
 }
