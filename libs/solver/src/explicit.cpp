@@ -64,14 +64,15 @@ ExplicitSolver::ExplicitSolver(const Lattice& lattice, DofMap map, ExplicitOptio
   u_red_.assign(nr, 0.0);
   v_red_.assign(nr, 0.0);
   expand(map_, u_red_, 0.0, u_);
+  if (map_.index.size() >= (std::size_t(1) << 32)) throw InputError("explicit solver: more than 2^32 DOFs");
   red_start_.assign(nr + 1, 0);
   for (std::size_t d = 0; d < map_.index.size(); ++d)
     if (map_.index[d] >= 0) ++red_start_[std::size_t(map_.index[d]) + 1];
   for (std::size_t k = 0; k < nr; ++k) red_start_[k + 1] += red_start_[k];
   red_dofs_.resize(std::size_t(red_start_[nr]));
-  std::vector<std::int64_t> next(red_start_.begin(), red_start_.end() - 1);
+  std::vector<std::uint32_t> next(red_start_.begin(), red_start_.end() - 1);
   for (std::size_t d = 0; d < map_.index.size(); ++d)
-    if (map_.index[d] >= 0) red_dofs_[std::size_t(next[std::size_t(map_.index[d])]++)] = std::int64_t(d);
+    if (map_.index[d] >= 0) red_dofs_[next[std::size_t(map_.index[d])]++] = std::uint32_t(d);
 }
 
 namespace {
@@ -87,18 +88,17 @@ void ExplicitSolver::expand_prescribed(double factor) {
     if (map_.index[d] < 0) u_[d] = factor * map_.prescribed[d];
 }
 
-// One pass over the reduced unknowns: r_red = T^T (f_int + f_ext) (restrict_to's additions, in its
+// One pass over the reduced unknowns: r = T^T (f_int + f_ext) (restrict_to's additions, in its
 // order); if kick, the closing half kick v += dt/2 r / m of the last step; if drift, the next
 // step's opening half kick, the drift u += dt v and the expansion to the full DOFs: each unknown
 // sees the operations of the separate loops, in their order.
 void ExplicitSolver::restrict_kick_drift(const std::vector<double>& f_ext, bool kick, bool drift) {
   const std::size_t nr = u_red_.size();
-  const std::int64_t* start = red_start_.data();
-  const std::int64_t* dofs = red_dofs_.data();
+  const std::uint32_t* start = red_start_.data();
+  const std::uint32_t* dofs = red_dofs_.data();
   const double* fi = fint_.data();
   const double* fe = f_ext.data();
   const double* im = inv_mass_.data();
-  double* r = r_red_.data();
   double* v = v_red_.data();
   double* ur = u_red_.data();
   double* uf = u_.data();
@@ -106,13 +106,12 @@ void ExplicitSolver::restrict_kick_drift(const std::vector<double>& f_ext, bool 
 #pragma omp parallel for schedule(static) if (nr >= kParallelDofs)
   for (std::size_t k = 0; k < nr; ++k) {
     double s = 0.0;
-    for (std::int64_t q = start[k]; q < start[k + 1]; ++q) s += fi[dofs[q]] + fe[dofs[q]];
-    r[k] = s;
+    for (std::uint32_t q = start[k]; q < start[k + 1]; ++q) s += fi[dofs[q]] + fe[dofs[q]];
     if (kick) v[k] += half_dt * s * im[k];
     if (drift) {
       v[k] += half_dt * s * im[k];
       ur[k] += dt * v[k];
-      for (std::int64_t q = start[k]; q < start[k + 1]; ++q) uf[dofs[q]] = ur[k];
+      for (std::uint32_t q = start[k]; q < start[k + 1]; ++q) uf[dofs[q]] = ur[k];
     }
   }
 }
@@ -175,8 +174,8 @@ RelaxResult ExplicitSolver::relax(const std::vector<double>& f_ext, double facto
   const double dt = 2.0 * opt_.safety;
   r_red_.resize(nr);
   du_.assign(nr, 0.0);
-  const std::int64_t* start = red_start_.data();
-  const std::int64_t* dofs = red_dofs_.data();
+  const std::uint32_t* start = red_start_.data();
+  const std::uint32_t* dofs = red_dofs_.data();
   const double* fe = f_ext.data();
   const double* m_dr = row_.data();
   std::vector<double> inv_m_dr_v(nr);
@@ -202,7 +201,7 @@ RelaxResult ExplicitSolver::relax(const std::vector<double>& f_ext, double facto
       const std::size_t k1 = std::min(nr, (bl + 1) * kBlock);
       for (std::size_t k = bl * kBlock; k < k1; ++k) {
         double s = 0.0;
-        for (std::int64_t q = start[k]; q < start[k + 1]; ++q) s += fi[dofs[q]] + fe[dofs[q]];
+        for (std::uint32_t q = start[k]; q < start[k + 1]; ++q) s += fi[dofs[q]] + fe[dofs[q]];
         if (rayleigh) {
           num += -du[k] * (s - r[k]);
           den += du[k] * m_dr[k] * du[k];
@@ -230,7 +229,7 @@ RelaxResult ExplicitSolver::relax(const std::vector<double>& f_ext, double facto
       v[k] = a * v[k] + b * r[k] * inv_m_dr[k];
       du[k] = dt * v[k];
       ur[k] += du[k];
-      for (std::int64_t q = start[k]; q < start[k + 1]; ++q) uf[dofs[q]] = ur[k];  // expand
+      for (std::uint32_t q = start[k]; q < start[k + 1]; ++q) uf[dofs[q]] = ur[k];  // expand
     }
     internal_forces(lat_, u_, opt_.kinematics, fint_);
     // omega_0^2 = du.(K du) / du.M du, K du = -(r_new - r_prev)
@@ -251,14 +250,14 @@ RelaxResult ExplicitSolver::relax(const std::vector<double>& f_ext, double facto
 void ExplicitSolver::step(const std::vector<double>& f_ext, double factor, std::int64_t nsteps) {
   const std::size_t nr = u_red_.size();
   r_red_.resize(nr);
-  const std::int64_t* start = red_start_.data();
-  const std::int64_t* dofs = red_dofs_.data();
+  const std::uint32_t* start = red_start_.data();
+  const std::uint32_t* dofs = red_dofs_.data();
   const double* ur = u_red_.data();
   expand_prescribed(factor);
   double* uf = u_.data();
 #pragma omp parallel for schedule(static) if (nr >= kParallelDofs)
   for (std::size_t k = 0; k < nr; ++k)
-    for (std::int64_t q = start[k]; q < start[k + 1]; ++q) uf[dofs[q]] = ur[k];
+    for (std::uint32_t q = start[k]; q < start[k + 1]; ++q) uf[dofs[q]] = ur[k];
   internal_forces(lat_, u_, opt_.kinematics, fint_);
   // kick-drift-kick velocity Verlet; a step's closing kick and the next one's opening kick and
   // drift in one pass

@@ -65,7 +65,7 @@ class ExplicitSolver {
   double dt_ = 0;
   // The full DOFs of each reduced unknown, ascending (CSR): the fused loops restrict and expand
   // with them, adding in the order of restrict_to (the same bits for any thread count).
-  std::vector<std::int64_t> red_start_, red_dofs_;
+  std::vector<std::uint32_t> red_start_, red_dofs_;
   std::vector<double> fint_, r_red_, du_;  // scratch of step / relax, kept between calls
   void expand_prescribed(double factor);
   void restrict_kick_drift(const std::vector<double>& f_ext, bool kick, bool drift);
