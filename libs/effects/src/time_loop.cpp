@@ -14,6 +14,7 @@
 #include "tbc/core/errors.hpp"
 #include "tbc/core/log.hpp"
 #include "tbc/core/stop_signal.hpp"
+#include "tbc/solver/explicit.hpp"
 #include "tbc/solver/implicit.hpp"
 
 namespace tbc {
@@ -27,6 +28,10 @@ class Equilibrium {
   Equilibrium(Lattice& lat, const DofMap& map, const MechanicalLoad& load, EffectContext& ctx,
               const TimeLoopOptions& opt, TimeLoopReport& rep, std::vector<BeamSection>* factored = nullptr)
       : lat_(lat), map_(map), load_(load), ctx_(ctx), opt_(opt), rep_(rep) {
+    if (opt.equilibrium == EquilibriumRoute::kDynamicRelaxation) {
+      remember_moduli();  // unused by this route; kept so that checkpoints have one layout
+      return;
+    }
     if (factored) {
       TBC_VERIFY(factored->size() == lat.bonds.size(), "factored sections of another lattice");
       for (std::size_t k = 0; k < lat.bonds.size(); ++k) std::swap(lat.bonds[k].section, (*factored)[k]);
@@ -44,7 +49,7 @@ class Equilibrium {
     rep_.notes.push_back(os.str());
   }
   /// A solve's wall time, for the note on the cost model (called after the first solve).
-  double solve_seconds() const { return solver_->timings().solve; }
+  double solve_seconds() const { return solver_ ? solver_->timings().solve : 0.0; }
 
   /// Checkpoint: the last equilibrium, the sections of the factor and the reuse flags.
   void save(Archive& a) const {
@@ -75,6 +80,7 @@ class Equilibrium {
 
   /// Solves at time t; fills u, bond forces and stress.
   void solve(double t) {
+    if (opt_.equilibrium == EquilibriumRoute::kDynamicRelaxation) return relax(t);
     if (ctx_.sections_changed) {
       ctx_.sections_changed = false;
       double change = 0;
@@ -110,6 +116,45 @@ class Equilibrium {
   const std::vector<BondForces>& bond_forces() const { return bond_forces_; }
 
  private:
+  /// Dynamic relaxation from the last equilibrium. The solver is set up for each solve (Gershgorin
+  /// masses of the current sections, O(bonds), small against the relaxation itself) with the
+  /// increment's force scale: the external forces plus the eigen-forces f_int(0) of the effects.
+  void relax(double t) {
+    ctx_.sections_changed = false;
+    const double a = load_.factor(t);
+    std::vector<double> f(load_.f_unit.size()), zero(lat_.dofs(), 0.0), f_eig, r;
+    internal_forces(lat_, zero, Kinematics::kLinear, f_eig);
+    for (std::size_t d = 0; d < f.size(); ++d) f[d] = a * load_.f_unit[d], f_eig[d] += f[d];
+    restrict_to(map_, f_eig, r);
+    std::vector<std::size_t> first_dof(r.size(), 0);  // rotations weighted by the mean radius, as relax()
+    for (std::size_t d = map_.index.size(); d-- > 0;)
+      if (map_.index[d] >= 0) first_dof[std::size_t(map_.index[d])] = d;
+    double s = 0;
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      const std::size_t d = first_dof[k];
+      const double w = d % 3 == 2 && d < 3 * lat_.particles() ? 1.0 / lat_.mean_radius : 1.0;
+      s += (w * r[k]) * (w * r[k]);
+    }
+    ExplicitOptions o;
+    o.kinematics = Kinematics::kLinear;
+    o.tolerance = opt_.relaxation_tolerance;
+    o.max_steps = opt_.relaxation_max_steps;
+    o.reference_force = std::max(std::sqrt(s), 1e-300);
+    ExplicitSolver dr(lat_, map_, o);
+    if (!u_.empty()) dr.set_displacement(u_);
+    const RelaxResult res = dr.relax(f, a);
+    rep_.relaxation_steps += std::size_t(res.steps);
+    ++rep_.solves;
+    if (!res.converged) {
+      std::ostringstream os;
+      os << "dynamic relaxation did not reach the relative residual " << opt_.relaxation_tolerance << " within "
+         << opt_.relaxation_max_steps << " steps (residual " << res.residual << ")";
+      throw NumericalError(os.str());
+    }
+    u_ = dr.displacement();
+    derive_from_u();
+  }
+
   /// Bond forces and Zhou's stress of u_, published in the context.
   void derive_from_u() {
     internal_forces(lat_, u_, Kinematics::kLinear, fint_, &bond_forces_);
@@ -385,9 +430,10 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
       throw IoError(rs->source + ": loop/position: not a position of this run's output times");
     next_out = std::size_t(ls[0]), steps_here = std::size_t(ls[1]);
     const auto& ri = rs->ints("report/counts");
-    if (ri.size() != 6) throw IoError(rs->source + ": report/counts: expected 6 values");
+    if (ri.size() != 7) throw IoError(rs->source + ": report/counts: expected 7 values");
     rep.steps = std::size_t(ri[0]), rep.rejected = std::size_t(ri[1]), rep.solves = std::size_t(ri[2]);
     rep.factorisations = std::size_t(ri[3]), rep.refinement_iterations = std::size_t(ri[4]), rep.stages = std::size_t(ri[5]);
+    rep.relaxation_steps = std::size_t(ri[6]);
     rep.step_end = rs->reals("report/step_end");
     rep.step_size = rs->reals("report/step_size");
     for (auto v : rs->ints("report/interval_steps")) rep.interval_steps.push_back(std::size_t(v));
@@ -493,7 +539,7 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
 
   if (!rs) {
     eq.solve(t);
-    rep.notes.back() += " in " + fmt(eq.solve_seconds()) + " s";
+    if (opt.equilibrium == EquilibriumRoute::kImplicit) rep.notes.back() += " in " + fmt(eq.solve_seconds()) + " s";
   }
   auto output = [&](double time) {
     if (!opt.on_output) return;
@@ -521,7 +567,8 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
     a.put("loop/state", {t, dt_try, h_min, h_max, wall_before + clock.seconds()});
     a.put_ints("loop/position", {std::int64_t(next_out), std::int64_t(steps_here)});
     a.put_ints("report/counts", {std::int64_t(rep.steps), std::int64_t(rep.rejected), std::int64_t(rep.solves),
-                                 std::int64_t(rep.factorisations), std::int64_t(rep.refinement_iterations), std::int64_t(rep.stages)});
+                                 std::int64_t(rep.factorisations), std::int64_t(rep.refinement_iterations), std::int64_t(rep.stages),
+                                 std::int64_t(rep.relaxation_steps)});
     a.put("report/step_end", rep.step_end);
     a.put("report/step_size", rep.step_size);
     a.put_ints("report/interval_steps", std::vector<std::int64_t>(rep.interval_steps.begin(), rep.interval_steps.end()));
@@ -687,6 +734,7 @@ nlohmann::json summary_json(const TimeLoopReport& r) {
   j["factorisations"] = r.factorisations;
   j["solves"] = r.solves;
   j["refinement_iterations"] = r.refinement_iterations;
+  j["relaxation_steps"] = r.relaxation_steps;
   j["integrator"] = r.integrator;
   j["stages"] = r.stages;
   j["notes"] = r.notes;

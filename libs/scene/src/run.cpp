@@ -306,6 +306,11 @@ nlohmann::json run_scene_with_effects(const Scene& scene, const RunOptions& run,
   opt.plane_strain = scene.plane_strain;
   opt.integrator = scene.creep_integrator == "heun" ? CreepIntegrator::kHeun : CreepIntegrator::kRungeKuttaChebyshev;
   opt.resume = run.resume;
+  if (scene.solver == "explicit") {  // each increment by dynamic relaxation from the last equilibrium
+    opt.equilibrium = EquilibriumRoute::kDynamicRelaxation;
+    opt.relaxation_tolerance = scene.tolerance;
+    opt.relaxation_max_steps = scene.max_steps;
+  }
   opt.on_output = [&](const TimeLoopFrame& fr) {
     auto fields = frame_fields(*fr.u, *fr.stress);
     add_effect_fields(fr, fields);  // creep strain; szz and von Mises with it in plane strain
@@ -346,7 +351,7 @@ nlohmann::json run_scene_with_effects(const Scene& scene, const RunOptions& run,
   nlohmann::json j = summary_json(report);
   j["particles"] = n;
   j["bonds"] = lat.bonds.size();
-  j["solver"] = "implicit/" + ImplicitSolver::backend();
+  j["solver"] = scene.solver == "explicit" ? std::string("explicit/dynamic-relaxation") : "implicit/" + ImplicitSolver::backend();
   j["steps"] = report.steps;
   j["frames"] = nt;
   if (run.resume) j["resumed_from"] = run.resume->source;

@@ -301,8 +301,8 @@ Scene read_scene(const std::filesystem::path& path) {
       c.fail(*t, "[checkpoint]", "give every_steps (increments) or every_minutes (wall-clock minutes), or both");
   }
   if (s.output_times.empty()) s.output_times = {s.end_time};
-  if (s.has_effects && (s.solver != "implicit" || s.kinematics != Kinematics::kLinear))
-    c.fail(*root["effects"].as_table(), "[effects]", "effects run with the implicit solver and linear kinematics ([solver] type = \"implicit\")");
+  if (s.has_effects && s.kinematics != Kinematics::kLinear)
+    c.fail(*root["effects"].as_table(), "[effects]", "effects run with linear kinematics (small strain; [solver] kinematics = \"linear\")");
   if (const toml::array* probes = root["probe"].as_array()) {
     for (const auto& e : *probes) {
       const toml::table* t = e.as_table();

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "effects_test_util.hpp"
@@ -28,8 +30,9 @@ struct LoopRun {
 
 /// The bilayer run; `configure` may add checkpoint/stop/resume options. Every call builds the
 /// lattice and the effects afresh, as a new process would.
-LoopRun run(const std::function<void(TimeLoopOptions&)>& configure = {}, std::vector<std::unique_ptr<Effect>> fx = {}) {
-  const Packing pk = test::rectangle_packing(6e-6, 6e-6, 300, 4, 3e-6);
+LoopRun run(const std::function<void(TimeLoopOptions&)>& configure = {}, std::vector<std::unique_ptr<Effect>> fx = {},
+            int particles = 300, const TemperatureHistory* history = nullptr) {
+  const Packing pk = test::rectangle_packing(6e-6, 6e-6, particles, 4, 3e-6);
   const double ratio = test::micro_ratio(pk, 0.5);
   std::map<std::uint8_t, MicroMaterial> micro = {{kBondCoat, {183e9 * ratio, 0.5, 1.0}}, {kTopCoat, {17.5e9 * ratio, 0.5, 1.0}}};
   Lattice lat = build_lattice(pk, micro);
@@ -38,6 +41,7 @@ LoopRun run(const std::function<void(TimeLoopOptions&)>& configure = {}, std::ve
   MechanicalLoad load;
   load.f_unit.assign(lat.dofs(), 0.0);
   if (fx.empty()) fx = parse_effects(kEffects, "checkpoint.toml");
+  else if (!fx[0]) fx = parse_effects("[effects.thermal_expansion]\n[effects.norton_creep]\n", "checkpoint.toml");
   TimeLoopOptions opt;
   opt.plane_strain = true;
   opt.output_times = {0, 150, 300, 600, 1200};
@@ -45,7 +49,8 @@ LoopRun run(const std::function<void(TimeLoopOptions&)>& configure = {}, std::ve
   LoopRun r;
   opt.on_output = [&](const TimeLoopFrame& f) { r.frames.push_back(*f.u); };
   if (configure) configure(opt);
-  r.report = run_time_loop(lat, map, mats, micro, load, TemperatureHistory::table({0, 300, 1200}, {25, 1100, 1100}), fx, opt);
+  const TemperatureHistory cycle = TemperatureHistory::table({0, 300, 1200}, {25, 1100, 1100});
+  r.report = run_time_loop(lat, map, mats, micro, load, history ? *history : cycle, fx, opt);
   return r;
 }
 
@@ -151,6 +156,68 @@ TEST(Checkpoint, NonFiniteRateStopsTheRunNamingTheStateEntry) {
     EXPECT_NE(m.find("non-finite state of effect poison_rate: state entry 4"), std::string::npos) << m;
     EXPECT_NE(m.find("(time loop at t = "), std::string::npos) << m;
   }
+}
+
+}  // namespace
+
+namespace {
+
+// The explicit route (issue 8: measure both): every increment brought to equilibrium by dynamic
+// relaxation instead of the implicit solve, on the bilayer with 120 discs (dynamic relaxation
+// needs about 10^5 velocity-Verlet steps per solve here at a relative residual of 1e-9, so the
+// histories are short). Heating to 1100 degC with thermal expansion, then 20 s of creep at
+// 1100 degC: the displacements agree with the implicit route within 1e-6 / 1e-5 (relative L2;
+// with creep the step control sees slightly different rates), and a resumed run is bit-identical
+// to the uninterrupted one.
+double rel_l2(const std::vector<double>& a, const std::vector<double>& b) {
+  double num = 0, den = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) num += (a[k] - b[k]) * (a[k] - b[k]), den += b[k] * b[k];
+  return std::sqrt(num / den);
+}
+
+std::vector<std::unique_ptr<Effect>> effects_of(const std::string& toml) { return parse_effects(toml, "dr.toml"); }
+
+TEST(Checkpoint, DynamicRelaxationRouteMatchesImplicitAndResumes) {
+  auto dr = [](TimeLoopOptions& o) {
+    o.equilibrium = EquilibriumRoute::kDynamicRelaxation;
+    o.relaxation_tolerance = 1e-9;
+  };
+  auto heating = [](TimeLoopOptions& o) { o.output_times = {0, 150, 300}; };
+  const LoopRun imp = run(heating, effects_of("[effects.thermal_expansion]\n"), 120);
+  std::vector<Archive> saved;
+  const LoopRun exp = run([&](TimeLoopOptions& o) {
+    heating(o), dr(o);
+    o.checkpoint_due = [](std::size_t s) { return s == 1; };
+    o.on_checkpoint = [&](Archive& a) { saved.push_back(a); };
+  }, effects_of("[effects.thermal_expansion]\n"), 120);
+  ASSERT_EQ(exp.frames.size(), 3u);
+  for (std::size_t k = 1; k < 3; ++k) EXPECT_LT(rel_l2(exp.frames[k], imp.frames[k]), 1e-6) << "frame " << k;
+  std::printf("heating: dynamic relaxation %zu velocity-Verlet steps in %zu solves, %.2f s; implicit %.3f s\n",
+              exp.report.relaxation_steps, exp.report.solves, exp.report.wall_seconds, imp.report.wall_seconds);
+  ASSERT_EQ(saved.size(), 1u);
+  const LoopRun res = run([&](TimeLoopOptions& o) { heating(o), dr(o), o.resume = &saved[0]; },
+                          effects_of("[effects.thermal_expansion]\n"), 120);
+  ASSERT_EQ(res.frames.size(), 1u);
+  EXPECT_TRUE(same_bits(res.frames.back(), exp.frames.back()));
+  EXPECT_EQ(res.report.relaxation_steps, exp.report.relaxation_steps);
+}
+
+TEST(Checkpoint, DynamicRelaxationRouteWithCreepMatchesImplicit) {
+  // At 1100 degC from the start (the BC/TC expansion mismatch loads the lattice at once), 20 s of
+  // Norton creep relaxation.
+  auto creep = [](TimeLoopOptions& o) { o.output_times = {0, 20}; };
+  const std::string fx = "[effects.thermal_expansion]\n[effects.norton_creep]\n";
+  const TemperatureHistory hot = TemperatureHistory::constant(1100);
+  const LoopRun imp = run(creep, effects_of(fx), 120, &hot);
+  const LoopRun exp = run([&](TimeLoopOptions& o) {
+    creep(o);
+    o.equilibrium = EquilibriumRoute::kDynamicRelaxation;
+    o.relaxation_tolerance = 1e-9;
+  }, effects_of(fx), 120, &hot);
+  ASSERT_EQ(exp.frames.size(), 2u);
+  EXPECT_LT(rel_l2(exp.frames[1], imp.frames[1]), 1e-5);
+  std::printf("creep: dynamic relaxation %zu velocity-Verlet steps in %zu solves, %.2f s; implicit %.3f s (%zu solves)\n",
+              exp.report.relaxation_steps, exp.report.solves, exp.report.wall_seconds, imp.report.wall_seconds, imp.report.solves);
 }
 
 }  // namespace

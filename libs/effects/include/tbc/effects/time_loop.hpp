@@ -45,8 +45,18 @@ void add_effect_fields(const TimeLoopFrame& frame, std::map<std::string, std::ve
 /// with the step over the relaxation time) or Heun (steps below the effects' stable_step).
 enum class CreepIntegrator { kRungeKuttaChebyshev, kHeun };
 
+/// How each increment is brought to equilibrium: the implicit sparse solve (factor reused, CG
+/// with the old factor), or dynamic relaxation (damped velocity-Verlet with the fictitious
+/// Gershgorin masses of ExplicitSolver::relax, from the previous equilibrium).
+enum class EquilibriumRoute { kImplicit, kDynamicRelaxation };
+
 struct TimeLoopOptions {
   CreepIntegrator integrator = CreepIntegrator::kRungeKuttaChebyshev;
+  EquilibriumRoute equilibrium = EquilibriumRoute::kImplicit;
+  /// Dynamic relaxation: relative residual, against the external and eigen-forces (thermal,
+  /// creep, growth) of the increment, with rotations weighted by the mean radius.
+  double relaxation_tolerance = 1e-8;
+  std::int64_t relaxation_max_steps = 10'000'000;
   bool plane_strain = false;         ///< EffectContext::plane_strain
   std::vector<double> output_times;  ///< strictly increasing, >= 0 [s]; 0 gives the initial state
   double tolerance = 1e-3;           ///< error per step of the rate states / their scale (2nd vs 1st order)
@@ -87,6 +97,7 @@ struct TimeLoopReport {
   /// Per output interval: number of increments it was split into.
   std::vector<std::size_t> interval_steps;
   std::size_t solves = 0, factorisations = 0, refinement_iterations = 0;
+  std::size_t relaxation_steps = 0;             ///< dynamic relaxation: velocity-Verlet steps in all
   std::string integrator;                       ///< "rkc" or "heun"
   std::size_t stages = 0;                       ///< RKC stages in all (accepted and rejected steps)
   double smallest_step = std::numeric_limits<double>::infinity(), largest_step = 0;  ///< [s]
