@@ -63,6 +63,8 @@ void NortonCreep::init(EffectContext& ctx) {
                      (ctx.plane_strain ? "strain" : "stress") + " (top-level key plane)");
   nc_ = ctx.plane_strain ? 4 : 3;  // plane strain also tracks eps_zz^c (sigma_zz is not zero)
   strain_.assign(nc_ * ctx.lattice->particles(), 0.0);
+  inplane_.assign(ctx.lattice->particles(), {0.0, 0.0, 0.0});
+  ctx.eigenstrain_sources.push_back(&inplane_);
   if (ctx.plane_strain) ctx.creep_ezz.assign(ctx.lattice->particles(), 0.0);
   for (std::size_t p = 0; p < ctx.lattice->particles(); ++p) {
     const MaterialTable& m = ctx.material_of(p);
@@ -73,31 +75,20 @@ void NortonCreep::init(EffectContext& ctx) {
 
 void NortonCreep::set_state(EffectContext& ctx, const std::vector<double>& s) {
   strain_ = s;
-  Lattice& lat = *ctx.lattice;
+  const Lattice& lat = *ctx.lattice;
   const std::size_t nc = nc_;
   // In-plane eigenstrain the lattice sees: in plane strain the out-of-plane constraint adds
   // nu eps_zz^c to exx and eyy (eps_zz = 0 = (szz - nu (sxx + syy)) / E + eps_th + eps_zz^c).
-  std::vector<double> add(lat.particles(), 0.0);
-  if (ctx.plane_strain)
-    for (std::size_t p = 0; p < lat.particles(); ++p) {
+  inplane_.resize(lat.particles());
+  for (std::size_t p = 0; p < lat.particles(); ++p) {
+    double add = 0;
+    if (ctx.plane_strain) {
       ctx.creep_ezz[p] = s[nc * p + 3];
-      add[p] = ctx.material_of(p).nu(ctx.temperature) * s[nc * p + 3];
+      add = ctx.material_of(p).nu(ctx.temperature) * s[nc * p + 3];
     }
-  for (BeamBond& b : lat.bonds) {
-    const std::size_t i = std::size_t(b.i), j = std::size_t(b.j);
-    // A mirror bond's far end is the image of j: its creep strain is j's mirrored (exy flips).
-    const double flip = b.mirror >= 0 ? -1.0 : 1.0;
-    const double exx = 0.5 * (s[nc * i] + add[i] + s[nc * j] + add[j]);
-    const double eyy = 0.5 * (s[nc * i + 1] + add[i] + s[nc * j + 1] + add[j]);
-    const double exy = 0.5 * (s[nc * i + 2] + flip * s[nc * j + 2]);
-    const auto pj = ghost_position0(lat, b);
-    const double dx = pj[0] - lat.x0[b.i], dy = pj[1] - lat.y0[b.i];
-    const double Ux = exx * dx + exy * dy, Uy = exy * dx + eyy * dy;  // U^c = eps_c . d (eq. 8)
-    const double c = std::cos(b.angle0), sn = std::sin(b.angle0);
-    b.eigen_axial = c * Ux + sn * Uy;
-    b.eigen_transverse = -sn * Ux + c * Uy;
+    inplane_[p] = {s[nc * p] + add, s[nc * p + 1] + add, s[nc * p + 2]};
   }
-  ctx.geometry_changed = true;
+  set_bond_eigenstrains(ctx);  // with the other effects' eigenstrains (oxide growth strain)
 }
 
 void NortonCreep::rate(const EffectContext& ctx, std::vector<double>& r) const {

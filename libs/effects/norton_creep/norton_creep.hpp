@@ -55,6 +55,7 @@ class NortonCreep : public Effect {
   double tolerance_ = 1e-3;
   std::size_t nc_ = 3;          ///< state components per particle: xx, yy, xy (+ zz in plane strain)
   std::vector<double> strain_;  ///< nc_ per particle
+  std::vector<std::array<double, 3>> inplane_;  ///< the in-plane eigenstrain the lattice sees, per particle
 };
 
 }  // namespace tbc

@@ -3,6 +3,8 @@
 // mean r_mu).
 #include "tbc/effects/effect.hpp"
 
+#include <cmath>
+
 #include "tbc/core/errors.hpp"
 
 namespace tbc {
@@ -51,6 +53,30 @@ void update_bond_section(EffectContext& ctx, std::size_t k, double T) {
     b.section = s;
     ctx.sections_changed = true;
   }
+}
+
+void set_bond_eigenstrains(EffectContext& ctx) {
+  Lattice& lat = *ctx.lattice;
+  auto eps = [&](std::size_t p, int c) {
+    double e = 0;
+    for (const auto* src : ctx.eigenstrain_sources) e += (*src)[p][std::size_t(c)];
+    return e;
+  };
+  for (BeamBond& b : lat.bonds) {
+    const std::size_t i = std::size_t(b.i), j = std::size_t(b.j);
+    // A mirror bond's far end is the image of j: its strain is j's mirrored (exy flips).
+    const double flip = b.mirror >= 0 ? -1.0 : 1.0;
+    const double exx = 0.5 * (eps(i, 0) + eps(j, 0));
+    const double eyy = 0.5 * (eps(i, 1) + eps(j, 1));
+    const double exy = 0.5 * (eps(i, 2) + flip * eps(j, 2));
+    const auto pj = ghost_position0(lat, b);
+    const double dx = pj[0] - lat.x0[b.i], dy = pj[1] - lat.y0[b.i];
+    const double Ux = exx * dx + exy * dy, Uy = exy * dx + eyy * dy;  // U = eps . d (eq. 8)
+    const double c = std::cos(b.angle0), sn = std::sin(b.angle0);
+    b.eigen_axial = c * Ux + sn * Uy;
+    b.eigen_transverse = -sn * Ux + c * Uy;
+  }
+  ctx.geometry_changed = true;
 }
 
 void Effect::save(Archive& a, const std::string& prefix) const {

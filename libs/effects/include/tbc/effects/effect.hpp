@@ -80,6 +80,9 @@ struct EffectContext {
   /// Plane strain: out-of-plane creep strain eps_zz^c per particle (norton_creep keeps it; empty
   /// without creep).
   std::vector<double> creep_ezz;
+  /// Per-particle in-plane eigenstrains (xx, yy, xy) that effects keep (creep strain, oxide growth
+  /// strain), registered at init(); set_bond_eigenstrains() maps their sum onto the bonds.
+  std::vector<const std::vector<std::array<double, 3>>*> eigenstrain_sources;
   bool elasticity_follows_temperature = false;  ///< set by temperature_dependent_elasticity
   bool sections_changed = false;                       ///< set by an effect that changed sections
   bool geometry_changed = false;                       ///< set by an effect that changed rest lengths
@@ -104,6 +107,13 @@ double effective_thermal_strain(const EffectContext& ctx, const MaterialTable& m
 /// sigma_zz [Pa] per particle: 0 in plane stress; in plane strain nu (sxx + syy) - E (eps_th + eps_zz^c)
 /// at the context's temperature (eps_th only when thermal_expansion runs).
 std::vector<double> out_of_plane_stress(const EffectContext& ctx, const ParticleStress& s);
+
+/// The bonds' eigen-elongations from the particles' eigenstrains (paper eq. 8): the bond's strain
+/// is the mean of its two ends' (the sum over ctx.eigenstrain_sources; a mirror bond's far end
+/// mirrored, exy flipped), U = eps . d with d the reference branch vector, eigen_axial and
+/// eigen_transverse its components along and across the reference direction. A uniform
+/// eigenstrain so applied is stress-free (docs/effects.md). Sets ctx.geometry_changed.
+void set_bond_eigenstrains(EffectContext& ctx);
 
 /// Recomputes the section of bond k from its two particles' layers at T (series modulus, mean
 /// r_mu, as build_lattice does) and sets ctx.sections_changed when it changed.
