@@ -283,8 +283,10 @@ ForceCache& force_cache() {
   thread_local ForceCache c;
   return c;
 }
-/// Below this many bonds the loops stay on the calling thread (the result is the same either way).
-constexpr std::size_t kParallelBonds = 8192;
+/// Below this many bonds (about 14,000 discs) the pass stays on the calling thread (the result is
+/// the same either way): small lattices gain little, and on a machine shared with other work the
+/// threads' waits at the barrier can cost more than the pass.
+constexpr std::size_t kParallelBonds = 32768;
 
 // The bond forces in chunks of kChunk bonds. Co-rotational: the inputs gathered into local arrays
 // (scalar), the kernel's arithmetic on the arrays without a branch (the compiler vectorises it;

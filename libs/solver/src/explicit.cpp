@@ -78,7 +78,7 @@ ExplicitSolver::ExplicitSolver(const Lattice& lattice, DofMap map, ExplicitOptio
 namespace {
 /// Loops over the reduced unknowns go parallel from this size on; sums are taken over fixed
 /// blocks of kBlock unknowns and the block sums added in block order, whatever the threads.
-constexpr std::size_t kParallelDofs = 16384;
+constexpr std::size_t kParallelDofs = 32768;
 constexpr std::size_t kBlock = 2048;
 }  // namespace
 

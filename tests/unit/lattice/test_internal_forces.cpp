@@ -22,15 +22,15 @@ struct Case {
   std::vector<double> u;
 };
 
-// 6,000 discs (about 14,000 bonds: above the size from which the passes run in parallel), mirror
+// 15,000 discs (about 34,000 bonds: above the size from which the pass runs in parallel), mirror
 // bonds on the left (fixed line) and bottom (moving line), a small random displacement field
 // and a few particles displaced and turned far enough for the scalar route.
 const Case& make_case() {
   static const Case c = [] {
     tbc::PackOptions opt;
-    opt.rcp.particles = 6000;
+    opt.rcp.particles = 15000;
     opt.rcp.seed = 5;
-    const double side = 1e-5 * std::sqrt(6.0);
+    const double side = 1e-5 * std::sqrt(15.0);
     const tbc::Packing pk = tbc::make_packing(*tbc::make_rectangle_domain(side, side), opt);
     const std::map<std::uint8_t, tbc::MicroMaterial> mats{{tbc::kBondCoat, {3.9e11, 0.55, 7800}}};
     Case r{tbc::build_lattice(pk, mats), {}};
@@ -91,7 +91,7 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 
 TEST(InternalForces, CaseCoversEveryRoute) {
   const Case& c = make_case();
-  ASSERT_GT(c.lat.bonds.size(), 8192u);
+  ASSERT_GT(c.lat.bonds.size(), 32768u);
   std::size_t mirror = 0, big_turn = 0;
   for (const tbc::BeamBond& b : c.lat.bonds) {
     mirror += b.mirror >= 0;
@@ -175,11 +175,11 @@ TEST(InternalForces, SameBitsForAnyThreadCount) {
 
 TEST(InternalForces, NonFiniteForceNamesTheFirstBond) {
   Case c = make_case();
-  c.u[3 * std::size_t(c.lat.bonds[5000].i)] = std::nan("");
+  c.u[3 * std::size_t(c.lat.bonds[20000].i)] = std::nan("");
   std::vector<double> f;
   std::size_t first = c.lat.bonds.size();
   for (std::size_t k = 0; k < c.lat.bonds.size(); ++k)
-    if (c.lat.bonds[k].i == c.lat.bonds[5000].i || c.lat.bonds[k].j == c.lat.bonds[5000].i) first = std::min(first, k);
+    if (c.lat.bonds[k].i == c.lat.bonds[20000].i || c.lat.bonds[k].j == c.lat.bonds[20000].i) first = std::min(first, k);
   try {
     tbc::internal_forces(c.lat, c.u, tbc::Kinematics::kCorotational, f);
     FAIL() << "no error";

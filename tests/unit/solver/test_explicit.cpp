@@ -96,16 +96,17 @@ TEST(Explicit, UndampedEnergyStaysBounded) {
 #include <cstring>
 
 namespace {
-// The explicit solver on a lattice large enough for the parallel loops (6,000 discs, 18,000
-// unknowns): dynamic relaxation and plain steps give the same bits with 1, 2 and 3 threads.
+// The explicit solver on a lattice large enough for the parallel loops (15,000 discs, 45,000
+// unknowns, 34,000 bonds): dynamic relaxation and plain steps give the same bits with 1, 2 and 3 threads.
 TEST(Explicit, SameBitsForAnyThreadCount) {
 #ifndef _OPENMP
   GTEST_SKIP() << "built without OpenMP";
 #else
   tbc::PackOptions opt;
-  opt.rcp.particles = 6000;
+  opt.rcp.particles = 15000;
   opt.rcp.seed = 3;
-  const tbc::Packing pk = tbc::make_packing(*tbc::make_rectangle_domain(6e-5, 6e-5), opt);
+  const double side = 1e-5 * std::sqrt(15.0);
+  const tbc::Packing pk = tbc::make_packing(*tbc::make_rectangle_domain(side, side), opt);
   const tbc::Lattice lat = tbc::build_lattice(pk, {{tbc::kBondCoat, {100e9, 0.5, 5000.0}}});
   const std::vector<tbc::BoundaryCondition> bcs = {{tbc::BcKind::kSymmetry, "left", {}, {}, {}, {}},
                                                    {tbc::BcKind::kSymmetry, "bottom", {}, {}, {}, {}}};
@@ -119,7 +120,8 @@ TEST(Explicit, SameBitsForAnyThreadCount) {
     o.max_steps = 100;
     o.tolerance = 0;
     tbc::ExplicitSolver ex(lat, tbc::make_dof_map(lat, bcs), o);
-    ASSERT_GE(ex.displacement().size(), 16384u);
+    ASSERT_GE(ex.displacement().size(), 32768u);
+    ASSERT_GE(lat.bonds.size(), 32768u);
     residual[t - 1] = ex.relax(f).residual;
     u_relax[t - 1] = ex.displacement();
     ex.step(f, 1.0, 20);
