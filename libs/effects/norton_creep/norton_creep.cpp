@@ -21,10 +21,11 @@ NortonCreep::NortonCreep(const EffectParams& p) : params_(p) {
   factor_ = p.string("norton_form") == "paper" ? 2.0 : 1.5;
   safety_ = p.number("safety");
   tolerance_ = p.number("tolerance");
+  boundary_forces_ = p.string("boundary_stress") == "love_weber";
 }
 
 std::vector<ParamSpec> NortonCreep::schema() {
-  std::vector<ParamSpec> s(4);
+  std::vector<ParamSpec> s(5);
   s[0].key = "tolerance";
   s[0].unit = "-";
   s[0].min = 0;
@@ -51,6 +52,13 @@ std::vector<ParamSpec> NortonCreep::schema() {
   s[3].choices = {"scene", "stress", "strain"};
   s[3].default_string = "scene";
   s[3].doc = "the scene's plane (top-level key plane); stating it here must agree with the scene";
+  s[4].key = "boundary_stress";
+  s[4].type = ParamType::kString;
+  s[4].unit = "-";
+  s[4].choices = {"zhou", "love_weber"};
+  s[4].default_string = "zhou";
+  s[4].doc = "stress of the rate law: zhou (bonds only); love_weber adds a loaded or supported particle's "
+             "external force at its boundary point r n_out";
   return s;
 }
 
@@ -91,8 +99,42 @@ void NortonCreep::set_state(EffectContext& ctx, const std::vector<double>& s) {
   set_bond_eigenstrains(ctx);  // with the other effects' eigenstrains (oxide growth strain)
 }
 
+ParticleStress NortonCreep::creep_stress(const EffectContext& ctx) const {
+  ParticleStress st = *ctx.stress;
+  if (!boundary_forces_ || !ctx.u) return st;
+  // Zhou's stress sums f (x) d/2 over a particle's bonds only. A particle that carries an external
+  // force or a support reaction F_ext (= minus the net force of its bonds at equilibrium) has one
+  // more contact, the boundary: Love-Weber adds F_ext (x) r_i n_out, n_out the outward direction
+  // (minus the sum of its reference branch vectors). Without it a loaded edge particle shows about
+  // half the stress it transmits and creeps at half the rate (docs/effects.md, creep validation).
+  const Lattice& lat = *ctx.lattice;
+  std::vector<double> f;
+  internal_forces(lat, *ctx.u, Kinematics::kLinear, f);
+  std::vector<double> bx(lat.particles(), 0.0), by(lat.particles(), 0.0);
+  for (const BeamBond& b : lat.bonds) {
+    const auto pj = ghost_position0(lat, b);
+    const double dx = pj[0] - lat.x0[b.i], dy = pj[1] - lat.y0[b.i];
+    bx[b.i] += dx, by[b.i] += dy;
+    if (b.mirror < 0) bx[b.j] -= dx, by[b.j] -= dy;  // a mirror bond's ghost end has no boundary
+  }
+  double fscale = 0;
+  for (double v : f) fscale = std::max(fscale, std::abs(v));
+  for (std::size_t p = 0; p < lat.particles(); ++p) {
+    const double Fx = -f[3 * p], Fy = -f[3 * p + 1];
+    if (std::abs(Fx) + std::abs(Fy) <= 1e-9 * fscale) continue;  // equilibrium residual
+    const double nb = std::hypot(bx[p], by[p]);
+    if (!(nb > 0)) continue;
+    const double ax = -bx[p] / nb * lat.radius[p], ay = -by[p] / nb * lat.radius[p];
+    const double c = lat.packing_fraction / (std::numbers::pi * lat.radius[p] * lat.radius[p] * lat.thickness);
+    st.xx[p] += c * Fx * ax;
+    st.yy[p] += c * Fy * ay;
+    st.xy[p] += c * 0.5 * (Fx * ay + Fy * ax);
+  }
+  return st;
+}
+
 void NortonCreep::rate(const EffectContext& ctx, std::vector<double>& r) const {
-  const ParticleStress& st = *ctx.stress;
+  const ParticleStress st = creep_stress(ctx);
   const std::size_t n = ctx.lattice->particles(), nc = nc_;
   r.assign(nc * n, 0.0);
   const double T = ctx.temperature;
@@ -113,7 +155,7 @@ void NortonCreep::rate(const EffectContext& ctx, std::vector<double>& r) const {
 }
 
 double NortonCreep::spectral_radius(const EffectContext& ctx) const {
-  const ParticleStress& st = *ctx.stress;
+  const ParticleStress st = creep_stress(ctx);
   const double T = ctx.temperature;
   const std::vector<double> szz = out_of_plane_stress(ctx, st);
   double rate_max = 0;  // largest 1 / tau
@@ -147,7 +189,7 @@ bool NortonCreep::rate_active(const EffectContext& ctx, double T) const {
 double NortonCreep::state_scale(const EffectContext& ctx) const {
   // The larger of the creep strain reached and the elastic strain of the stress: a step's error
   // is measured against what the creep strain is, or is about to become.
-  const ParticleStress& st = *ctx.stress;
+  const ParticleStress st = creep_stress(ctx);
   const std::vector<double> szz = out_of_plane_stress(ctx, st);
   double s = 0;
   for (double e : strain_) s = std::max(s, std::abs(e));

@@ -9,6 +9,7 @@
 // Usage (scene):
 //   [effects.norton_creep]
 //   tolerance = 1e-3   # error per step / strain scale (Heun vs Euler)
+//   boundary_stress = "zhou"   # or "love_weber": loaded/supported particles add F_ext (x) r n_out
 #pragma once
 #include <array>
 
@@ -53,6 +54,9 @@ class NortonCreep : public Effect {
   double factor_ = 1.5;     ///< f of the rate law
   double safety_ = 0.5;     ///< step <= safety * smallest relaxation time
   double tolerance_ = 1e-3;
+  bool boundary_forces_ = false;  ///< boundary_stress = "love_weber": the external forces' term
+  /// The stress the rate law sees: Zhou's, plus the boundary term at loaded/supported particles.
+  ParticleStress creep_stress(const EffectContext& ctx) const;
   std::size_t nc_ = 3;          ///< state components per particle: xx, yy, xy (+ zz in plane strain)
   std::vector<double> strain_;  ///< nc_ per particle
   std::vector<std::array<double, 3>> inplane_;  ///< the in-plane eigenstrain the lattice sees, per particle

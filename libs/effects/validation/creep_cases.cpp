@@ -97,7 +97,11 @@ void record_stress(const Lattice& lat, const ParticleStress& st, const std::vect
   m2 /= double(ids.size());
   res.stress_xx.push_back(a.xx);
   res.stress_yy.push_back(a.yy);
+  res.stress_xy.push_back(a.xy);
   res.stress_cov.push_back(std::sqrt(std::max(0.0, m2 - m * m)) / m);
+  const AverageStress all = average_stress(lat, st, {});
+  res.body_sxx.push_back(all.xx);
+  res.body_syy.push_back(all.yy);
 }
 
 struct Setup {
@@ -115,10 +119,29 @@ Setup make_setup(const Packing& pk, const MaterialTable& layer, double thickness
   return s;
 }
 
+/// Edge forces: the total (Fx, Fy) on each named set, shared in proportion to the particles'
+/// diameters (uniform traction) or equally.
+std::vector<double> edge_forces(const Lattice& lat, const std::vector<Load>& loads, bool by_diameter) {
+  if (!by_diameter) return external_forces(lat, loads);
+  std::vector<double> f(lat.dofs(), 0.0);
+  for (const Load& l : loads) {
+    const auto ids = resolve_set(lat, l.set);
+    double sum = 0;
+    for (auto p : ids) sum += lat.radius[std::size_t(p)];
+    for (auto p : ids) {
+      const double w = lat.radius[std::size_t(p)] / sum;
+      f[3 * std::size_t(p)] += w * l.fx;
+      f[3 * std::size_t(p) + 1] += w * l.fy;
+    }
+  }
+  return f;
+}
+
 std::vector<std::unique_ptr<Effect>> creep_effects(const CreepCaseOptions& opt) {
   std::vector<std::unique_ptr<Effect>> fx;
   fx.push_back(make_effect("norton_creep", "tolerance = " + std::to_string(opt.tolerance) +
-                                               "\nsafety = " + std::to_string(opt.safety)));
+                                               "\nsafety = " + std::to_string(opt.safety) +
+                                               "\nboundary_stress = \"" + opt.boundary_stress + "\""));
   return fx;
 }
 
@@ -149,7 +172,7 @@ CreepCaseResult tensile_creep(const std::string& load_kind, double n, const Cree
   const DofMap map = make_dof_map(lat, {{BcKind::kSymmetry, "left", {}, {}, {}, {}},
                                         {BcKind::kPrescribed, "nearest:0," + std::to_string(0.5 * b), {}, {}, 0.0, {}}});
   MechanicalLoad load;
-  load.f_unit = external_forces(lat, {{"right", 1.0, 0.0, false}});
+  load.f_unit = edge_forces(lat, {{"right", 1.0, 0.0, false}}, opt.load_by_diameter);
   load.factor = force;
   // Elastic reference: the same lattice without creep, at unit load (linear: scale by F(t)).
   std::vector<double> u_el1;
@@ -181,6 +204,7 @@ CreepCaseResult tensile_creep(const std::string& load_kind, double n, const Cree
     }
   }
   CreepCaseResult res;
+  res.sigma_nominal = (load_kind == "constant" ? F_c : load_kind == "linear" ? 3.5e-2 : 1.6e-1) / (thickness * b);
   res.name = "tensile_" + load_kind + (n == 1.0 ? "" : "_n" + std::to_string(int(n)));
   res.particles = lat.particles();
   TimeLoopOptions to;
@@ -241,14 +265,14 @@ CreepCaseResult shear_creep(const CreepCaseOptions& opt) {
   const double tau = kStrain10h / (3 * B * kHours10);  // 2 % engineering shear at 10 h
   const double F = 2.5e-2, thickness = F / (tau * L);
   const MaterialTable layer = constant_layer("BC", 1, bc.E(kT), bc.nu(kT), 0, B, 1, 700);
-  const Packing pk = rectangle_packing(L, L, opt.particles, opt.seed + 1);
+  const Packing pk = rectangle_packing(L, L, opt.particles, opt.seed + 1, -1, opt.edges);
   Setup s = make_setup(pk, layer, thickness);
   Lattice& lat = s.lat;
   // Rigid-body motion removed by holding the particle nearest to the centre (ux, uy, theta).
   const DofMap map = make_dof_map(lat, {{BcKind::kFixed, "nearest:5e-6,5e-6", {}, {}, {}, {}}});
   MechanicalLoad load;
-  load.f_unit = external_forces(lat, {{"right", 0, F, false}, {"left", 0, -F, false},
-                                      {"top", F, 0, false}, {"bottom", -F, 0, false}});
+  load.f_unit = edge_forces(lat, {{"right", 0, F, false}, {"left", 0, -F, false},
+                                  {"top", F, 0, false}, {"bottom", -F, 0, false}}, opt.load_by_diameter);
   std::vector<double> u_el;
   {
     Lattice el = lat;
@@ -258,6 +282,7 @@ CreepCaseResult shear_creep(const CreepCaseOptions& opt) {
   const auto gauge_ids = gauge(lat, 3 * lat.mean_radius, false);
   CreepCaseResult res;
   res.name = "shear";
+  res.sigma_nominal = tau;
   res.particles = lat.particles();
   TimeLoopOptions to;
   to.output_times = output_times(kHours10, opt.outputs);
@@ -273,6 +298,7 @@ CreepCaseResult shear_creep(const CreepCaseOptions& opt) {
     const auto m = creep->mean_strain(lat, gauge_ids);
     res.sim_x.push_back(2 * m[2]);
     res.sim_y.push_back(m[0] + m[1]);
+    record_stress(lat, *f.stress, gauge_ids, res);
   };
   auto fx = creep_effects(opt);
   res.report = run_time_loop(lat, map, s.mats, s.micro, load, TemperatureHistory::constant(kT), fx, to);
@@ -294,7 +320,7 @@ CreepCaseResult stress_relaxation(const CreepCaseOptions& opt) {
   const MaterialTable& bc = paper_bc();
   const double B = bc.norton_B(kT), E = bc.E(kT);
   const MaterialTable layer = constant_layer("BC", 1, E, bc.nu(kT), 0, B, 1, 700);
-  const Packing pk = rectangle_packing(L, b, opt.particles, opt.seed + 2);
+  const Packing pk = rectangle_packing(L, b, opt.particles, opt.seed + 2, -1, opt.edges);
   Setup s = make_setup(pk, layer, 1e-3);
   Lattice& lat = s.lat;
   const double eps0 = 5e6 / E;
@@ -317,8 +343,10 @@ CreepCaseResult stress_relaxation(const CreepCaseOptions& opt) {
     const AverageStress a = average_stress(lat, *f.stress, gauge_ids);
     if (f.time == 0) {
       sigma0 = a.xx;
+      res.sigma_nominal = E * eps0;
       return;
     }
+    record_stress(lat, *f.stress, gauge_ids, res);
     res.time.push_back(f.time);
     res.sim_x.push_back(a.xx / sigma0);
     res.theory_x.push_back(std::exp(-E * B * f.time));

@@ -27,6 +27,10 @@ struct CreepCaseOptions {
   double safety = 0.5;       ///< norton_creep safety
   int outputs = 10;          ///< output times over the history
   PackingEdges edges = PackingEdges::kWalls;  ///< packing edges of the tensile bar
+  /// Edge loads shared by the edge particles in proportion to their diameters (a uniform traction:
+  /// each particle's share of the edge); false: equal shares (external_forces).
+  bool load_by_diameter = false;
+  std::string boundary_stress = "zhou";  ///< norton_creep boundary_stress (zhou | love_weber)
 };
 
 struct CreepCaseResult {
@@ -35,10 +39,12 @@ struct CreepCaseResult {
   std::vector<double> sim_x, sim_y;        ///< measured creep strain (tensile: xx, yy; shear: gamma, -)
   std::vector<double> theory_x, theory_y;  ///< analytic
   std::vector<double> disp_x, disp_y;      ///< extensometer: gauge displacement gradient minus elastic
-  std::vector<double> stress_xx, stress_yy, stress_cov;  ///< gauge Omega-mean stress [Pa], CoV of sigma_e
+  std::vector<double> stress_xx, stress_yy, stress_xy, stress_cov;  ///< gauge Omega-mean stress [Pa], CoV of sigma_e
   std::vector<std::array<double, 6>> probe_vm;  ///< von Mises at DE1..DE6 (nearest particles) [Pa]
   std::vector<double> mean_vm, theory_vm;       ///< mean von Mises over all particles, theory [Pa]
   double probe_vm_max_rel_error = 0, mean_vm_max_rel_error = 0;  ///< reported (not a criterion)
+  std::vector<double> body_sxx, body_syy;  ///< Omega-mean stress over all particles [Pa]
+  double sigma_nominal = 0;                ///< F / (t b) (tensile), tau (shear), sigma0 (relaxation) [Pa]
   std::vector<double> edge_x;              ///< loaded edge creep displacement / gauge length (tensile)
   double max_rel_error = 0, max_rel_error_x = 0, max_rel_error_y = 0;  ///< particle mean vs theory
   double disp_rel_error_x = 0, disp_rel_error_y = 0, edge_rel_error = 0;  ///< displacement-based

@@ -55,7 +55,53 @@ json to_json(const tbc::validation::CreepCaseResult& r) {
   return j;
 }
 
+/// effects_validation study CASE [particles=N] [seed=S] [edges=walls|cut] [tolerance=T] [outputs=K]
+///                            [load=equal|diameter] [boundary_stress=zhou|love_weber]
+/// CASE: constant|linear|cyclic|n3|n5|shear|relaxation. One line of figures on stdout (the
+/// convergence and seed studies of docs/effects.md).
+int study(int argc, char** argv) {
+  using namespace tbc::validation;
+  if (argc < 3) throw tbc::InputError("usage: effects_validation study CASE [key=value ...]");
+  const std::string c = argv[2];
+  CreepCaseOptions o;
+  for (int k = 3; k < argc; ++k) {
+    const std::string a = argv[k];
+    const auto eq = a.find('=');
+    if (eq == std::string::npos) throw tbc::InputError("study: expected key=value, got '" + a + "'");
+    const std::string key = a.substr(0, eq), v = a.substr(eq + 1);
+    if (key == "particles") o.particles = std::stoi(v);
+    else if (key == "seed") o.seed = std::stoull(v);
+    else if (key == "edges") o.edges = v == "cut" ? tbc::PackingEdges::kPeriodicCut : tbc::PackingEdges::kWalls;
+    else if (key == "tolerance") o.tolerance = std::stod(v);
+    else if (key == "outputs") o.outputs = std::stoi(v);
+    else if (key == "load") o.load_by_diameter = v == "diameter";
+    else if (key == "boundary_stress") o.boundary_stress = v;
+    else throw tbc::InputError("study: unknown key '" + key + "'");
+  }
+  CreepCaseResult r;
+  if (c == "constant" || c == "linear" || c == "cyclic") r = tensile_creep(c, 1, o);
+  else if (c == "n3") r = tensile_creep("constant", 3, o);
+  else if (c == "n5") r = tensile_creep("constant", 5, o);
+  else if (c == "shear") r = shear_creep(o);
+  else if (c == "relaxation") r = stress_relaxation(o);
+  else throw tbc::InputError("study: unknown case '" + c + "'");
+  const std::size_t e = r.stress_xx.empty() ? 0 : r.stress_xx.size() - 1;
+  std::printf("%s N=%zu seed=%llu x %.4f y %.4f disp_x %.4f disp_y %.4f edge %.4f | gauge sxx/sigma %.5f syy/sigma %.5f sxy/sigma %.5f "
+              "cov %.4f body sxx/sigma %.5f syy/sigma %.5f | steps %zu %.1f s\n",
+              c.c_str(), r.particles, (unsigned long long)o.seed, r.max_rel_error_x, r.max_rel_error_y, r.disp_rel_error_x,
+              r.disp_rel_error_y, r.edge_rel_error, r.stress_xx.empty() ? 0 : r.stress_xx[e] / r.sigma_nominal,
+              r.stress_yy.empty() ? 0 : r.stress_yy[e] / r.sigma_nominal,
+              r.stress_xy.empty() ? 0 : r.stress_xy[e] / r.sigma_nominal, r.stress_cov.empty() ? 0 : r.stress_cov[e],
+              r.body_sxx.empty() ? 0 : r.body_sxx.back() / r.sigma_nominal,
+              r.body_syy.empty() ? 0 : r.body_syy.back() / r.sigma_nominal, r.report.steps, r.wall_seconds);
+  for (std::size_t k = 0; k < r.time.size(); ++k)
+    std::printf("  t %8.1f sim %.6g %.6g theory %.6g %.6g\n", r.time[k], r.sim_x[k], r.sim_y.empty() ? 0.0 : r.sim_y[k],
+                r.theory_x[k], r.theory_y.empty() ? 0.0 : r.theory_y[k]);
+  return 0;
+}
+
 int body(int argc, char** argv) {
+  if (argc >= 2 && std::string(argv[1]) == "study") return study(argc, argv);
   if (argc != 3) throw tbc::InputError("usage: effects_validation creep|thermal OUT.json");
   const std::string what = argv[1];
   json out;

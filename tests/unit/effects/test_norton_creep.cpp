@@ -56,12 +56,32 @@ TEST(NortonCreep, TensileCyclicLoadMatchesTheory) {
   EXPECT_LT(r.max_rel_error_x, 0.01);
 }
 
+// The y miss below is the loaded/supported edge particles: Zhou's stress omits their external force,
+// so they show about half the stress they carry, creep at half the rate and hold back the bulk's
+// lateral creep (gauge sigma_yy +0.8 % of sigma_xx at 10 h). With the boundary force's Love-Weber
+// term in the rate law (norton_creep boundary_stress = "love_weber") the gauge sigma_yy is -0.2 %
+// and x and y meet 1 % for all three loads (seed 3: x 0.48/0.48/0.33 %, y 0.13/0.12/0.11 %; seed 4
+// 0.42/0.18 %, seed 5 0.89/1.43 %, so this is not yet robust over packings; 4000 discs: 0.25/0.34 %).
+// Not the default: it makes n = 5, shear and relaxation worse (docs/effects.md).
+TEST(NortonCreep, TensileXAndYWithinOnePercentWithBoundaryStress) {
+  validation::CreepCaseOptions o;
+  o.boundary_stress = "love_weber";
+  for (const char* load : {"constant", "linear", "cyclic"}) {
+    const auto r = validation::tensile_creep(load, 1, o);
+    record(r);
+    EXPECT_LT(r.max_rel_error_x, 0.01) << load;
+    EXPECT_LT(r.max_rel_error_y, 0.01) << load;
+  }
+}
+
 // --- Criteria of issue 4 NOT met at 1000 discs (measured in the report and docs/effects.md). They
 // stay here with the issue's tolerance, disabled, so that the gap is visible and not widened:
-// run with --gtest_also_run_disabled_tests. Cause: the mean Zhou sigma_yy of the gauge is 0.5-1 %
-// of sigma_xx (lattice noise), the y rate B (sigma_yy - sigma_xx / 2) is off by twice that; for
-// n > 1 the particle stresses scatter (CoV 7-9 %) and <sigma_e^n> > sigma^n; in relaxation the
-// half-loaded edge particles creep slower than the bulk.
+// run with --gtest_also_run_disabled_tests. Causes (measured, docs/effects.md): y: the gauge sigma_yy
+// is +0.8 % of sigma_xx, held by the half-stressed edge particles (above); x and n = 3, 5: the gauge
+// sigma_xx is 0.6 % low (Omega = pi r^2 / phi with the global phi, lower than the interior's against
+// walls; cut edges give 1.000), and the power law multiplies it by n (n = 3: 1.8 %, n = 5: 3.0 %,
+// the measured late-time misses); relaxation: a bulk lattice property (250 / 1000 / 4000 discs:
+// 8.8 / 9.6 / 12.7 %, it does not shrink), not the time step (tolerance 1e-3 and 1e-5 agree to 1e-4).
 
 TEST(NortonCreep, DISABLED_TensileYWithinOnePercent) {
   for (const char* load : {"constant", "linear", "cyclic"}) {
