@@ -1,6 +1,7 @@
 // Building the lattice from a packing and the whole-lattice internal force loop.
-// The bond loop computes every bond's end forces, then each particle gathers its bond ends in bond
-// order (OpenMP over both loops for large lattices; the same bits for any number of threads).
+// The force pass: each thread takes a contiguous range of bonds and adds their end forces, in bond
+// order, into the particles whose bonds all lie in its range; particles shared by two ranges gather
+// their bond ends afterwards (OpenMP for large lattices; the same bits for any number of threads).
 #include "tbc/lattice/lattice.hpp"
 
 #include <algorithm>

@@ -123,6 +123,7 @@ inline void corotational_core(const CorotationalConstants& k, double dx, double 
   out[3] = M2;
 }
 
+/// The six end forces of corotational_core; (r0x, r0y) the reference chord of length length0.
 inline BondForces corotational_relative(const BeamBond& b, double r0x, double r0y, double dx, double dy,
                                         double ti, double tj) {
   double o[4];
