@@ -390,6 +390,8 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
     if (h & kHookRate) on_rate.push_back(e.get());
     if (h & kHookUpdate) on_update.push_back(e.get());
   }
+  ctx.time = 0;
+  ctx.temperature = history(0.0);  // init sees the state at t = 0 (tgo_growth starts its clock there)
   for (auto& e : effects) e->init(ctx);
   auto effect_prefix = [&](std::size_t k) { return "effect/" + std::to_string(k) + "_" + effects[k]->name() + "/"; };
 

@@ -51,39 +51,69 @@ std::vector<std::string> TgoGrowth::describe() const { return describe_params(sc
 
 double TgoGrowth::thickening(double t_ox) const { return K_ * (std::sqrt(t_ox + t0_) - std::sqrt(t0_)); }
 
+std::vector<std::array<double, 2>> oxide_interface(const Lattice& lat) {
+  std::vector<std::array<double, 2>> pts;
+  for (const BeamBond& b : lat.bonds) {
+    const auto li = lat.layer[std::size_t(b.i)], lj = lat.layer[std::size_t(b.j)];
+    if ((li == kOxide && lj == kTopCoat) || (li == kTopCoat && lj == kOxide)) {
+      const auto pj = ghost_position0(lat, b);  // the image of j for a mirror bond
+      pts.push_back({0.5 * (lat.x0[b.i] + pj[0]), 0.5 * (lat.y0[b.i] + pj[1])});
+    }
+  }
+  std::sort(pts.begin(), pts.end());
+  return pts;
+}
+
+InterfacePoint nearest_on_interface(const std::vector<std::array<double, 2>>& pts, double x, double y, double smoothing) {
+  InterfacePoint best;
+  double d2 = 1e300, fx = x, fy = y;
+  for (std::size_t q = 0; q < pts.size(); ++q) {
+    // Distance to the segment q, q+1 of the polyline (or to the point when it is the last).
+    const auto [ax, ay] = pts[q];
+    const auto [bx, by] = q + 1 < pts.size() ? pts[q + 1] : pts[q];
+    const double ex = bx - ax, ey = by - ay, L2 = ex * ex + ey * ey;
+    const double s = L2 > 0 ? std::clamp(((x - ax) * ex + (y - ay) * ey) / L2, 0.0, 1.0) : 0.0;
+    const double dx = x - ax - s * ex, dy = y - ay - s * ey;
+    if (dx * dx + dy * dy < d2) {
+      d2 = dx * dx + dy * dy;
+      fx = ax + s * ex, fy = ay + s * ey;
+      if (L2 > 0) best.tangent = {ex / std::sqrt(L2), ey / std::sqrt(L2)};
+    }
+  }
+  best.distance = std::sqrt(d2);
+  if (smoothing > 0) {  // principal axis of the points near the foot
+    double mx = 0, my = 0, n = 0;
+    for (const auto& [px, py] : pts)
+      if ((px - fx) * (px - fx) + (py - fy) * (py - fy) <= smoothing * smoothing) mx += px, my += py, ++n;
+    if (n >= 2) {
+      mx /= n, my /= n;
+      double sxx = 0, syy = 0, sxy = 0;
+      for (const auto& [px, py] : pts)
+        if ((px - fx) * (px - fx) + (py - fy) * (py - fy) <= smoothing * smoothing)
+          sxx += (px - mx) * (px - mx), syy += (py - my) * (py - my), sxy += (px - mx) * (py - my);
+      const double a = 0.5 * std::atan2(2 * sxy, sxx - syy);
+      best.tangent = {std::cos(a), std::sin(a)};
+    }
+  }
+  return best;
+}
+
 void TgoGrowth::init(EffectContext& ctx) {
   const Lattice& lat = *ctx.lattice;
   if (!ctx.materials->has_label(kOxide)) throw InputError("tgo_growth: the materials have no TGO layer (label 2)");
   if (!ctx.micro.count(kOxide)) throw InputError("tgo_growth: no beam parameters (E_mu, r_mu) for the TGO layer");
-  // The initial interface: midpoints of the TGO-TC bonds, sorted by x (a polyline).
-  std::vector<std::pair<double, double>> pts;
   bonds_of_.assign(lat.particles(), {});
   for (std::size_t k = 0; k < lat.bonds.size(); ++k) {
     const BeamBond& b = lat.bonds[k];
     bonds_of_[std::size_t(b.i)].push_back(k);
     if (b.j != b.i) bonds_of_[std::size_t(b.j)].push_back(k);  // a disc bonded to its own image: once
-    const auto li = lat.layer[std::size_t(b.i)], lj = lat.layer[std::size_t(b.j)];
-    if ((li == kOxide && lj == kTopCoat) || (li == kTopCoat && lj == kOxide)) {
-      const auto pj = ghost_position0(lat, b);  // the image of j for a mirror bond
-      pts.emplace_back(0.5 * (lat.x0[b.i] + pj[0]), 0.5 * (lat.y0[b.i] + pj[1]));
-    }
   }
+  const auto pts = oxide_interface(lat);
   if (pts.empty()) throw InputError("tgo_growth: the lattice has no TGO/TC interface (no TGO-TC bond)");
-  std::sort(pts.begin(), pts.end());
   distance_.assign(lat.particles(), -1.0);
   for (std::size_t p = 0; p < lat.particles(); ++p) {
     if (lat.layer[p] != kTopCoat) continue;
-    double d2 = 1e300;
-    for (std::size_t q = 0; q < pts.size(); ++q) {
-      // Distance to the segment q, q+1 of the polyline (or to the point when it is the last).
-      const auto [ax, ay] = pts[q];
-      const auto [bx, by] = q + 1 < pts.size() ? pts[q + 1] : pts[q];
-      const double ex = bx - ax, ey = by - ay, L2 = ex * ex + ey * ey;
-      const double s = L2 > 0 ? std::clamp(((lat.x0[p] - ax) * ex + (lat.y0[p] - ay) * ey) / L2, 0.0, 1.0) : 0.0;
-      const double dx = lat.x0[p] - ax - s * ex, dy = lat.y0[p] - ay - s * ey;
-      d2 = std::min(d2, dx * dx + dy * dy);
-    }
-    distance_[p] = std::sqrt(d2);
+    distance_[p] = nearest_on_interface(pts, lat.x0[p], lat.y0[p]).distance;
     order_.push_back(p);
   }
   std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) { return distance_[a] < distance_[b]; });

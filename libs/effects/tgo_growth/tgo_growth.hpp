@@ -6,14 +6,32 @@
 // Stress of a converted particle: its half-beams keep their current stress-free length (and
 // follow the oxide's alpha from then on), so the elastic strain is kept and the force scales
 // with the new stiffness; the loop then re-equilibrates. Under zero load a conversion creates no
-// stress. Growth strain of the new oxide is not modelled here (a separate effect, off by default).
+// stress. Growth strain of the new oxide: the separate effect tgo_growth_strain (off unless listed).
 // Usage (scene):
 //   [effects.tgo_growth]
 //   onset_temperature = 1100
 #pragma once
+#include <array>
+#include <vector>
+
 #include "tbc/effects/effect.hpp"
 
 namespace tbc {
+
+/// The initial TGO/TC interface: the midpoints of the TGO-TC bonds (a mirror bond's image end
+/// used), sorted by x, as a polyline; empty when the lattice has no TGO-TC bond.
+std::vector<std::array<double, 2>> oxide_interface(const Lattice& lat);
+
+/// Nearest point of the polyline to (x, y): its distance [m] and a unit tangent there. The
+/// polyline of bond midpoints zigzags on the scale of a particle, so the tangent is the principal
+/// direction of its points within `smoothing` [m] of the nearest point (that segment's direction
+/// when fewer than two lie within, or smoothing = 0).
+struct InterfacePoint {
+  double distance = 0;
+  std::array<double, 2> tangent{1.0, 0.0};
+};
+InterfacePoint nearest_on_interface(const std::vector<std::array<double, 2>>& polyline, double x, double y,
+                                    double smoothing = 0);
 
 /// Conversion of top-coat particles into oxide as the TGO thickens.
 class TgoGrowth : public Effect {
