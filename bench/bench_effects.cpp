@@ -3,6 +3,7 @@
 // (b) by run_time_loop with no effect listed, i.e. with the creep module compiled into the
 // library but not in the scene. Issue 4: (b) within 3 % of (a). Also (c) the same scene with
 // norton_creep below its onset (the creep code present in the scene but idle), for reference.
+// The creep update kernels (rate, set_state) and Zhou's stress at 45,000 discs (issue 8).
 #include <benchmark/benchmark.h>
 
 #include "tbc/core/log.hpp"
@@ -71,6 +72,71 @@ void run_loop(benchmark::State& state, bool with_idle_creep) {
 void BM_ElasticTimeLoopNoEffects(benchmark::State& state) { run_loop(state, false); }
 void BM_ElasticTimeLoopIdleCreep(benchmark::State& state) { run_loop(state, true); }
 
+/// The creep update kernels at the working point of a dwell (1100 degC, the tension state): the
+/// Norton rate of every particle from Zhou's stress, and set_state (creep strains -> the bonds'
+/// eigen-elongations). Items = particles.
+struct CreepPoint {
+  Scene s;
+  EffectContext ctx;
+  std::unique_ptr<Effect> creep = make_effect("norton_creep", "");
+  std::vector<double> u, state, rate;
+  ParticleStress stress;
+  explicit CreepPoint(int n) : s(n) {
+    ctx.lattice = &s.lat;
+    ctx.materials = &s.mats;
+    ctx.micro = s.micro;
+    ctx.temperature = 1100;
+    creep->init(ctx);
+    ImplicitSolver solver(s.lat, s.map);
+    u = solver.solve(s.load.f_unit, 1.0);
+    std::vector<double> fi;
+    std::vector<BondForces> bf;
+    internal_forces(s.lat, u, Kinematics::kLinear, fi, &bf);
+    stress = zhou_stress(s.lat, std::vector<double>(u.size(), 0.0), bf);
+    ctx.u = &u;
+    ctx.stress = &stress;
+    creep->get_state(state);
+    for (std::size_t k = 0; k < state.size(); ++k) state[k] = 1e-4 * double(k % 7) / 7.0;
+  }
+};
+
+void BM_CreepRate(benchmark::State& state) {
+  set_quiet(true);
+  CreepPoint c(int(state.range(0)));
+  for (auto _ : state) {
+    c.creep->rate(c.ctx, c.rate);
+    benchmark::DoNotOptimize(c.rate.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+void BM_CreepSetState(benchmark::State& state) {
+  set_quiet(true);
+  CreepPoint c(int(state.range(0)));
+  for (auto _ : state) {
+    c.creep->set_state(c.ctx, c.state);
+    benchmark::DoNotOptimize(c.s.lat.bonds.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+void BM_ZhouStress(benchmark::State& state) {
+  set_quiet(true);
+  CreepPoint c(int(state.range(0)));
+  std::vector<double> fi;
+  std::vector<BondForces> bf;
+  internal_forces(c.s.lat, c.u, Kinematics::kLinear, fi, &bf);
+  const std::vector<double> zero(c.u.size(), 0.0);
+  for (auto _ : state) {
+    auto st = zhou_stress(c.s.lat, zero, bf);
+    benchmark::DoNotOptimize(st.xx.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+BENCHMARK(BM_CreepRate)->Arg(45000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CreepSetState)->Arg(45000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ZhouStress)->Arg(45000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ElasticPlainSolver)->Arg(10000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_ElasticTimeLoopNoEffects)->Arg(10000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_ElasticTimeLoopIdleCreep)->Arg(10000)->Unit(benchmark::kMillisecond)->MinTime(2.0);
