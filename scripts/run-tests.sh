@@ -10,6 +10,10 @@ cd "$(dirname "$0")/.."
 # ctest runs the tests side by side on every core: OpenBLAS's own threads (behind CHOLMOD) would
 # oversubscribe them and spin (measured: a 45k factorisation 5.4 s instead of 1.1 s under load).
 export OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1}
+# The same for the OpenMP bond kernel (from 32,768 bonds on): libgomp's spinning waits made two
+# threads about 12x slower than one on the busy 2-core machine. The thread-count tests set their
+# own thread numbers.
+export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 if [ "${1:-}" = "--fuzz" ]; then
   bash scripts/install-deps.sh
   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTBC_FUZZ=ON \
