@@ -99,9 +99,15 @@ $(SEM_DIR)/scene.toml: $(SEM_DIR)/packing.h5 FORCE
 	@$(SCENE_ENV) DIR=$(@D) GEOMETRY=sem NAME=$(notdir $(@D)) bash make_scene.sh
 
 # --- simulate (make_scene.sh touches scene.toml only when it changed)
+# A run stopped by Ctrl-C / SIGTERM (or killed) left results.checkpoint.h5: continue it, unless the
+# scene or the packing changed since (simulate refuses the resume; then the run starts afresh).
 %/results.h5: %/scene.toml %/packing.h5 $(BIN)/simulate
 	@echo "simulate: $*/scene.toml (log: $*/log.simulate)"
-	@$(call run,$(BIN)/simulate $*/scene.toml -o $@ --summary $*/simulate.json,$*/log.simulate)
+	@if [ -f $*/results.checkpoint.h5 ] && $(BIN)/simulate --resume $*/results.checkpoint.h5 --summary $*/simulate.json 2> $*/log.simulate; then \
+	  cat $*/log.simulate; \
+	else \
+	  $(call run,$(BIN)/simulate $*/scene.toml -o $@ --summary $*/simulate.json,$*/log.simulate); \
+	fi
 
 # --- post: ParaView series, maps at A..D (whole and top-coat zoom), probe histories, the report
 %/post.json: %/results.h5 $(BIN)/post

@@ -90,6 +90,10 @@ sed -e "s|@PACKING@|packing.h5|" -e "s|@CALIBRATION@|$(rel "$ROOT/data/calibrati
   echo "[output]"
   echo "times = [$times]"
   echo
+  echo "# Restart file every 10 min of wall time (and on Ctrl-C / SIGTERM); make resumes from it"
+  echo "[checkpoint]"
+  echo "every_minutes = 10"
+  echo
   echo "# Effects (EFFECTS = $EFFECTS; docs/effects.md)"
   for e in "${effects[@]}"; do
     [[ -z $e ]] && continue

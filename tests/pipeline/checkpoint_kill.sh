@@ -21,7 +21,9 @@ make -s -C "$src/pipelines/tbc" "out/$name/scene.toml" BIN="$bin" OUT=$name PART
   DWELL_FRAMES=4 STEP_TOLERANCE=1e-2 PROBE_RADIUS=6e-7 > "$dir/log.make" 2>&1 || { tail -20 "$dir/log.make"; exit 1; }
 cd "$dir"
 "$bin/simulate" scene.toml -o ref.h5 -q
-{ cat scene.toml; printf '\n[checkpoint]\nevery_steps = 1\n'; } > scene_ck.toml
+# The main job's scene checkpoints every 10 min of wall time; here after every increment.
+grep -q '^every_minutes = ' scene.toml || { echo "scene.toml has no [checkpoint] every_minutes"; exit 1; }
+sed 's/^every_minutes = .*/every_steps = 1/' scene.toml > scene_ck.toml
 
 start() {  # the first run, or a resume of the last checkpoint
   if [[ -e run.checkpoint.h5 ]]; then "$bin/simulate" --resume run.checkpoint.h5 -q 2>> log.runs &
