@@ -142,7 +142,14 @@ class Equilibrium {
     o.reference_force = std::max(std::sqrt(s), 1e-300);
     ExplicitSolver dr(lat_, map_, o);
     if (!u_.empty()) dr.set_displacement(u_);
-    const RelaxResult res = dr.relax(f, a);
+    // Progress on stderr: one relaxation can take minutes on a large lattice.
+    const RelaxResult res = dr.relax(f, a, [&](std::int64_t step, double residual) {
+      if (step % 100000 != 0) return;
+      std::ostringstream os;
+      os << "dynamic relaxation at t = " << t << " s: step " << step << ", residual " << residual << " (tolerance "
+         << opt_.relaxation_tolerance << ")";
+      log_info(os.str());
+    });
     rep_.relaxation_steps += std::size_t(res.steps);
     ++rep_.solves;
     if (!res.converged) {

@@ -297,6 +297,8 @@ nlohmann::json run_scene_with_effects(const Scene& scene, const RunOptions& run,
     k = std::size_t(run.resume->integer("run/frames"));
     probes.restore(*run.resume, k);
   }
+  const Stopwatch wall_clock;  // for the ETA
+  const double t_start = run.resume ? run.resume->real("run/time") : 0.0;
   ResultsSpool spool{true, run.resume != nullptr, k};
   ResultsWriter out(run.results, {lat.x0, lat.y0, lat.radius, lat.layer}, scene.thickness,
                     {{"version", std::string(version())}, {"solver", scene.solver}, {"kinematics", std::string("linear")}}, spool);
@@ -320,6 +322,9 @@ nlohmann::json run_scene_with_effects(const Scene& scene, const RunOptions& run,
                     frame_bond_fields(scene, lat, *fr.bond_forces, packing_bonds));
     std::ostringstream os;
     os << "t = " << fr.time << " s, T = " << fr.temperature << " degC, output " << k + 1 << "/" << nt;
+    const double t_end = scene.output_times.back(), wall = wall_clock.seconds();
+    if (fr.time > t_start && fr.time < t_end)  // ETA from the simulated time so far (creep steps cluster in the ramps)
+      os << ", ETA " << std::lround(wall / (fr.time - t_start) * (t_end - fr.time)) << " s";
     log_info(os.str());
     ++k;
   };
