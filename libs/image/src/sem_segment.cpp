@@ -246,14 +246,22 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
   // Oxide level: the most frequent grey in a strip below the TGO/TC path (from 3 px, clear of the
   // blurred edge, to 4 % of the height), pores and cracks left out.
   {
-    std::vector<std::uint8_t> v;
-    const int depth = std::max(6, H / 25);
-    for (int x = 0; x < W; ++x)
-      for (int y = s.tgo_top[x] + 3; y <= std::min(H - 1, s.tgo_top[x] + depth); ++y) {
-        const std::uint8_t g = smooth_t.ptr<std::uint8_t>(x)[y];
-        if (g > s.otsu.thresholds.front()) v.push_back(g);  // pores and cracks (darkest class) left out
-      }
-    s.level_tgo = v.empty() ? s.level_bc : mode_of(v);
+    auto strip_mode = [&](int depth) {
+      std::vector<std::uint8_t> v;
+      for (int x = 0; x < W; ++x)
+        for (int y = s.tgo_top[x] + 3; y <= std::min(H - 1, s.tgo_top[x] + depth); ++y) {
+          const std::uint8_t g = smooth_t.ptr<std::uint8_t>(x)[y];
+          if (g > s.otsu.thresholds.front()) v.push_back(g);  // pores and cracks (darkest class) left out
+        }
+      return v.empty() ? s.level_bc : mode_of(v);
+    };
+    s.level_tgo = strip_mode(std::max(6, H / 25));
+    // A thin oxide in a large image (32 px of 4096: the strip is 164 px deep) leaves the strip to
+    // the bond coat. A shallow strip (a few blur widths) that finds a clearly different grey, not
+    // the top coat's, while the deep one finds the bond coat's, is the oxide.
+    const double shallow = strip_mode(std::max(12, int(std::ceil(6 * sigma)) + 3));
+    if (std::abs(s.level_tgo - s.level_bc) < 10 && std::abs(shallow - s.level_bc) >= 20 && std::abs(shallow - s.level_tc) >= 20)
+      s.level_tgo = shallow;
     // The strip is still blurred towards the top coat: snap to the nearest Otsu class mean (not the
     // top coat's) when one lies within 12 grey levels.
     double best = 12;

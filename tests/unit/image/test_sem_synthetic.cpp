@@ -107,3 +107,27 @@ TEST(SyntheticSem, SeedsAtBenchmarkSettings) {
 }
 
 }  // namespace
+
+namespace {
+
+// A thin oxide in a large image (issue 5: any size a microscope writes): 2048 x 2048 px with a
+// 20 px oxide at realistic noise. The oxide grey was sampled from a strip 4 % of the height deep
+// (82 px), mostly bond coat, and the run failed with "no TGO found" (at 4096 px the default 32 px
+// oxide did the same). Issue 5's bounds: IoU >= 0.93 per layer, thickness within 2 px.
+TEST(SyntheticSem, ThinOxideInALargeImage) {
+  tbc::SyntheticSemOptions o;
+  o.width = o.height = 2048;
+  o.tgo_thickness = 20;
+  o.amplitude = 64;
+  o.wavelength = 1024;
+  o.noise_sigma = 15;
+  o.seed = 3;
+  const auto syn = tbc::make_synthetic_sem(o);
+  const auto seg = tbc::segment_sem(syn.image);
+  for (int l = tbc::kBondCoat; l <= tbc::kTopCoat; ++l)
+    EXPECT_GE(tbc::label_iou(seg.labels, syn.truth, l), 0.93) << "label " << l;
+  const auto m = tbc::measure_segmentation(seg, 1.0);
+  EXPECT_NEAR(m.tgo_thickness_mean, o.tgo_thickness, 2.0);
+}
+
+}  // namespace
