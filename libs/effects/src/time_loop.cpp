@@ -126,15 +126,9 @@ class Equilibrium {
     internal_forces(lat_, zero, Kinematics::kLinear, f_eig);
     for (std::size_t d = 0; d < f.size(); ++d) f[d] = a * load_.f_unit[d], f_eig[d] += f[d];
     restrict_to(map_, f_eig, r);
-    std::vector<std::size_t> first_dof(r.size(), 0);  // rotations weighted by the mean radius, as relax()
-    for (std::size_t d = map_.index.size(); d-- > 0;)
-      if (map_.index[d] >= 0) first_dof[std::size_t(map_.index[d])] = d;
+    if (weights_.size() != r.size()) weights_ = rotation_weights(lat_, map_);  // as relax() weighs its residual
     double s = 0;
-    for (std::size_t k = 0; k < r.size(); ++k) {
-      const std::size_t d = first_dof[k];
-      const double w = d % 3 == 2 && d < 3 * lat_.particles() ? 1.0 / lat_.mean_radius : 1.0;
-      s += (w * r[k]) * (w * r[k]);
-    }
+    for (std::size_t k = 0; k < r.size(); ++k) s += (weights_[k] * r[k]) * (weights_[k] * r[k]);
     ExplicitOptions o;
     o.kinematics = Kinematics::kLinear;
     o.tolerance = opt_.relaxation_tolerance;
@@ -271,6 +265,7 @@ class Equilibrium {
   static constexpr double kSolveRate = 1.5;
   std::vector<BeamSection> factored_;  ///< the sections the factor was built from
   std::vector<std::size_t> rep_dof_;
+  std::vector<double> weights_;  ///< dynamic relaxation: residual weights per reduced unknown
   bool stale_ = false, refactor_next_ = false;
   std::vector<double> u_, fint_, zero_;
   std::vector<BondForces> bond_forces_;
@@ -328,6 +323,14 @@ std::size_t first_non_finite(const std::vector<double>& v) {
   return v.size();
 }
 
+/// "effect <name><sep><entry>" for entry q of the concatenated rate state.
+std::string rate_state_entry(const std::vector<Effect*>& on_rate, const std::vector<std::size_t>& offset, std::size_t q,
+                             const char* sep) {
+  std::size_t r = on_rate.size() - 1;
+  while (r > 0 && offset[r] > q) --r;
+  return "effect " + on_rate[r]->name() + sep + on_rate[r]->state_entry(q - offset[r]);
+}
+
 std::string bond_name(const Lattice& lat, std::size_t k) {
   return "bond " + std::to_string(k) + " (particles " + std::to_string(lat.bonds[k].i) + "-" + std::to_string(lat.bonds[k].j) + ")";
 }
@@ -343,11 +346,7 @@ std::string non_finite_state(const Lattice& lat, const std::vector<double>& u, c
   }
   for (const auto& [name, v] : {std::pair<const char*, const std::vector<double>*>{"sxx", &s.xx}, {"syy", &s.yy}, {"sxy", &s.xy}})
     if (std::size_t p = first_non_finite(*v); p < v->size()) return "field '" + std::string(name) + "' of particle " + std::to_string(p);
-  if (std::size_t q = first_non_finite(y); q < y.size()) {
-    std::size_t r = on_rate.size() - 1;
-    while (r > 0 && offset[r] > q) --r;
-    return "state of effect " + on_rate[r]->name() + ": " + on_rate[r]->state_entry(q - offset[r]);
-  }
+  if (std::size_t q = first_non_finite(y); q < y.size()) return "state of " + rate_state_entry(on_rate, offset, q, ": ");
   for (std::size_t k = 0; k < lat.bonds.size(); ++k) {
     const BeamBond& b = lat.bonds[k];
     if (!std::isfinite(b.rest_length)) return "rest length of " + bond_name(lat, k);
@@ -626,10 +625,8 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
         auto note_rejection = [&](double e) {
           ++rep.rejected;
           if (std::isfinite(e)) return;
-          const std::size_t q = first_non_finite(y);
-          std::size_t r = on_rate.size() - 1;
-          while (r > 0 && offset[r] > q) --r;
-          if (q < y.size()) last_rejection = "; the last rejected step went non-finite in effect " + on_rate[r]->name() + ", " + on_rate[r]->state_entry(q - offset[r]);
+          if (const std::size_t q = first_non_finite(y); q < y.size())
+            last_rejection = "; the last rejected step went non-finite in " + rate_state_entry(on_rate, offset, q, ", ");
         };
         for (;;) {
           if (dt < opt.min_step)

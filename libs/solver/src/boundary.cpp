@@ -240,4 +240,11 @@ void restrict_to(const DofMap& map, const std::vector<double>& r, std::vector<do
     if (map.index[d] >= 0) r_red[map.index[d]] += r[d];
 }
 
+std::vector<double> rotation_weights(const Lattice& lat, const DofMap& map) {
+  std::vector<double> w(std::size_t(map.reduced), 1.0);
+  for (std::size_t d = 2; d < 3 * lat.particles(); d += 3)
+    if (map.index[d] >= 0) w[std::size_t(map.index[d])] = 1.0 / lat.mean_radius;
+  return w;
+}
+
 }  // namespace tbc

@@ -24,7 +24,7 @@ ExplicitSolver::ExplicitSolver(const Lattice& lattice, DofMap map, ExplicitOptio
   check_rigid_body_modes(lat_, map_);
   const std::size_t nr = std::size_t(map_.reduced);
   mass_.assign(nr, 0.0);
-  rot_weight_.assign(nr, 1.0);
+  rot_weight_ = rotation_weights(lat_, map_);
   row_.assign(nr, 0.0);
   std::vector<double>& row = row_;
   const std::size_t particle_dofs = 3 * lat_.particles();
@@ -33,7 +33,6 @@ ExplicitSolver::ExplicitSolver(const Lattice& lattice, DofMap map, ExplicitOptio
     if (k < 0) continue;
     const std::size_t p = d / 3;
     mass_[k] += d % 3 == 2 ? lat_.inertia[p] : lat_.mass[p];
-    if (d % 3 == 2) rot_weight_[k] = 1.0 / lat_.mean_radius;
   }
   for (const MirrorLine& m : lat_.mirrors) {
     // A moving mirror line has no mass of its own; it moves with the edge it mirrors, so it gets

@@ -15,24 +15,13 @@
 #include "tbc/core/errors.hpp"
 #include "tbc/io/checkpoint_io.hpp"
 #include "tbc/io/results_io.hpp"
+#include "io_test_util.hpp"
 
 namespace {
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("tbc_checkpoint_io_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d / name;
-}
-
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "no error";
-}
+fs::path scratch(const std::string& name) { return tbc::test::scratch("tbc_checkpoint_io", name); }
+using tbc::test::message_of;
 
 TEST(CheckpointIo, RoundTripIsBitExact) {
   tbc::Archive a;

@@ -10,25 +10,14 @@
 #include "tbc/core/errors.hpp"
 #include "tbc/io/h5.hpp"
 #include "tbc/io/results_io.hpp"
+#include "io_test_util.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path scratch(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("tbc_results_io_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d / name;
-}
-
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "no error";
-}
+fs::path scratch(const std::string& name) { return tbc::test::scratch("tbc_results_io", name); }
+using tbc::test::message_of;
 
 tbc::ResultsParticles three() {
   return {{0.0, 1e-6, 2e-6}, {0.0, 0.5e-6, 1e-6}, {0.5e-6, 0.6e-6, 0.7e-6}, {1, 2, 3}};

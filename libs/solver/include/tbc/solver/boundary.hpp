@@ -66,5 +66,8 @@ std::vector<double> external_forces(const Lattice& lat, const std::vector<Load>&
 void expand(const DofMap& map, const std::vector<double>& u_red, double factor, std::vector<double>& u);
 /// Reduced vector r_red = T^T r (coupled DOFs summed, prescribed dropped).
 void restrict_to(const DofMap& map, const std::vector<double>& r, std::vector<double>& r_red);
+/// Weights of a residual norm per reduced unknown: 1 / mean radius for a particle's rotation, 1
+/// otherwise, so that moments and forces enter one norm (as dynamic relaxation measures it).
+std::vector<double> rotation_weights(const Lattice& lat, const DofMap& map);
 
 }  // namespace tbc
