@@ -72,6 +72,7 @@ ExplicitSolver::ExplicitSolver(const Lattice& lattice, DofMap map, ExplicitOptio
   std::vector<std::uint32_t> next(red_start_.begin(), red_start_.end() - 1);
   for (std::size_t d = 0; d < map_.index.size(); ++d)
     if (map_.index[d] >= 0) red_dofs_[next[std::size_t(map_.index[d])]++] = std::uint32_t(d);
+  one_dof_each_ = red_start_[nr] == nr;  // no coupled set: unknown k is full DOF red_dofs_[k]
 }
 
 namespace {
@@ -102,16 +103,28 @@ void ExplicitSolver::restrict_kick_drift(const std::vector<double>& f_ext, bool 
   double* ur = u_red_.data();
   double* uf = u_.data();
   const double dt = dt_, half_dt = 0.5 * dt_;
+  // The same operations in both branches; the first skips the group offsets when every unknown
+  // is one DOF (no coupled set), which the loop is bound by.
+  auto update = [&](std::size_t k, double s) {
+    if (kick) v[k] += half_dt * s * im[k];
+    if (drift) v[k] += half_dt * s * im[k], ur[k] += dt * v[k];
+  };
+  if (one_dof_each_) {
+#pragma omp parallel for schedule(static) if (nr >= kParallelDofs)
+    for (std::size_t k = 0; k < nr; ++k) {
+      const std::uint32_t d = dofs[k];
+      update(k, 0.0 + (fi[d] + fe[d]));
+      if (drift) uf[d] = ur[k];
+    }
+    return;
+  }
 #pragma omp parallel for schedule(static) if (nr >= kParallelDofs)
   for (std::size_t k = 0; k < nr; ++k) {
     double s = 0.0;
     for (std::uint32_t q = start[k]; q < start[k + 1]; ++q) s += fi[dofs[q]] + fe[dofs[q]];
-    if (kick) v[k] += half_dt * s * im[k];
-    if (drift) {
-      v[k] += half_dt * s * im[k];
-      ur[k] += dt * v[k];
+    update(k, s);
+    if (drift)
       for (std::uint32_t q = start[k]; q < start[k + 1]; ++q) uf[dofs[q]] = ur[k];
-    }
   }
 }
 
@@ -150,11 +163,13 @@ void ExplicitSolver::set_displacement(const std::vector<double>& u_full) {
     if (map_.index[d] >= 0) u_red_[map_.index[d]] = u_full[d];
   std::fill(v_red_.begin(), v_red_.end(), 0.0);
   u_ = u_full;
+  forces_current_ = false;
 }
 
 RelaxResult ExplicitSolver::relax(const std::vector<double>& f_ext, double factor,
                                   const std::function<void(std::int64_t, double)>& progress) {
   const std::size_t nr = u_red_.size();
+  forces_current_ = false;
   // Reference force: the external forces plus the reactions that prescribed DOFs need (the
   // internal force at the first evaluation on the prescribed DOFs), so that pure displacement
   // loading has a scale too.
@@ -200,7 +215,9 @@ RelaxResult ExplicitSolver::relax(const std::vector<double>& f_ext, double facto
       const std::size_t k1 = std::min(nr, (bl + 1) * kBlock);
       for (std::size_t k = bl * kBlock; k < k1; ++k) {
         double s = 0.0;
-        for (std::uint32_t q = start[k]; q < start[k + 1]; ++q) s += fi[dofs[q]] + fe[dofs[q]];
+        if (one_dof_each_) s += fi[dofs[k]] + fe[dofs[k]];
+        else
+          for (std::uint32_t q = start[k]; q < start[k + 1]; ++q) s += fi[dofs[q]] + fe[dofs[q]];
         if (rayleigh) {
           num += -du[k] * (s - r[k]);
           den += du[k] * m_dr[k] * du[k];
@@ -228,7 +245,9 @@ RelaxResult ExplicitSolver::relax(const std::vector<double>& f_ext, double facto
       v[k] = a * v[k] + b * r[k] * inv_m_dr[k];
       du[k] = dt * v[k];
       ur[k] += du[k];
-      for (std::uint32_t q = start[k]; q < start[k + 1]; ++q) uf[dofs[q]] = ur[k];  // expand
+      if (one_dof_each_) uf[dofs[k]] = ur[k];  // expand
+      else
+        for (std::uint32_t q = start[k]; q < start[k + 1]; ++q) uf[dofs[q]] = ur[k];
     }
     internal_forces(lat_, u_, opt_.kinematics, fint_);
     // omega_0^2 = du.(K du) / du.M du, K du = -(r_new - r_prev)
@@ -252,12 +271,17 @@ void ExplicitSolver::step(const std::vector<double>& f_ext, double factor, std::
   const std::uint32_t* start = red_start_.data();
   const std::uint32_t* dofs = red_dofs_.data();
   const double* ur = u_red_.data();
-  expand_prescribed(factor);
-  double* uf = u_.data();
+  // The forces of the last call's final state serve this call's first kick when nothing has
+  // moved since (same load factor, no set_displacement or relax): a run of step() calls is then
+  // one velocity-Verlet trajectory with one force pass a step.
+  if (!(forces_current_ && factor == forces_factor_)) {
+    expand_prescribed(factor);
+    double* uf = u_.data();
 #pragma omp parallel for schedule(static) if (nr >= kParallelDofs)
-  for (std::size_t k = 0; k < nr; ++k)
-    for (std::uint32_t q = start[k]; q < start[k + 1]; ++q) uf[dofs[q]] = ur[k];
-  internal_forces(lat_, u_, opt_.kinematics, fint_);
+    for (std::size_t k = 0; k < nr; ++k)
+      for (std::uint32_t q = start[k]; q < start[k + 1]; ++q) uf[dofs[q]] = ur[k];
+    internal_forces(lat_, u_, opt_.kinematics, fint_);
+  }
   // kick-drift-kick velocity Verlet; a step's closing kick and the next one's opening kick and
   // drift in one pass
   for (std::int64_t n = 0; n < nsteps; ++n) {
@@ -265,6 +289,7 @@ void ExplicitSolver::step(const std::vector<double>& f_ext, double factor, std::
     internal_forces(lat_, u_, opt_.kinematics, fint_);
   }
   restrict_kick_drift(f_ext, nsteps > 0, false);
+  forces_current_ = true, forces_factor_ = factor;
 }
 
 double ExplicitSolver::total_energy(const std::vector<double>& f_ext) const {

@@ -175,5 +175,10 @@ TEST(Explicit, StepIsPlainVelocityVerlet) {
   EXPECT_GT(umax, 0.0);
   ASSERT_EQ(u.size(), ex.displacement().size());
   EXPECT_EQ(std::memcmp(u.data(), ex.displacement().data(), u.size() * sizeof(double)), 0);
+  // Four calls of 10 steps continue one trajectory (the forces of a call's last state open the
+  // next call): the same bits as one call of 40.
+  tbc::ExplicitSolver split(pr.lat, map, o);
+  for (int c = 0; c < 4; ++c) split.step(pr.f, 1.0, kSteps / 4);
+  EXPECT_EQ(std::memcmp(u.data(), split.displacement().data(), u.size() * sizeof(double)), 0);
 }
 }  // namespace

@@ -48,7 +48,9 @@ class ExplicitSolver {
   /// progress(step, residual) is called every few thousand steps when given.
   RelaxResult relax(const std::vector<double>& f_ext, double factor = 1.0,
                     const std::function<void(std::int64_t, double)>& progress = {});
-  /// Plain (undamped unless options.damping) dynamics: n steps.
+  /// Plain (undamped unless options.damping) dynamics: n steps. Successive calls continue one
+  /// trajectory; the lattice must not change over the solver's life (its masses and stiffness
+  /// bounds are taken at construction).
   void step(const std::vector<double>& f_ext, double factor, std::int64_t n);
   /// Kinetic + elastic energy minus the work potential of constant f_ext (conserved when undamped).
   double total_energy(const std::vector<double>& f_ext) const;
@@ -66,6 +68,9 @@ class ExplicitSolver {
   // The full DOFs of each reduced unknown, ascending (CSR): the fused loops restrict and expand
   // with them, adding in the order of restrict_to (the same bits for any thread count).
   std::vector<std::uint32_t> red_start_, red_dofs_;
+  bool one_dof_each_ = false;    // red_start_[k] == k: each unknown is one full DOF
+  bool forces_current_ = false;  // fint_ is the internal force of u_ (at forces_factor_)
+  double forces_factor_ = 0;
   std::vector<double> fint_, r_red_, du_;  // scratch of step / relax, kept between calls
   void expand_prescribed(double factor);
   void restrict_kick_drift(const std::vector<double>& f_ext, bool kick, bool drift);
