@@ -5,6 +5,7 @@
 #include "tbc/lattice/lattice.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -197,9 +198,11 @@ std::uint64_t mix64(std::uint64_t x) {  // splitmix64's finaliser
 }
 /// A bond's share of the topology fingerprint (ends, mirror line, position in the list); summed
 /// over the bonds, so any partition gives the same sum.
+/// The reference direction's bits are part of it: the gather keeps cos/sin of angle0.
 inline std::uint64_t bond_hash(std::size_t k, const BeamBond& b) {
   const std::uint64_t e = (std::uint64_t(std::uint32_t(b.i)) << 32 | std::uint32_t(b.j)) + 0x9e3779b97f4a7c15ULL;
-  return (e * (2 * std::uint64_t(k) + 1)) ^ (std::uint64_t(std::uint8_t(b.mirror)) << 48) ^ (e >> 29);
+  const std::uint64_t a = std::bit_cast<std::uint64_t>(b.angle0) * 0xd6e8feb86659fd93ULL;
+  return (e * (2 * std::uint64_t(k) + 1)) ^ (std::uint64_t(std::uint8_t(b.mirror)) << 48) ^ (e >> 29) ^ a;
 }
 
 /// Which bond ends act on each particle, in bond order, and the first and last bond of each
@@ -215,6 +218,9 @@ struct Gather {
     std::int64_t dof;
   };
   std::vector<LineTerm> line_terms;  ///< moving mirror lines: f[dof] += 2 f_j[axis], bond order
+  /// cos / sin of each bond's angle0, as beam_forces_linear computes them (the linear kernel's
+  /// sincos was most of its cost)
+  std::vector<double> cos0, sin0;
 };
 
 std::uint64_t topology_hash(const Lattice& lat, std::uint64_t bond_sum) {
@@ -249,6 +255,8 @@ void build_gather(const Lattice& lat, std::uint64_t hash, Gather& g) {
     }
     g.entry[next[std::size_t(b.j)]++] = std::uint32_t(k << 2) | kind;
   }
+  g.cos0.resize(nb), g.sin0.resize(nb);
+  for (std::size_t k = 0; k < nb; ++k) g.cos0[k] = std::cos(lat.bonds[k].angle0), g.sin0[k] = std::sin(lat.bonds[k].angle0);
   g.first.assign(np, 1);
   g.last.assign(np, 0);
   for (std::size_t p = 0; p < np; ++p)
@@ -298,7 +306,7 @@ constexpr std::size_t kParallelBonds = 32768;
 constexpr std::size_t kChunk = 128;
 struct CorotChunk {
   alignas(64) double dx[kChunk], dy[kChunk], ti[kChunk], tj[kChunk], r0x[kChunk], r0y[kChunk], L0[kChunk],
-      et[kChunk], rl[kChunk], ea[kChunk], EA[kChunk], EI[kChunk], fast[kChunk];
+      et[kChunk], rl[kChunk], ea[kChunk], EA[kChunk], EI[kChunk], fast[kChunk], cs[kChunk], sn[kChunk];
   alignas(64) double o0[kChunk], o1[kChunk], o2[kChunk], o3[kChunk], ok[kChunk];
 };
 
@@ -338,21 +346,51 @@ TBC_SIMD_CLONES void corot_chunk_math(CorotChunk& c, std::size_t n) {
   }
 }
 
+// The linear kernel over a chunk: beam_forces_linear and local_to_global (beam_bond.cpp), the same
+// operations in the same order, so the same bits; inputs as gathered by chunk_forces.
+TBC_SIMD_CLONES void linear_chunk_math(CorotChunk& c, std::size_t n) {
+  for (std::size_t q = 0; q < n; ++q) {
+    const double cs = c.cs[q], sn = c.sn[q], L0 = c.L0[q];
+    const double dx = c.dx[q], dy = c.dy[q];
+    const double du = cs * dx + sn * dy - (c.rl[q] + c.ea[q] - L0);
+    const double dv = -sn * dx + cs * dy - c.et[q];
+    const double chord = dv / L0;
+    const double t1 = c.ti[q] - chord, t2 = c.tj[q] - chord;
+    const double ka = c.EA[q] / L0, kb = c.EI[q] / L0;
+    const double N = ka * du;
+    const double M1 = kb * (4.0 * t1 + 2.0 * t2);
+    const double M2 = kb * (2.0 * t1 + 4.0 * t2);
+    const double V = (M1 + M2) / L0;
+    c.o0[q] = -N * cs - V * sn, c.o1[q] = -N * sn + V * cs, c.o2[q] = M1, c.o3[q] = M2;
+  }
+}
+
 /// Bonds [c0, c0 + n) into c.o0..o3 (f_jx, f_jy, M1, M2); the topology hash and the first
 /// non-finite bond on the way.
 template <Kinematics kKin>
-void chunk_forces(const Lattice& lat, const std::vector<double>& uv, std::size_t c0, std::size_t n, CorotChunk& c,
-                  std::uint64_t& hash, std::size_t& bad) {
+void chunk_forces(const Lattice& lat, const Gather& g, const std::vector<double>& uv, std::size_t c0, std::size_t n,
+                  CorotChunk& c, std::uint64_t& hash, std::size_t& bad) {
   const BeamBond* bonds = lat.bonds.data();
   const double* u = uv.data();
   if constexpr (kKin == Kinematics::kLinear) {
     for (std::size_t q = 0; q < n; ++q) {
       const BeamBond& b = bonds[c0 + q];
       hash += bond_hash(c0 + q, b);
-      double o[4];
-      bond_force<Kinematics::kLinear>(lat, b, u, uv, o);
-      c.o0[q] = o[0], c.o1[q] = o[1], c.o2[q] = o[2], c.o3[q] = o[3];
-      if (!std::isfinite(o[0] + o[1] + o[2] + o[3])) bad = std::min(bad, c0 + q);
+      const std::size_t i = std::size_t(b.i), j = std::size_t(b.j);
+      c.dx[q] = u[3 * j] - u[3 * i], c.dy[q] = u[3 * j + 1] - u[3 * i + 1];
+      c.ti[q] = u[3 * i + 2], c.tj[q] = u[3 * j + 2];
+      c.cs[q] = g.cos0[c0 + q], c.sn[q] = g.sin0[c0 + q];
+      c.L0[q] = b.length0, c.et[q] = b.eigen_transverse, c.rl[q] = b.rest_length, c.ea[q] = b.eigen_axial;
+      c.EA[q] = b.section.E * b.section.A, c.EI[q] = b.section.E * b.section.I;
+    }
+    linear_chunk_math(c, n);
+    for (std::size_t q = 0; q < n; ++q) {
+      if (bonds[c0 + q].mirror >= 0) {  // the image end: the general path
+        double o[4];
+        bond_force<Kinematics::kLinear>(lat, bonds[c0 + q], u, uv, o);
+        c.o0[q] = o[0], c.o1[q] = o[1], c.o2[q] = o[2], c.o3[q] = o[3];
+      }
+      if (!std::isfinite(c.o0[q] + c.o1[q] + c.o2[q] + c.o3[q])) bad = std::min(bad, c0 + q);
     }
   } else {
     const double* x0 = lat.x0.data();
@@ -427,7 +465,7 @@ std::uint64_t fused_pass(const Lattice& lat, const std::vector<double>& u, const
     CorotChunk c;
     for (std::size_t c0 = k0; c0 < k1; c0 += kChunk) {
       const std::size_t n = std::min(kChunk, k1 - c0);
-      chunk_forces<kKin>(lat, u, c0, n, c, hash_sum, bad_k);
+      chunk_forces<kKin>(lat, g, u, c0, n, c, hash_sum, bad_k);
       for (std::size_t q = 0; q < n; ++q) {
         const std::size_t k = c0 + q;
         const BeamBond& b = bonds[k];

@@ -197,6 +197,11 @@ TEST(InternalForces, TopologyChangeIsSeen) {
   std::swap(c.lat.bonds[10].length0, c.lat.bonds[2000].length0);
   tbc::internal_forces(c.lat, c.u, tbc::Kinematics::kLinear, f);
   EXPECT_TRUE(same_bits(f, serial_scatter(c.lat, c.u, tbc::Kinematics::kLinear)));
+  // The linear kernel keeps cos/sin of the reference directions with the gather: a turned
+  // reference direction (same ends) must be seen too.
+  c.lat.bonds[77].angle0 += 0.3;
+  tbc::internal_forces(c.lat, c.u, tbc::Kinematics::kLinear, f);
+  EXPECT_TRUE(same_bits(f, serial_scatter(c.lat, c.u, tbc::Kinematics::kLinear)));
 }
 
 }  // namespace
