@@ -210,6 +210,9 @@ CreepCaseResult tensile_creep(const std::string& load_kind, double n, const Cree
   TimeLoopOptions to;
   to.output_times = output_times(kHours10, opt.outputs);
   to.tolerance = opt.tolerance;
+  to.equilibrium = opt.equilibrium;
+  to.relaxation_tolerance = opt.relaxation_tolerance;
+  to.integrator = opt.integrator;
   to.on_output = [&](const TimeLoopFrame& f) {
     const double a = force(f.time);
     std::vector<double> uc(f.u->size());
@@ -287,6 +290,9 @@ CreepCaseResult shear_creep(const CreepCaseOptions& opt) {
   TimeLoopOptions to;
   to.output_times = output_times(kHours10, opt.outputs);
   to.tolerance = opt.tolerance;
+  to.equilibrium = opt.equilibrium;
+  to.relaxation_tolerance = opt.relaxation_tolerance;
+  to.integrator = opt.integrator;
   to.on_output = [&](const TimeLoopFrame& f) {
     std::vector<double> uc(f.u->size());
     for (std::size_t d = 0; d < uc.size(); ++d) uc[d] = (*f.u)[d] - u_el[d];
@@ -339,6 +345,9 @@ CreepCaseResult stress_relaxation(const CreepCaseOptions& opt) {
   to.output_times = output_times(t_end, opt.outputs);
   to.output_times.insert(to.output_times.begin(), 0.0);
   to.tolerance = opt.tolerance;
+  to.equilibrium = opt.equilibrium;
+  to.relaxation_tolerance = opt.relaxation_tolerance;
+  to.integrator = opt.integrator;
   to.on_output = [&](const TimeLoopFrame& f) {
     const AverageStress a = average_stress(lat, *f.stress, gauge_ids);
     if (f.time == 0) {

@@ -31,6 +31,11 @@ struct CreepCaseOptions {
   /// each particle's share of the edge); false: equal shares (external_forces).
   bool load_by_diameter = false;
   std::string boundary_stress = "zhou";  ///< norton_creep boundary_stress (zhou | love_weber)
+  /// Equilibrium of each increment: implicit (factorised) or dynamic relaxation (the explicit
+  /// route of simulate), relaxed to relaxation_tolerance (TimeLoopOptions).
+  EquilibriumRoute equilibrium = EquilibriumRoute::kImplicit;
+  double relaxation_tolerance = 1e-8;
+  CreepIntegrator integrator = CreepIntegrator::kRungeKuttaChebyshev;
 };
 
 struct CreepCaseResult {

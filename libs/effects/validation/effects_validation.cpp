@@ -46,6 +46,7 @@ json to_json(const tbc::validation::CreepCaseResult& r) {
   j["creep_steps"] = r.report.steps;
   j["rejected_steps"] = r.report.rejected;
   j["solves"] = r.report.solves;
+  j["relaxation_steps"] = r.report.relaxation_steps;
   j["smallest_step"] = r.report.smallest_step;
   j["largest_step"] = r.report.largest_step;
   j["interval_steps"] = r.report.interval_steps;
@@ -57,13 +58,19 @@ json to_json(const tbc::validation::CreepCaseResult& r) {
 
 /// effects_validation study CASE [particles=N] [seed=S] [edges=walls|cut] [tolerance=T] [outputs=K]
 ///                            [load=equal|diameter] [boundary_stress=zhou|love_weber]
+///                            [route=implicit|explicit] [relaxation_tolerance=R] [integrator=rkc|heun]
+///                            [json=OUT.json]
 /// CASE: constant|linear|cyclic|n3|n5|shear|relaxation. One line of figures on stdout (the
-/// convergence and seed studies of docs/effects.md).
+/// convergence and seed studies of docs/effects.md); json= also writes the case's JSON as in
+/// `creep` (the accuracy study, pipelines/studies/accuracy). route=explicit relaxes each increment
+/// by dynamic relaxation (tbc::EquilibriumRoute::kDynamicRelaxation) to relaxation_tolerance.
 int study(int argc, char** argv) {
   using namespace tbc::validation;
   if (argc < 3) throw tbc::InputError("usage: effects_validation study CASE [key=value ...]");
-  const std::string c = argv[2];
+  std::string c = argv[2];
+  if (c.rfind("tensile_", 0) == 0) c = c.substr(8);  // the creep JSON's names serve too
   CreepCaseOptions o;
+  std::string json_out;
   for (int k = 3; k < argc; ++k) {
     const std::string a = argv[k];
     const auto eq = a.find('=');
@@ -76,6 +83,12 @@ int study(int argc, char** argv) {
     else if (key == "outputs") o.outputs = std::stoi(v);
     else if (key == "load") o.load_by_diameter = v == "diameter";
     else if (key == "boundary_stress") o.boundary_stress = v;
+    else if (key == "route" && (v == "implicit" || v == "explicit"))
+      o.equilibrium = v == "explicit" ? tbc::EquilibriumRoute::kDynamicRelaxation : tbc::EquilibriumRoute::kImplicit;
+    else if (key == "relaxation_tolerance") o.relaxation_tolerance = std::stod(v);
+    else if (key == "integrator" && (v == "rkc" || v == "heun"))
+      o.integrator = v == "heun" ? tbc::CreepIntegrator::kHeun : tbc::CreepIntegrator::kRungeKuttaChebyshev;
+    else if (key == "json") json_out = v;
     else throw tbc::InputError("study: unknown key '" + key + "'");
   }
   CreepCaseResult r;
@@ -85,6 +98,17 @@ int study(int argc, char** argv) {
   else if (c == "shear") r = shear_creep(o);
   else if (c == "relaxation") r = stress_relaxation(o);
   else throw tbc::InputError("study: unknown case '" + c + "'");
+  if (!json_out.empty()) {
+    json j = to_json(r);
+    j["case"] = c;
+    j["seed"] = o.seed;
+    j["tolerance"] = o.tolerance;
+    j["route"] = o.equilibrium == tbc::EquilibriumRoute::kDynamicRelaxation ? "explicit" : "implicit";
+    j["relaxation_tolerance"] = o.relaxation_tolerance;
+    j["integrator"] = o.integrator == tbc::CreepIntegrator::kHeun ? "heun" : "rkc";
+    std::ofstream f(json_out);
+    if (!(f << j.dump(2) << "\n")) throw tbc::IoError("study: cannot write " + json_out);
+  }
   const std::size_t e = r.stress_xx.empty() ? 0 : r.stress_xx.size() - 1;
   std::printf("%s N=%zu seed=%llu x %.4f y %.4f disp_x %.4f disp_y %.4f edge %.4f | gauge sxx/sigma %.5f syy/sigma %.5f sxy/sigma %.5f "
               "cov %.4f body sxx/sigma %.5f syy/sigma %.5f | steps %zu %.1f s\n",
