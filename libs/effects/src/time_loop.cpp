@@ -316,6 +316,61 @@ void restore_lattice(Lattice& lat, const Archive& a) {
   for (std::size_t p = 0; p < layer.size(); ++p) lat.layer[p] = std::uint8_t(layer[p]);
 }
 
+/// The context's own state: half-beam references, creep_ezz, clock and flags (each save_* below
+/// is followed by its restore_*, entry for entry).
+void save_context(const EffectContext& ctx, const Lattice& lat, Archive& a) {
+  if (!ctx.half_reference.empty()) {
+    std::vector<double> h(2 * lat.bonds.size());
+    for (std::size_t k = 0; k < lat.bonds.size(); ++k) h[2 * k] = ctx.half_reference[k][0], h[2 * k + 1] = ctx.half_reference[k][1];
+    a.put("context/half_reference", std::move(h));
+  }
+  if (!ctx.creep_ezz.empty()) a.put("context/creep_ezz", ctx.creep_ezz);
+  a.put("context/clock", {ctx.time, ctx.temperature});
+  a.put_ints("context/flags", {ctx.sections_changed, ctx.geometry_changed});
+}
+
+void restore_context(EffectContext& ctx, const Lattice& lat, const Archive& a) {
+  if (!ctx.half_reference.empty()) {
+    const auto& h = a.reals("context/half_reference", 2 * lat.bonds.size());
+    for (std::size_t k = 0; k < lat.bonds.size(); ++k) ctx.half_reference[k] = {h[2 * k], h[2 * k + 1]};
+  }
+  if (!ctx.creep_ezz.empty()) ctx.creep_ezz = a.reals("context/creep_ezz", lat.particles());
+  const auto& c = a.reals("context/clock", 2);
+  ctx.time = c[0], ctx.temperature = c[1];
+  const auto& fl = a.ints("context/flags");
+  if (fl.size() != 2) throw IoError(a.source + ": context/flags: expected 2 values");
+  ctx.sections_changed = fl[0] != 0, ctx.geometry_changed = fl[1] != 0;
+}
+
+/// The report so far: counts, the step history, the extremes and the notes.
+void save_report(const TimeLoopReport& rep, Archive& a) {
+  a.put_ints("report/counts", {std::int64_t(rep.steps), std::int64_t(rep.rejected), std::int64_t(rep.solves),
+                               std::int64_t(rep.factorisations), std::int64_t(rep.refinement_iterations), std::int64_t(rep.stages),
+                               std::int64_t(rep.relaxation_steps)});
+  a.put("report/step_end", rep.step_end);
+  a.put("report/step_size", rep.step_size);
+  a.put_ints("report/interval_steps", std::vector<std::int64_t>(rep.interval_steps.begin(), rep.interval_steps.end()));
+  a.put("report/extremes", {rep.smallest_step, rep.largest_step});
+  std::string notes;
+  for (const auto& n : rep.notes) notes += n + "\n";
+  a.put_text("report/notes", notes);
+}
+
+void restore_report(TimeLoopReport& rep, const Archive& a) {
+  const auto& ri = a.ints("report/counts");
+  if (ri.size() != 7) throw IoError(a.source + ": report/counts: expected 7 values");
+  rep.steps = std::size_t(ri[0]), rep.rejected = std::size_t(ri[1]), rep.solves = std::size_t(ri[2]);
+  rep.factorisations = std::size_t(ri[3]), rep.refinement_iterations = std::size_t(ri[4]), rep.stages = std::size_t(ri[5]);
+  rep.relaxation_steps = std::size_t(ri[6]);
+  rep.step_end = a.reals("report/step_end");
+  rep.step_size = a.reals("report/step_size");
+  for (auto v : a.ints("report/interval_steps")) rep.interval_steps.push_back(std::size_t(v));
+  const auto& ex = a.reals("report/extremes", 2);
+  rep.smallest_step = ex[0], rep.largest_step = ex[1];
+  std::istringstream notes(a.text("report/notes"));
+  for (std::string line; std::getline(notes, line);) rep.notes.push_back(line);
+}
+
 /// First non-finite entry of v, or v.size().
 std::size_t first_non_finite(const std::vector<double>& v) {
   for (std::size_t k = 0; k < v.size(); ++k)
@@ -421,34 +476,14 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
     // Effects first (set_state may touch the bonds), then the lattice and the context as saved.
     for (std::size_t k = 0; k < effects.size(); ++k) effects[k]->restore(ctx, *rs, effect_prefix(k));
     restore_lattice(lat, *rs);
-    if (!ctx.half_reference.empty()) {
-      const auto& h = rs->reals("context/half_reference", 2 * lat.bonds.size());
-      for (std::size_t k = 0; k < lat.bonds.size(); ++k) ctx.half_reference[k] = {h[2 * k], h[2 * k + 1]};
-    }
-    if (!ctx.creep_ezz.empty()) ctx.creep_ezz = rs->reals("context/creep_ezz", lat.particles());
-    const auto& c = rs->reals("context/clock", 2);
-    ctx.time = c[0], ctx.temperature = c[1];
-    const auto& fl = rs->ints("context/flags");
-    if (fl.size() != 2) throw IoError(rs->source + ": context/flags: expected 2 values");
-    ctx.sections_changed = fl[0] != 0, ctx.geometry_changed = fl[1] != 0;
+    restore_context(ctx, lat, *rs);
     const auto& st = rs->reals("loop/state", 5);
     t = st[0], dt_try = st[1], h_min = st[2], h_max = st[3], wall_before = st[4];
     const auto& ls = rs->ints("loop/position");
     if (ls.size() != 2 || ls[0] < 0 || std::size_t(ls[0]) > opt.output_times.size())
       throw IoError(rs->source + ": loop/position: not a position of this run's output times");
     next_out = std::size_t(ls[0]), steps_here = std::size_t(ls[1]);
-    const auto& ri = rs->ints("report/counts");
-    if (ri.size() != 7) throw IoError(rs->source + ": report/counts: expected 7 values");
-    rep.steps = std::size_t(ri[0]), rep.rejected = std::size_t(ri[1]), rep.solves = std::size_t(ri[2]);
-    rep.factorisations = std::size_t(ri[3]), rep.refinement_iterations = std::size_t(ri[4]), rep.stages = std::size_t(ri[5]);
-    rep.relaxation_steps = std::size_t(ri[6]);
-    rep.step_end = rs->reals("report/step_end");
-    rep.step_size = rs->reals("report/step_size");
-    for (auto v : rs->ints("report/interval_steps")) rep.interval_steps.push_back(std::size_t(v));
-    const auto& ex = rs->reals("report/extremes", 2);
-    rep.smallest_step = ex[0], rep.largest_step = ex[1];
-    std::istringstream notes(rs->text("report/notes"));
-    for (std::string line; std::getline(notes, line);) rep.notes.push_back(line);
+    restore_report(rep, *rs);
     std::vector<BeamSection> factored = Equilibrium::factored_sections(*rs, lat.bonds.size());
     eq_ptr = std::make_unique<Equilibrium>(lat, map, load, ctx, opt, rep, &factored);
     eq_ptr->restore(*rs);
@@ -563,27 +598,11 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
     Archive a;
     for (std::size_t k = 0; k < effects.size(); ++k) effects[k]->save(a, effect_prefix(k));
     save_lattice(lat, a);
-    if (!ctx.half_reference.empty()) {
-      std::vector<double> h(2 * lat.bonds.size());
-      for (std::size_t k = 0; k < lat.bonds.size(); ++k) h[2 * k] = ctx.half_reference[k][0], h[2 * k + 1] = ctx.half_reference[k][1];
-      a.put("context/half_reference", std::move(h));
-    }
-    if (!ctx.creep_ezz.empty()) a.put("context/creep_ezz", ctx.creep_ezz);
-    a.put("context/clock", {ctx.time, ctx.temperature});
-    a.put_ints("context/flags", {ctx.sections_changed, ctx.geometry_changed});
+    save_context(ctx, lat, a);
     eq.save(a);
     a.put("loop/state", {t, dt_try, h_min, h_max, wall_before + clock.seconds()});
     a.put_ints("loop/position", {std::int64_t(next_out), std::int64_t(steps_here)});
-    a.put_ints("report/counts", {std::int64_t(rep.steps), std::int64_t(rep.rejected), std::int64_t(rep.solves),
-                                 std::int64_t(rep.factorisations), std::int64_t(rep.refinement_iterations), std::int64_t(rep.stages),
-                                 std::int64_t(rep.relaxation_steps)});
-    a.put("report/step_end", rep.step_end);
-    a.put("report/step_size", rep.step_size);
-    a.put_ints("report/interval_steps", std::vector<std::int64_t>(rep.interval_steps.begin(), rep.interval_steps.end()));
-    a.put("report/extremes", {rep.smallest_step, rep.largest_step});
-    std::string notes;
-    for (const auto& n : rep.notes) notes += n + "\n";
-    a.put_text("report/notes", notes);
+    save_report(rep, a);
     opt.on_checkpoint(a);
   };
 
