@@ -15,7 +15,7 @@
 #include "tbc/core/errors.hpp"
 #include "tbc/io/checkpoint_io.hpp"
 #include "tbc/io/results_io.hpp"
-#include "io_test_util.hpp"
+#include "../test_support.hpp"
 
 namespace {
 namespace fs = std::filesystem;

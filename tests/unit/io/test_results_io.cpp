@@ -10,7 +10,7 @@
 #include "tbc/core/errors.hpp"
 #include "tbc/io/h5.hpp"
 #include "tbc/io/results_io.hpp"
-#include "io_test_util.hpp"
+#include "../test_support.hpp"
 
 namespace {
 

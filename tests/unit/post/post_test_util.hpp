@@ -8,24 +8,13 @@
 #include <functional>
 #include <string>
 
+#include "../test_support.hpp"
 #include "tbc/io/results_io.hpp"
 
 namespace tbc::post::test {
 
-inline std::filesystem::path scratch(const std::string& name) {
-  auto d = std::filesystem::temp_directory_path() / ("tbc_post_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(d);
-  return d / name;
-}
-
-inline std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "no error";
-}
+inline std::filesystem::path scratch(const std::string& name) { return tbc::test::scratch("tbc_post_test", name); }
+using tbc::test::message_of;
 
 /// A grid of nx x ny discs (spacing 1 um, radius 0.5 um, origin at 0.5 um) in three layers by
 /// row thirds (BC, TGO, TC); frames at the given times, with temperature 25 + t / 300 * 1075

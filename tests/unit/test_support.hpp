@@ -1,5 +1,5 @@
-// Shared helpers of the io tests: a scratch folder per test program and process, and the message
-// of the exception a call throws.
+// Shared helpers of the unit tests: a scratch folder per test program and process, and the
+// message of the exception a call throws.
 #pragma once
 #include <unistd.h>
 
