@@ -11,7 +11,7 @@
 //
 // Usage:
 //   sem2mesh IMAGE [--pixel-size P] -o labels.png [--crop X,Y,W,H] [--orientation bottom|top|left|right]
-//            [--min-pore-area N] [--classes K] [-q]
+//            [--min-pore-area N] [--classes K] [--param NAME=VALUE]... [-q]
 //
 // Sample runs:
 //   sem2mesh data/sem/synthetic_tbc.png --pixel-size 5e-8 -o labels.png
@@ -25,6 +25,7 @@
 #include "tbc/core/errors.hpp"
 #include "tbc/core/log.hpp"
 #include "tbc/image/pixel_size.hpp"
+#include "tbc/image/sem_accuracy.hpp"
 #include "tbc/image/sem_report.hpp"
 #include "tbc/image/sem_segment.hpp"
 
@@ -34,6 +35,7 @@ struct Args {
   std::string image, output, crop, orientation = "bottom";
   std::optional<double> pixel_size;
   int min_pore_area = 9, classes = 4;
+  std::vector<std::string> params;
   bool quiet = false;
 };
 
@@ -59,6 +61,7 @@ int sem2mesh_main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--min-pore-area", a.min_pore_area, "smallest pore kept [px]")->capture_default_str();
   app.add_option("--classes", a.classes, "multi-level Otsu classes")->capture_default_str();
+  app.add_option("--param", a.params, "NAME=VALUE: override a segmentation constant (for studies; sem_eval --help lists them)");
   app.add_flag("-q,--quiet", a.quiet, "no progress messages");
   try {
     app.parse(argc, argv);
@@ -72,6 +75,8 @@ int sem2mesh_main(int argc, char** argv) {
     throw tbc::InputError("--pixel-size " + std::to_string(*a.pixel_size) + ": expected a positive length in metres");
   if (a.min_pore_area < 1) throw tbc::InputError("--min-pore-area " + std::to_string(a.min_pore_area) + ": expected at least 1 pixel");
   if (a.classes < 3 || a.classes > 8) throw tbc::InputError("--classes " + std::to_string(a.classes) + ": expected 3..8");
+  tbc::SegmentOptions opt;
+  for (const auto& p : a.params) tbc::set_segment_param_text(opt, p);
   const tbc::Orientation orient = tbc::parse_orientation(a.orientation);
   std::optional<cv::Rect> crop;
   if (!a.crop.empty()) crop = parse_crop(a.crop);
@@ -94,7 +99,6 @@ int sem2mesh_main(int argc, char** argv) {
     pixel_source = found.source;
     tbc::log_info("pixel size " + std::to_string(*a.pixel_size) + " m from the image metadata: " + found.source);
   }
-  tbc::SegmentOptions opt;
   opt.min_pore_area = a.min_pore_area;
   opt.classes = a.classes;
   const tbc::Segmentation seg = tbc::segment_sem(img.grey, opt, a.image);

@@ -156,7 +156,7 @@ std::vector<int> best_path(const cv::Mat& cost, int max_step, float penalty, cv:
 /// top-coat level above against one minus the top-coat misfit below, over the whole column.
 std::vector<int> top_coat_path(const cv::Mat& smooth_t, double level_tc, std::optional<std::pair<double, double>> below,
                                double level_pore, double t, const std::vector<int>& around, int up, int down,
-                               const SegmentOptions& opt, cv::Mat& cost, cv::Mat& back) {
+                               const SegmentOptions& opt, cv::Mat& cost, cv::Mat& back, const cv::Mat& zone_t = {}, int tf = 1) {
   const int W = smooth_t.rows, H = smooth_t.cols;
   std::vector<float> ctc = misfit_lut(level_tc, t), crest(256);
   if (below) {
@@ -189,9 +189,11 @@ std::vector<int> top_coat_path(const cv::Mat& smooth_t, double level_tc, std::op
   std::vector<float> pa(H + 1), pb(H + 1);
   for (int x = 0; x < W; ++x) {
     const auto* p = smooth_t.ptr<std::uint8_t>(x);
+    const auto* z = zone_t.empty() ? nullptr : zone_t.ptr<std::uint8_t>(std::min(x / tf, zone_t.rows - 1));
     for (int y = 0; y < H; ++y) {
-      pa[y + 1] = pa[y] + ctc[p[y]];
-      pb[y + 1] = pb[y] + crest[p[y]];
+      const bool in_zone = z && z[std::min(y / tf, zone_t.cols - 1)];  // oxide-grey matrix among specks: weighs as a void
+      pa[y + 1] = pa[y] + (in_zone ? 0.0f : ctc[p[y]]);
+      pb[y + 1] = pb[y] + (in_zone ? std::min(crest[p[y]], static_cast<float>(opt.void_weight)) : crest[p[y]]);
     }
     float* c = cost.ptr<float>(x);
     std::fill(c, c + H, kInf);
@@ -199,6 +201,104 @@ std::vector<int> top_coat_path(const cv::Mat& smooth_t, double level_tc, std::op
     for (int y = lo; y <= hi; ++y) c[y] = pa[y] + (pb[H] - pb[y]);
   }
   return best_path(cost, opt.max_step, static_cast<float>(opt.step_penalty), back);
+}
+
+/// Running maxima of v[0, n) over windows of `len` rows, clipped to the array: van Herk /
+/// Gil-Werman, a few comparisons a row whatever `len` (a 4096 px image has windows of 30-60 rows).
+/// `g`, `h`: block prefix and suffix maxima (blocks of `len` from row 0).
+struct RunningMax {
+  std::vector<float> g, h;
+  int n = 0, len = 1;
+  void build(const float* v, int rows, int window) {
+    n = rows;
+    len = window;
+    g.resize(n);
+    h.resize(n);
+    for (int b0 = 0; b0 < n; b0 += len) {
+      const int b1 = std::min(n, b0 + len);
+      g[b0] = v[b0];
+      for (int i = b0 + 1; i < b1; ++i) g[i] = std::max(g[i - 1], v[i]);
+      h[b1 - 1] = v[b1 - 1];
+      for (int i = b1 - 2; i >= b0; --i) h[i] = std::max(h[i + 1], v[i]);
+    }
+  }
+  /// max of v over rows y - len + 1 .. y
+  float above(int y) const { return y < len - 1 ? g[y] : std::max(h[y - len + 1], g[y]); }
+  /// max of v over rows y .. y + len - 1
+  float below(int y) const {
+    if (y + len - 1 < n) return above(y + len - 1);
+    return y / len == (n - 1) / len ? h[y] : std::max(h[y], g[n - 1]);
+  }
+};
+
+/// Edge-only BC/TGO: where oxide and bond coat share a grey level, the boundary is often a dark
+/// line (voids, a reaction seam) between them. Both its flanks are edges, but the hand-made masks
+/// draw the boundary along the line's middle (NASA EBC 111418: the path on the lower flank made the
+/// oxide 5-10 px too thick). So a falling edge (darker downwards) with a rising one within 2 `half`
+/// rows under it, and that rising edge, keep only what exceeds their partner, and the rows between
+/// them (a falling edge within `half` above, a rising one within `half` below) get the weaker of
+/// the two. A plain step either way and a bright line keep their full weight. `d` holds d/dy on
+/// entry (it is overwritten); returns the edge map transposed (columns as rows), both averaged
+/// along x over `bw` columns.
+cv::Mat dark_line_edge_t(cv::Mat& d, int bw, int half) {
+  // Few fresh W x H images: at 4096 px each costs about 0.1 s in page faults alone.
+  cv::Mat up(d.size(), CV_32FC1);
+  for (int r = 0; r < d.rows; ++r) {
+    float* dr = d.ptr<float>(r);
+    float* ur = up.ptr<float>(r);
+    for (int x = 0; x < d.cols; ++x) {
+      ur[x] = std::max(dr[x], 0.0f);
+      dr[x] = std::max(-dr[x], 0.0f);
+    }
+  }
+  cv::blur(d, d, cv::Size(bw, 1));
+  cv::blur(up, up, cv::Size(bw, 1));
+  auto transposed = [](cv::Mat& m) {  // (OpenCV's in-place transpose of a square image is slower)
+    cv::Mat t;
+    cv::transpose(m, t);
+    m.release();
+    return t;
+  };
+  cv::Mat down_t = transposed(d), up_t = transposed(up);
+  const int W = down_t.rows, H = down_t.cols;
+  RunningMax down1, up1, down2, up2;
+  for (int x = 0; x < W; ++x) {
+    float* dn = down_t.ptr<float>(x);  // overwritten with the result: the maxima keep what they need
+    const float* u = up_t.ptr<float>(x);
+    down1.build(dn, H, half + 1);
+    up1.build(u, H, half + 1);
+    down2.build(dn, H, 2 * half + 1);
+    up2.build(u, H, 2 * half + 1);
+    for (int y = 0; y < H; ++y)
+      dn[y] = std::min(down1.above(y), up1.below(y)) + std::max(0.0f, dn[y] - up2.below(y)) +
+              std::max(0.0f, u[y] - down2.above(y));
+  }
+  return down_t;
+}
+
+/// Specked zone: pixels within `radius` of a small bright component (brighter than midway from
+/// oxide to top coat, at most `max_area` px). NASA EBC 070516 has a 30-40 px zone of oxide-grey
+/// matrix with white specks and black voids between top coat and oxide that the hand-made mask
+/// leaves out; the oxide proper holds few such specks. Found on the image reduced by `tf` (as the
+/// texture: the same measure at every size, cheap at 4096 px); transposed, nonzero inside.
+cv::Mat speck_zone_t(const cv::Mat& smooth, int tf, double level_ox, double level_tc, double radius, double max_area) {
+  cv::Mat small = smooth;
+  if (tf > 1) cv::resize(smooth, small, cv::Size(smooth.cols / tf, smooth.rows / tf), 0, 0, cv::INTER_AREA);
+  const cv::Mat bright = small > 0.5 * (level_ox + level_tc);
+  cv::Mat cc, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(bright, cc, stats, centroids, 8, CV_32S);
+  std::vector<std::uint8_t> far(n, 255);  // 0 at specks: the distance transform measures from them
+  for (int i = 1; i < n; ++i) far[i] = stats.at<int>(i, cv::CC_STAT_AREA) <= max_area / (tf * tf) ? 0 : 255;
+  cv::Mat away(small.size(), CV_8UC1);
+  for (int r = 0; r < small.rows; ++r) {
+    const int* c = cc.ptr<int>(r);
+    auto* o = away.ptr<std::uint8_t>(r);
+    for (int x = 0; x < small.cols; ++x) o[x] = far[c[x]];
+  }
+  cv::Mat dist, t;
+  cv::distanceTransform(away, dist, cv::DIST_L2, cv::DIST_MASK_3);
+  cv::transpose(dist <= radius / tf, t);
+  return t;
 }
 
 /// Most frequent grey level (histogram smoothed over 7 levels): robust to pores and inclusions.
@@ -223,6 +323,8 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
   // pixels (a 1024 px NASA EBC image scaled up 4x lost its oxide/bond-coat line at 1.5 px).
   const double sigma = opt.smooth_sigma > 0 ? opt.smooth_sigma : 1.5 * std::sqrt(std::max(1.0, std::min(W, H) / 1024.0));
   cv::GaussianBlur(grey, smooth, cv::Size(0, 0), sigma);
+  // Reduction of the maps that are smooth on their own scale (texture, specks) to about 1024 px.
+  const int tf = std::max(1, std::min(W, H) / 1024);
   s.otsu = multi_otsu(smooth, std::min(opt.classes, 256));
   s.level_pore = s.otsu.class_means.front();
 
@@ -283,9 +385,12 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
   if (std::abs(s.level_tc - s.level_tgo) >= 20) {
     const bool shared_level = std::abs(s.level_tgo - s.level_bc) < 20;
     const int w = std::max(40, H / 20);
+    cv::Mat zone;
+    if (opt.speck_radius > 0)
+      zone = speck_zone_t(smooth, tf, s.level_tgo, s.level_tc, opt.speck_radius * H, std::max(4.0, opt.speck_area * W * H));
     s.tgo_top = top_coat_path(smooth_t, s.level_tc, std::make_pair(s.level_tgo, s.level_bc), s.level_pore,
                               std::max(8.0, std::abs(s.level_tc - s.level_tgo)), s.tgo_top, w, shared_level ? H : w,
-                              opt, cost, back);
+                              opt, cost, back, zone, tf);
   }
 
   // Stage 2: BC/TGO below the TGO/TC path.
@@ -303,11 +408,15 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
     cv::min(cv::max(smooth, lo), hi, clipped);
     cv::Sobel(clipped, edge, CV_32F, 0, 1, 3);
   }
-  cv::absdiff(edge, cv::Scalar::all(0), edge);  // in place (cv::abs would allocate another W x H float image)
   const int bw = std::max(3, by_intensity ? W / 100 : W / 25) | 1;
-  cv::blur(edge, edge, cv::Size(bw, 1));
   cv::Mat edge_t;
-  cv::transpose(edge, edge_t);
+  if (!by_intensity && opt.valley_depth > 0) {
+    edge_t = dark_line_edge_t(edge, bw, std::max(1, static_cast<int>(std::lround(opt.valley_depth * H))));
+  } else {
+    cv::absdiff(edge, cv::Scalar::all(0), edge);  // in place (cv::abs would allocate another W x H float image)
+    cv::blur(edge, edge, cv::Size(bw, 1));
+    cv::transpose(edge, edge_t);
+  }
 
   // Edge-only mode keeps clear of the blurred TGO/TC edge (smoothing + Sobel reach about 4 sigma).
   const int gap = by_intensity ? 1 : std::max(static_cast<int>(4 * sigma) + 2, static_cast<int>(opt.edge_gap * H));
@@ -336,7 +445,6 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
     // 4096 px) and read back at (x / tf, y / tf).
     cv::Mat tex_t;
     bool by_texture = false;
-    const int tf = std::max(1, std::min(W, H) / 1024);
     const int tws = tf > 1 ? W / tf : W, ths = tf > 1 ? H / tf : H;
     if (!by_intensity && opt.texture_weight > 0) {
       cv::Mat small = smooth, gx, gy, mag;

@@ -57,6 +57,10 @@ struct SegmentOptions {
   double void_weight = 0.5;      ///< TGO/TC fit: cost of a void pixel (darker than the oxide) counted as oxide
   double void_split = 0.2;       ///< TGO/TC fit: voids are darker than oxide - void_split (oxide - pore level)
   double texture_weight = 0.02;  ///< edge-only BC/TGO: weight per pixel of the texture region fit
+  double speck_radius = 0.014;      ///< TGO/TC fit: pixels this near (share of the height) a small bright speck weigh as voids; 0: off
+  double speck_area = 6e-5;      ///< largest speck, share of the image area
+  double valley_depth = 0.007;   ///< edge-only BC/TGO: a rising edge this far (share of the height) under a
+                                 ///< falling one is the far flank of a dark line and loses that much; 0: |d/dy|
 };
 
 /// Result of a segmentation; rows count from the top of the (turned) image.
