@@ -11,10 +11,10 @@
 //
 // Usage:
 //   sem_eval --data DIR [--param NAME=VALUE]... [--grid NAME=V1,V2,...]... [--csv scores.csv]
-//            [--loocv loocv.json] [--overlays DIR] [--max-thickness-error 0.05]
+//            [--loocv loocv.json] [--overlays DIR [--overlay-width PX]] [--max-thickness-error 0.05]
 //
 // Sample runs:
-//   sem_eval --data ../shared/data/sem --overlays /tmp/ov
+//   sem_eval --data ../shared/data/sem --overlays docs/images --overlay-width 512   # sem_oxide_STEM.png
 //   sem_eval --data ../shared/data/sem --grid void_split=0.1,0.2,0.3 --grid void_weight=0.25,0.5,1 --loocv loocv.json
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -22,6 +22,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "tbc/core/atomic_file.hpp"
@@ -113,13 +114,16 @@ std::string describe(const tbc::SegmentOptions& o, const std::vector<std::string
   return s.empty() ? "defaults" : s;
 }
 
-tbc::OxideScore run_one(const Annotated& a, const tbc::SegmentOptions& o, const fs::path& overlays) {
+tbc::OxideScore run_one(const Annotated& a, const tbc::SegmentOptions& o, const fs::path& overlays, int overlay_width) {
   try {
     const auto seg = tbc::segment_sem(a.grey, o, a.stem);
     if (!overlays.empty()) {
       std::vector<std::uint8_t> buf;
-      cv::imencode(".png", tbc::oxide_comparison_overlay(a.grey, seg, a.truth), buf);
-      tbc::write_text_atomic(overlays / (a.stem + "_oxide.png"), std::string(buf.begin(), buf.end()));
+      cv::Mat ov = tbc::oxide_comparison_overlay(a.grey, seg, a.truth);
+      if (overlay_width > 0 && overlay_width < ov.cols)
+        cv::resize(ov, ov, cv::Size(overlay_width, ov.rows * overlay_width / ov.cols), 0, 0, cv::INTER_AREA);
+      cv::imencode(".png", ov, buf);
+      tbc::write_text_atomic(overlays / ("sem_oxide_" + a.stem + ".png"), std::string(buf.begin(), buf.end()));
     }
     return tbc::score_oxide(seg, a.truth);
   } catch (const tbc::InputError&) {  // "no TGO found" with these constants: the worst score
@@ -132,6 +136,7 @@ int eval_main(int argc, char** argv) {
   std::string data, csv, loocv, overlays;
   std::vector<std::string> params, grid;
   double max_err = 0.05;
+  int overlay_width = 0;
   app.add_option("--data", data, "folder with IMAGE.tif and IMAGE_annot.tif pairs")->required();
   app.add_option("--param", params, "NAME=VALUE: a segmentation constant (" + [] {
     std::string s;
@@ -142,6 +147,7 @@ int eval_main(int argc, char** argv) {
   app.add_option("--csv", csv, "scores of every candidate on every image");
   app.add_option("--loocv", loocv, "leave-one-out table (JSON)");
   app.add_option("--overlays", overlays, "folder for comparison overlays (first candidate only)");
+  app.add_option("--overlay-width", overlay_width, "scale the overlays down to this width [px] (0: full size)");
   app.add_option("--max-thickness-error", max_err, "thickness constraint of the leave-one-out choice")->capture_default_str();
   try {
     app.parse(argc, argv);
@@ -161,7 +167,7 @@ int eval_main(int argc, char** argv) {
   table << "candidate,settings,image,iou,thickness_px,truth_thickness_px,thickness_error\n";
   for (std::size_t c = 0; c < candidates.size(); ++c)
     for (const auto& a : images) {
-      scores[c].push_back(run_one(a, candidates[c], c == 0 ? fs::path(overlays) : fs::path()));
+      scores[c].push_back(run_one(a, candidates[c], c == 0 ? fs::path(overlays) : fs::path(), overlay_width));
       const auto& s = scores[c].back();
       char buf[512];
       std::snprintf(buf, sizeof buf, "%zu,%s,%s,%.4f,%.2f,%.2f,%.4f\n", c, describe(candidates[c], names).c_str(),
