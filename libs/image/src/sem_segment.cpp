@@ -238,42 +238,48 @@ struct RunningMax {
 /// rows under it, and that rising edge, keep only what exceeds their partner, and the rows between
 /// them (a falling edge within `half` above, a rising one within `half` below) get the weaker of
 /// the two. A plain step either way and a bright line keep their full weight. `d` holds d/dy on
-/// entry (it is overwritten); returns the edge map transposed (columns as rows), both averaged
-/// along x over `bw` columns.
+/// entry (released); returns the edge map transposed (columns as rows), both averaged along x over
+/// `bw` columns.
 cv::Mat dark_line_edge_t(cv::Mat& d, int bw, int half) {
-  // Few fresh W x H images: at 4096 px each costs about 0.1 s in page faults alone.
-  cv::Mat up(d.size(), CV_32FC1);
-  for (int r = 0; r < d.rows; ++r) {
-    float* dr = d.ptr<float>(r);
-    float* ur = up.ptr<float>(r);
-    for (int x = 0; x < d.cols; ++x) {
-      ur[x] = std::max(dr[x], 0.0f);
-      dr[x] = std::max(-dr[x], 0.0f);
+  // Columns as rows from the start, and the x-average as a running sum over those rows (edges
+  // reflected as cv::blur does): at 4096 px each W x H image costs about 0.1 s in page faults
+  // alone, and this needs two, as the plain |d/dy| map does.
+  cv::Mat d_t;
+  cv::transpose(d, d_t);
+  d.release();
+  const int W = d_t.rows, H = d_t.cols, r = bw / 2;
+  auto reflect = [W](int j) { return j < 0 ? std::min(-j, W - 1) : (j >= W ? std::max(0, 2 * W - 2 - j) : j); };
+  std::vector<float> down_sum(H, 0.0f), up_sum(H, 0.0f), dn(H), u(H);
+  auto add = [&](int j, float sign) {
+    const float* v = d_t.ptr<float>(reflect(j));
+    for (int y = 0; y < H; ++y) {
+      down_sum[y] += sign * std::max(-v[y], 0.0f);
+      up_sum[y] += sign * std::max(v[y], 0.0f);
     }
-  }
-  cv::blur(d, d, cv::Size(bw, 1));
-  cv::blur(up, up, cv::Size(bw, 1));
-  auto transposed = [](cv::Mat& m) {  // (OpenCV's in-place transpose of a square image is slower)
-    cv::Mat t;
-    cv::transpose(m, t);
-    m.release();
-    return t;
   };
-  cv::Mat down_t = transposed(d), up_t = transposed(up);
-  const int W = down_t.rows, H = down_t.cols;
+  for (int j = -r; j <= r; ++j) add(j, 1.0f);
+  cv::Mat e(W, H, CV_32FC1);
   RunningMax down1, up1, down2, up2;
+  const float inv = 1.0f / static_cast<float>(2 * r + 1);
   for (int x = 0; x < W; ++x) {
-    float* dn = down_t.ptr<float>(x);  // overwritten with the result: the maxima keep what they need
-    const float* u = up_t.ptr<float>(x);
-    down1.build(dn, H, half + 1);
-    up1.build(u, H, half + 1);
-    down2.build(dn, H, 2 * half + 1);
-    up2.build(u, H, 2 * half + 1);
+    if (x > 0) {
+      add(x + r, 1.0f);
+      add(x - r - 1, -1.0f);
+    }
+    for (int y = 0; y < H; ++y) {
+      dn[y] = std::max(0.0f, down_sum[y] * inv);  // (rounding of the running sum: never below 0)
+      u[y] = std::max(0.0f, up_sum[y] * inv);
+    }
+    down1.build(dn.data(), H, half + 1);
+    up1.build(u.data(), H, half + 1);
+    down2.build(dn.data(), H, 2 * half + 1);
+    up2.build(u.data(), H, 2 * half + 1);
+    float* o = e.ptr<float>(x);
     for (int y = 0; y < H; ++y)
-      dn[y] = std::min(down1.above(y), up1.below(y)) + std::max(0.0f, dn[y] - up2.below(y)) +
-              std::max(0.0f, u[y] - down2.above(y));
+      o[y] = std::min(down1.above(y), up1.below(y)) + std::max(0.0f, dn[y] - up2.below(y)) +
+             std::max(0.0f, u[y] - down2.above(y));
   }
-  return down_t;
+  return e;
 }
 
 /// Specked zone: pixels within `radius` of a small bright component (brighter than midway from
