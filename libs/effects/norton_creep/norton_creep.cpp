@@ -125,7 +125,7 @@ ParticleStress NortonCreep::creep_stress(const EffectContext& ctx) const {
     const double nb = std::hypot(bx[p], by[p]);
     if (!(nb > 0)) continue;
     const double ax = -bx[p] / nb * lat.radius[p], ay = -by[p] / nb * lat.radius[p];
-    const double c = lat.packing_fraction / (std::numbers::pi * lat.radius[p] * lat.radius[p] * lat.thickness);
+    const double c = 1.0 / (st.omega[p] * lat.thickness);  // Zhou's 1 / (2 Omega t) for f (x) d/2 terms
     st.xx[p] += c * Fx * ax;
     st.yy[p] += c * Fy * ay;
     st.xy[p] += c * 0.5 * (Fx * ay + Fy * ax);
@@ -201,16 +201,16 @@ double NortonCreep::state_scale(const EffectContext& ctx) const {
   return s;
 }
 
-std::array<double, 3> NortonCreep::mean_strain(const Lattice& lat, const std::vector<std::int32_t>& ids) const {
+std::array<double, 3> NortonCreep::mean_strain(const std::vector<double>& omega, const std::vector<std::int32_t>& ids) const {
   std::array<double, 3> m{0, 0, 0};
   double area = 0;
   auto add = [&](std::size_t p) {
-    const double w = lat.radius[p] * lat.radius[p];  // Omega_i = pi r^2 / phi: same weights
+    const double w = omega[p];
     for (std::size_t c = 0; c < 3; ++c) m[c] += w * strain_[nc_ * p + c];
     area += w;
   };
   if (ids.empty())
-    for (std::size_t p = 0; p < lat.particles(); ++p) add(p);
+    for (std::size_t p = 0; p < omega.size(); ++p) add(p);
   else
     for (auto p : ids) add(std::size_t(p));
   if (area > 0)

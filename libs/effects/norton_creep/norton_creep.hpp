@@ -6,6 +6,7 @@
 // strain is the mean of its two particles'; it enters the beam as the creep displacement
 // U^c = eps_c . (x_j - x_i) (eq. 8): axial part n.U^c -> eigen_axial, transverse part t.U^c ->
 // eigen_transverse, so a uniform creep strain is stress-free. Units: B in s^-1 Pa^-n, strain [-].
+// The stress is Zhou's with the scene's particle areas (stress_volume, tbc/lattice/stress.hpp).
 // Usage (scene):
 //   [effects.norton_creep]
 //   tolerance = 1e-3   # error per step / strain scale (Heun vs Euler)
@@ -44,8 +45,9 @@ class NortonCreep : public Effect {
 
   /// Creep strain of particle p: (xx, yy, xy) tensor components [-].
   std::array<double, 3> strain(std::size_t p) const { return {strain_[nc_ * p], strain_[nc_ * p + 1], strain_[nc_ * p + 2]}; }
-  /// Omega-weighted mean creep strain (xx, yy, xy) over `ids` (all particles if empty).
-  std::array<double, 3> mean_strain(const Lattice& lat, const std::vector<std::int32_t>& ids = {}) const;
+  /// Mean creep strain (xx, yy, xy) over `ids` (all particles if empty) weighted by the particle
+  /// areas `omega` (those of Zhou's stress, ParticleStress::omega): the region's mean strain.
+  std::array<double, 3> mean_strain(const std::vector<double>& omega, const std::vector<std::int32_t>& ids = {}) const;
   /// Tolerance of the time integration (scene key `tolerance`).
   double tolerance() const { return tolerance_; }
 

@@ -162,7 +162,10 @@ class Equilibrium {
     // Small strain, as the linear solver: Zhou's branch vectors in the reference configuration
     // (with x0 + u a 2 % creep elongation alone would raise sigma_xx by 2 % at constant load).
     if (zero_.size() != u_.size()) zero_.assign(u_.size(), 0.0);
-    stress_ = zhou_stress(lat_, zero_, bond_forces_);
+    // The areas depend on the reference geometry only (oxide growth changes labels, not centres).
+    if (omega_.size() != lat_.particles())
+      omega_ = opt_.particle_areas.empty() ? particle_volumes(lat_, opt_.particle_volume) : opt_.particle_areas;
+    stress_ = zhou_stress(lat_, zero_, bond_forces_, omega_);
     ctx_.u = &u_;
     ctx_.stress = &stress_;
   }
@@ -268,6 +271,7 @@ class Equilibrium {
   std::vector<double> weights_;  ///< dynamic relaxation: residual weights per reduced unknown
   bool stale_ = false, refactor_next_ = false;
   std::vector<double> u_, fint_, zero_;
+  std::vector<double> omega_;  ///< Omega_i of Zhou's stress (opt_.particle_volume)
   std::vector<BondForces> bond_forces_;
   ParticleStress stress_;
 };

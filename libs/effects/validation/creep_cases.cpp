@@ -110,9 +110,9 @@ struct Setup {
   std::map<std::uint8_t, MicroMaterial> micro;
 };
 
-Setup make_setup(const Packing& pk, const MaterialTable& layer, double thickness) {
+Setup make_setup(const Packing& pk, const MaterialTable& layer, double thickness, ParticleVolume volume) {
   Setup s;
-  const double ratio = micro_ratio(pk, 0.5);
+  const double ratio = micro_ratio(pk, 0.5, nullptr, volume);
   s.micro = {{kBondCoat, {layer.E(kT) * ratio, 0.5, 1.0}}};
   s.lat = build_lattice(pk, s.micro, thickness);
   s.mats.add(layer);
@@ -145,6 +145,14 @@ std::vector<std::unique_ptr<Effect>> creep_effects(const CreepCaseOptions& opt) 
   return fx;
 }
 
+/// The named sides with their outward normals.
+std::vector<CentreSide> sides_of(const Lattice& lat, const std::vector<std::string>& names) {
+  std::vector<CentreSide> out;
+  for (const auto& s : names)
+    out.push_back({resolve_set(lat, s), s == "right" ? 1.0 : s == "left" ? -1.0 : 0.0, s == "top" ? 1.0 : s == "bottom" ? -1.0 : 0.0});
+  return out;
+}
+
 std::vector<double> output_times(double t_end, int n) {
   std::vector<double> t;
   for (int k = 1; k <= n; ++k) t.push_back(t_end * k / n);
@@ -162,7 +170,7 @@ CreepCaseResult tensile_creep(const std::string& load_kind, double n, const Cree
   const MaterialTable layer = constant_layer("BC", 1, bc.E(kT), bc.nu(kT), 0, B, n, 700);
   const double F_c = 1.8e-2, thickness = F_c / (sigma_c * b);
   const Packing pk = rectangle_packing(L, b, opt.particles, opt.seed, -1, opt.edges);
-  Setup s = make_setup(pk, layer, thickness);
+  Setup s = make_setup(pk, layer, thickness, opt.particle_volume);
   Lattice& lat = s.lat;
   std::function<double(double)> force;  // total force on the right edge [N]
   if (load_kind == "constant") force = [=](double) { return F_c; };
@@ -184,6 +192,7 @@ CreepCaseResult tensile_creep(const std::string& load_kind, double n, const Cree
   const auto gauge_ids = gauge(lat, 3 * lat.mean_radius, true);
   const auto right = resolve_set(lat, "right");
   const auto left = resolve_set(lat, "left");
+  const std::vector<CentreSide> centre_sides = sides_of(lat, {"left", "right"});
   const double Lc = [&] {
     double xr = 0, xl = 0;
     for (auto p : right) xr += lat.x0[p];
@@ -213,6 +222,8 @@ CreepCaseResult tensile_creep(const std::string& load_kind, double n, const Cree
   to.equilibrium = opt.equilibrium;
   to.relaxation_tolerance = opt.relaxation_tolerance;
   to.integrator = opt.integrator;
+  to.particle_volume = opt.particle_volume;
+  if (opt.cells_end_at_load_centres) to.particle_areas = particle_volumes(lat, opt.particle_volume, centre_sides);
   to.on_output = [&](const TimeLoopFrame& f) {
     const double a = force(f.time);
     std::vector<double> uc(f.u->size());
@@ -222,7 +233,7 @@ CreepCaseResult tensile_creep(const std::string& load_kind, double n, const Cree
     res.disp_x.push_back(g.xx);
     res.disp_y.push_back(g.yy);
     const auto* creep = dynamic_cast<const NortonCreep*>((*f.effects)[0].get());
-    const auto m = creep->mean_strain(lat, gauge_ids);
+    const auto m = creep->mean_strain(f.stress->omega, gauge_ids);
     res.sim_x.push_back(m[0]);
     res.sim_y.push_back(m[1]);
     res.edge_x.push_back((mean_of(lat, uc, right, 0) - mean_of(lat, uc, left, 0)) / Lc);
@@ -269,7 +280,7 @@ CreepCaseResult shear_creep(const CreepCaseOptions& opt) {
   const double F = 2.5e-2, thickness = F / (tau * L);
   const MaterialTable layer = constant_layer("BC", 1, bc.E(kT), bc.nu(kT), 0, B, 1, 700);
   const Packing pk = rectangle_packing(L, L, opt.particles, opt.seed + 1, -1, opt.edges);
-  Setup s = make_setup(pk, layer, thickness);
+  Setup s = make_setup(pk, layer, thickness, opt.particle_volume);
   Lattice& lat = s.lat;
   // Rigid-body motion removed by holding the particle nearest to the centre (ux, uy, theta).
   const DofMap map = make_dof_map(lat, {{BcKind::kFixed, "nearest:5e-6,5e-6", {}, {}, {}, {}}});
@@ -283,6 +294,7 @@ CreepCaseResult shear_creep(const CreepCaseOptions& opt) {
     u_el = solver.solve(load.f_unit, 1.0);
   }
   const auto gauge_ids = gauge(lat, 3 * lat.mean_radius, false);
+  const std::vector<CentreSide> centre_sides = sides_of(lat, {"left", "right", "bottom", "top"});
   CreepCaseResult res;
   res.name = "shear";
   res.sigma_nominal = tau;
@@ -293,6 +305,8 @@ CreepCaseResult shear_creep(const CreepCaseOptions& opt) {
   to.equilibrium = opt.equilibrium;
   to.relaxation_tolerance = opt.relaxation_tolerance;
   to.integrator = opt.integrator;
+  to.particle_volume = opt.particle_volume;
+  if (opt.cells_end_at_load_centres) to.particle_areas = particle_volumes(lat, opt.particle_volume, centre_sides);
   to.on_output = [&](const TimeLoopFrame& f) {
     std::vector<double> uc(f.u->size());
     for (std::size_t d = 0; d < uc.size(); ++d) uc[d] = (*f.u)[d] - u_el[d];
@@ -301,7 +315,7 @@ CreepCaseResult shear_creep(const CreepCaseOptions& opt) {
     res.disp_x.push_back(2 * g.xy);  // engineering shear
     res.disp_y.push_back(g.xx + g.yy);  // no volume change expected
     const auto* creep = dynamic_cast<const NortonCreep*>((*f.effects)[0].get());
-    const auto m = creep->mean_strain(lat, gauge_ids);
+    const auto m = creep->mean_strain(f.stress->omega, gauge_ids);
     res.sim_x.push_back(2 * m[2]);
     res.sim_y.push_back(m[0] + m[1]);
     record_stress(lat, *f.stress, gauge_ids, res);
@@ -327,7 +341,7 @@ CreepCaseResult stress_relaxation(const CreepCaseOptions& opt) {
   const double B = bc.norton_B(kT), E = bc.E(kT);
   const MaterialTable layer = constant_layer("BC", 1, E, bc.nu(kT), 0, B, 1, 700);
   const Packing pk = rectangle_packing(L, b, opt.particles, opt.seed + 2, -1, opt.edges);
-  Setup s = make_setup(pk, layer, 1e-3);
+  Setup s = make_setup(pk, layer, 1e-3, opt.particle_volume);
   Lattice& lat = s.lat;
   const double eps0 = 5e6 / E;
   const DofMap map = make_dof_map(lat, {{BcKind::kSymmetry, "left", {}, {}, {}, {}},
@@ -337,6 +351,7 @@ CreepCaseResult stress_relaxation(const CreepCaseOptions& opt) {
   load.f_unit.assign(lat.dofs(), 0.0);
   const auto gauge_ids = gauge(lat, 3 * lat.mean_radius, true);
   const double t_end = 3.0 / (E * B);  // three relaxation times: sigma down to 5 %
+  const std::vector<CentreSide> centre_sides = sides_of(lat, {"left", "right"});
   CreepCaseResult res;
   res.name = "relaxation";
   res.particles = lat.particles();
@@ -348,6 +363,8 @@ CreepCaseResult stress_relaxation(const CreepCaseOptions& opt) {
   to.equilibrium = opt.equilibrium;
   to.relaxation_tolerance = opt.relaxation_tolerance;
   to.integrator = opt.integrator;
+  to.particle_volume = opt.particle_volume;
+  if (opt.cells_end_at_load_centres) to.particle_areas = particle_volumes(lat, opt.particle_volume, centre_sides);
   to.on_output = [&](const TimeLoopFrame& f) {
     const AverageStress a = average_stress(lat, *f.stress, gauge_ids);
     if (f.time == 0) {
@@ -459,9 +476,9 @@ MaterialTable constant_layer(const std::string& name, int label, double E, doubl
                        onset);
 }
 
-double micro_ratio(const Packing& pk, double r_mu, double* nu) {
+double micro_ratio(const Packing& pk, double r_mu, double* nu, ParticleVolume volume) {
   const Lattice probe = build_lattice(pk, {{kBondCoat, {1e9, r_mu, 1.0}}, {kOxide, {1e9, r_mu, 1.0}}, {kTopCoat, {1e9, r_mu, 1.0}}});
-  const TensileResult t = tensile_test(probe, 1e6);
+  const TensileResult t = tensile_test(probe, 1e6, volume);
   if (nu) *nu = t.nu;
   return 1e9 / t.E;
 }

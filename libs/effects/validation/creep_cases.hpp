@@ -31,6 +31,10 @@ struct CreepCaseOptions {
   /// each particle's share of the edge); false: equal shares (external_forces).
   bool load_by_diameter = false;
   std::string boundary_stress = "zhou";  ///< norton_creep boundary_stress (zhou | love_weber)
+  /// Omega_i of Zhou's stress, for the creep law, the gauge means and the E_mu calibration.
+  ParticleVolume particle_volume = kDefaultParticleVolume;
+  /// Laguerre cells of the loaded and supported edge particles end at their centres (CentreSide).
+  bool cells_end_at_load_centres = false;
   /// Equilibrium of each increment: implicit (factorised) or dynamic relaxation (the explicit
   /// route of simulate), relaxed to relaxation_tolerance (TimeLoopOptions).
   EquilibriumRoute equilibrium = EquilibriumRoute::kImplicit;

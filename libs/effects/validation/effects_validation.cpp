@@ -1,6 +1,7 @@
 // effects_validation: runs the validation cases of issue 4 and writes their JSON.
 // Usage:
-//   effects_validation creep   OUT.json   # tensile_constant/linear/cyclic, shear, tensile_n3/n5, relaxation
+//   effects_validation creep   OUT.json   # tensile_constant/linear/cyclic, shear, tensile_n3/n5, relaxation;
+//                                         # other_stress_volume: their errors with the other Omega_i
 //   effects_validation thermal OUT.json   # free_expansion_rel_error, clamped_stress_rel_error, bimetal_rel_error
 // Called by pipelines/validation/effects.mk until `simulate` runs the same scenes.
 #include <cstdio>
@@ -59,7 +60,7 @@ json to_json(const tbc::validation::CreepCaseResult& r) {
 /// effects_validation study CASE [particles=N] [seed=S] [edges=walls|cut] [tolerance=T] [outputs=K]
 ///                            [load=equal|diameter] [boundary_stress=zhou|love_weber]
 ///                            [route=implicit|explicit] [relaxation_tolerance=R] [integrator=rkc|heun]
-///                            [json=OUT.json]
+///                            [stress_volume=laguerre|packing_fraction] [centre_sides=0|1] [json=OUT.json]
 /// CASE: constant|linear|cyclic|n3|n5|shear|relaxation. One line of figures on stdout (the
 /// convergence and seed studies of docs/effects.md); json= also writes the case's JSON as in
 /// `creep` (the accuracy study, pipelines/studies/accuracy). route=explicit relaxes each increment
@@ -88,6 +89,8 @@ int study(int argc, char** argv) {
     else if (key == "relaxation_tolerance") o.relaxation_tolerance = std::stod(v);
     else if (key == "integrator" && (v == "rkc" || v == "heun"))
       o.integrator = v == "heun" ? tbc::CreepIntegrator::kHeun : tbc::CreepIntegrator::kRungeKuttaChebyshev;
+    else if (key == "stress_volume") o.particle_volume = tbc::particle_volume_from_name(v);
+    else if (key == "centre_sides") o.cells_end_at_load_centres = v == "1";
     else if (key == "json") json_out = v;
     else throw tbc::InputError("study: unknown key '" + key + "'");
   }
@@ -105,6 +108,7 @@ int study(int argc, char** argv) {
     j["tolerance"] = o.tolerance;
     j["route"] = o.equilibrium == tbc::EquilibriumRoute::kDynamicRelaxation ? "explicit" : "implicit";
     j["relaxation_tolerance"] = o.relaxation_tolerance;
+    j["stress_volume"] = tbc::particle_volume_name(o.particle_volume);
     j["integrator"] = o.integrator == tbc::CreepIntegrator::kHeun ? "heun" : "rkc";
     std::ofstream f(json_out);
     if (!(f << j.dump(2) << "\n")) throw tbc::IoError("study: cannot write " + json_out);
@@ -124,6 +128,21 @@ int study(int argc, char** argv) {
   return 0;
 }
 
+/// The seven creep cases of `creep` with the options o.
+json creep_cases(const tbc::validation::CreepCaseOptions& o) {
+  using namespace tbc::validation;
+  json out;
+  out["tensile_constant"] = to_json(tensile_creep("constant", 1, o));
+  out["tensile_linear"] = to_json(tensile_creep("linear", 1, o));
+  out["tensile_cyclic"] = to_json(tensile_creep("cyclic", 1, o));
+  out["shear"] = to_json(shear_creep(o));
+  out["tensile_n3"] = to_json(tensile_creep("constant", 3, o));
+  out["tensile_n5"] = to_json(tensile_creep("constant", 5, o));
+  out["relaxation"] = to_json(stress_relaxation(o));
+  for (auto& [k, v] : out.items()) v["stress_volume"] = tbc::particle_volume_name(o.particle_volume);
+  return out;
+}
+
 int body(int argc, char** argv) {
   if (argc >= 2 && std::string(argv[1]) == "study") return study(argc, argv);
   if (argc != 3) throw tbc::InputError("usage: effects_validation creep|thermal OUT.json");
@@ -131,17 +150,20 @@ int body(int argc, char** argv) {
   json out;
   if (what == "creep") {
     using namespace tbc::validation;
-    const CreepCaseOptions o;
-    out["tensile_constant"] = to_json(tensile_creep("constant", 1, o));
-    out["tensile_linear"] = to_json(tensile_creep("linear", 1, o));
-    out["tensile_cyclic"] = to_json(tensile_creep("cyclic", 1, o));
-    out["shear"] = to_json(shear_creep(o));
-    out["tensile_n3"] = to_json(tensile_creep("constant", 3, o));
-    out["tensile_n5"] = to_json(tensile_creep("constant", 5, o));
-    out["relaxation"] = to_json(stress_relaxation(o));
+    CreepCaseOptions o;
+    out = creep_cases(o);
     for (auto& [k, v] : out.items())
       tbc::log_info(k + ": max_rel_error " + std::to_string(v["max_rel_error"].get<double>()) + ", " +
                     std::to_string(v["creep_steps"].get<std::size_t>()) + " steps");
+    // The other particle area of Zhou's stress (tbc/lattice/stress.hpp), its errors only.
+    o.particle_volume = o.particle_volume == tbc::ParticleVolume::kLaguerreCell ? tbc::ParticleVolume::kPackingFraction
+                                                                                 : tbc::ParticleVolume::kLaguerreCell;
+    json other;
+    for (auto& [k, v] : creep_cases(o).items())
+      other[k] = {{"max_rel_error", v["max_rel_error"]}, {"max_rel_error_x", v["max_rel_error_x"]},
+                  {"max_rel_error_y", v["max_rel_error_y"]}, {"displacement_rel_error_x", v["displacement_rel_error_x"]},
+                  {"gauge_stress_xx", v["gauge_stress_xx"]}, {"gauge_stress_yy", v["gauge_stress_yy"]}};
+    out["other_stress_volume"] = {{"stress_volume", tbc::particle_volume_name(o.particle_volume)}, {"cases", other}};
   } else if (what == "thermal") {
     const auto r = tbc::validation::thermal_cases();
     out["free_expansion_rel_error"] = r.free_expansion_rel_error;

@@ -23,7 +23,8 @@ MaterialTable constant_layer(const std::string& name, int label, double E, doubl
                              double B = 0, double n = 1, double onset = 700);
 
 /// E_mu / E of a packing at r_mu (interior modulus of one tensile test); `nu` receives its nu.
-double micro_ratio(const Packing& pk, double r_mu, double* nu = nullptr);
+/// Zhou's stress with `volume` measures the interior stress.
+double micro_ratio(const Packing& pk, double r_mu, double* nu = nullptr, ParticleVolume volume = kDefaultParticleVolume);
 
 /// Final state of a heating run.
 struct ThermalRun {

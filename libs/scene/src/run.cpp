@@ -306,6 +306,7 @@ nlohmann::json run_scene_with_effects(const Scene& scene, const RunOptions& run,
   opt.output_times = scene.output_times;
   opt.tolerance = scene.step_tolerance;
   opt.plane_strain = scene.plane_strain;
+  opt.particle_volume = scene.particle_volume;
   opt.integrator = scene.creep_integrator == "heun" ? CreepIntegrator::kHeun : CreepIntegrator::kRungeKuttaChebyshev;
   opt.resume = run.resume;
   if (scene.solver == "explicit") {  // each increment by dynamic relaxation from the last equilibrium
@@ -429,6 +430,7 @@ nlohmann::json run_scene(const Scene& scene, const RunOptions& run) {
     log_info(os.str());
   }
   const std::size_t n = lat.particles(), nt = scene.output_times.size();
+  const std::vector<double> omega = particle_volumes(lat, scene.particle_volume);  // Zhou's Omega_i
   ProbeRecorder probes(scene, lat, probe_ids, false);
   Checkpointer ckpt(scene, run, lat, "elastic");
   std::int64_t steps = 0;  // explicit: time steps; implicit co-rotational: Newton iterations
@@ -495,7 +497,7 @@ nlohmann::json run_scene(const Scene& scene, const RunOptions& run) {
     std::vector<double> fint;
     std::vector<BondForces> bf;
     internal_forces(lat, u, scene.kinematics, fint, &bf);
-    auto fields = frame_fields(u, zhou_stress(lat, u, bf));
+    auto fields = frame_fields(u, zhou_stress(lat, u, bf, omega));
     probes.record(t, fields, lat.layer);
     out.write_frame({t, a, std::nullopt}, std::move(fields), {}, frame_bond_fields(scene, lat, bf, packing.bonds()));
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

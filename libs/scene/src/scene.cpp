@@ -149,7 +149,7 @@ Scene read_scene(const std::filesystem::path& path) {
   Scene s;
   s.file = path;
   const auto dir = path.parent_path();
-  c.check_keys(root, "", {"packing", "calibration", "thickness", "plane", "materials", "bc", "load", "time", "solver", "output", "checkpoint",
+  c.check_keys(root, "", {"packing", "calibration", "thickness", "plane", "stress_volume", "materials", "bc", "load", "time", "solver", "output", "checkpoint",
                           "probe", "effects", "temperature", "material_tables"});
   {
     std::ifstream in(path, std::ios::binary);
@@ -184,6 +184,8 @@ Scene read_scene(const std::filesystem::path& path) {
   if (root.contains("calibration")) s.calibration = dir / c.string(root, "", "calibration");
   if (root.contains("thickness")) s.thickness = c.number(root, "", "thickness", true);
   if (root.contains("plane")) s.plane_strain = c.string(root, "", "plane", {"stress", "strain"}) == "strain";
+  if (root.contains("stress_volume"))
+    s.particle_volume = particle_volume_from_name(c.string(root, "", "stress_volume", {"laguerre", "packing_fraction"}));
   if (const toml::table* m = root["materials"].as_table()) {
     for (const auto& [k, v] : *m) {
       const std::string name(k.str());

@@ -25,7 +25,7 @@ std::vector<std::int32_t> interior_particles(const Lattice& lat, double margin) 
   return ids;
 }
 
-TensileResult tensile_test(const Lattice& lat, double sigma) {
+TensileResult tensile_test(const Lattice& lat, double sigma, ParticleVolume volume) {
   const double ymid = 0.5 * (lat.y_min + lat.y_max);
   std::ostringstream pin;
   pin.precision(17);
@@ -40,7 +40,7 @@ TensileResult tensile_test(const Lattice& lat, double sigma) {
   std::vector<double> fint;
   std::vector<BondForces> bf;
   internal_forces(lat, u, Kinematics::kLinear, fint, &bf);
-  const ParticleStress s = zhou_stress(lat, u, bf);
+  const ParticleStress s = zhou_stress(lat, u, bf, volume);
   TensileResult r;
   r.eps_xx = e.xx;
   r.eps_yy = e.yy;

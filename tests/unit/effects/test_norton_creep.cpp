@@ -74,12 +74,46 @@ TEST(NortonCreep, TensileXAndYWithinOnePercentWithBoundaryStress) {
   }
 }
 
+// With Laguerre cells as Zhou's Omega (stress_volume = "laguerre", tbc/lattice/stress.hpp) the
+// gauge sigma_xx reads F/(t b) to 1e-4 and the tensile x errors halve: seed 3 0.41/0.37/0.28 %,
+// seed 5 0.77/0.77/0.58 % (1.22/1.22/1.01 % with pi r^2 / phi). Not the default: y stays above
+// 1 % and shear, n = 3 and n = 5 get worse (docs/effects.md, "Local particle area").
+TEST(NortonCreep, TensileXWithinOnePercentWithLaguerreCells) {
+  validation::CreepCaseOptions o;
+  o.particle_volume = ParticleVolume::kLaguerreCell;
+  for (std::uint64_t seed : {3, 5}) {
+    o.seed = seed;
+    for (const char* load : {"constant", "linear", "cyclic"}) {
+      const auto r = validation::tensile_creep(load, 1, o);
+      record(r);
+      EXPECT_LT(r.max_rel_error_x, 0.01) << load << ", seed " << seed;
+    }
+  }
+}
+
+// Laguerre cells that end at the centres of the loaded and supported edge particles (CentreSide:
+// the body the bond virial represents ends where the forces act): those particles read the
+// stress they transmit and x and y meet 1 % (seed 3 x 0.07/0.08/0.17 %, y 0.19/0.22/0.23 %; seed 4
+// y <= 0.42 %, seed 5 y <= 0.98 %, 4000 discs y <= 0.23 %). Not the default: shear (3.4 %), n = 3
+// (x 3.7 %), n = 5 (x 8.0 %) and relaxation (10.4 %) get worse (docs/effects.md).
+TEST(NortonCreep, TensileXAndYWithinOnePercentWithCellsEndingAtTheLoadCentres) {
+  validation::CreepCaseOptions o;
+  o.particle_volume = ParticleVolume::kLaguerreCell;
+  o.cells_end_at_load_centres = true;
+  for (const char* load : {"constant", "linear", "cyclic"}) {
+    const auto r = validation::tensile_creep(load, 1, o);
+    record(r);
+    EXPECT_LT(r.max_rel_error_x, 0.01) << load;
+    EXPECT_LT(r.max_rel_error_y, 0.01) << load;
+  }
+}
+
 // --- Criteria of issue 4 NOT met at 1000 discs (measured in the report and docs/effects.md). They
 // stay here with the issue's tolerance, disabled, so that the gap is visible and not widened:
 // run with --gtest_also_run_disabled_tests. Causes (measured, docs/effects.md): y: the gauge sigma_yy
 // is +0.8 % of sigma_xx, held by the half-stressed edge particles (above); x and n = 3, 5: the gauge
 // sigma_xx is 0.6 % low (Omega = pi r^2 / phi with the global phi, lower than the interior's against
-// walls; cut edges give 1.000), and the power law multiplies it by n (n = 3: 1.8 %, n = 5: 3.0 %,
+// walls; cut edges and Laguerre cells give 1.000, but then shear and n = 3, 5 are worse), and the power law multiplies it by n (n = 3: 1.8 %, n = 5: 3.0 %,
 // the measured late-time misses); relaxation: a bulk lattice property (250 / 1000 / 4000 discs:
 // 8.8 / 9.6 / 12.7 %, it does not shrink), not the time step (tolerance 1e-3 and 1e-5 agree to 1e-4).
 
@@ -214,7 +248,7 @@ TEST(NortonCreep, TenHourDwellInOneIntervalIsSplitAndReported) {
   opt.output_times = {36000};  // one interval for the whole dwell
   double exx = 0;
   opt.on_output = [&](const TimeLoopFrame& f) {
-    exx = dynamic_cast<const NortonCreep*>((*f.effects)[0].get())->mean_strain(s.lat)[0];
+    exx = dynamic_cast<const NortonCreep*>((*f.effects)[0].get())->mean_strain(f.stress->omega)[0];
   };
   const auto rep = run_time_loop(s.lat, map, s.mats, s.micro, load, TemperatureHistory::constant(1100), fx, opt);
   std::printf("%zu steps (%zu rejected): %s\n", rep.steps, rep.rejected, rep.notes.empty() ? "" : rep.notes[0].c_str());
@@ -262,7 +296,7 @@ TEST(NortonCreep, BelowOnsetNoCreep) {
   opt.output_times = {3600};
   double cmax = 1;
   opt.on_output = [&](const TimeLoopFrame& f) {
-    cmax = std::abs(dynamic_cast<const NortonCreep*>((*f.effects)[0].get())->mean_strain(s.lat)[0]);
+    cmax = std::abs(dynamic_cast<const NortonCreep*>((*f.effects)[0].get())->mean_strain(f.stress->omega)[0]);
   };
   run_time_loop(s.lat, map, s.mats, s.micro, load, TemperatureHistory::constant(699), fx, opt);
   EXPECT_EQ(cmax, 0.0);  // onset 700 degC

@@ -30,6 +30,35 @@ TEST(Scene, UnknownKeyNamesClosest) {
   }
 }
 
+// stress_volume: Omega_i of Zhou's stress (tbc/lattice/stress.hpp). It changes the stresses of
+// the frames, not the displacements; a value outside the choices is an error naming the closest.
+TEST(Scene, StressVolumeKey) {
+  const auto dir = std::filesystem::temp_directory_path() / "tbc_test_scene_volume";
+  std::filesystem::create_directories(dir);
+  for (const char* f : {"sim_packing.h5", "sim_calibration.json"})
+    std::filesystem::copy_file(kInputs / f, dir / f, std::filesystem::copy_options::overwrite_existing);
+  std::ifstream in(kInputs / "sim_good.toml");
+  const std::string base((std::istreambuf_iterator<char>(in)), {});
+  std::ofstream(dir / "paper.toml") << base;
+  std::ofstream(dir / "cells.toml") << "stress_volume = \"laguerre\"\n" << base;
+  std::ofstream(dir / "typo.toml") << "stress_volume = \"laguere\"\n" << base;
+  const tbc::Scene cells = tbc::read_scene(dir / "cells.toml");
+  EXPECT_EQ(cells.particle_volume, tbc::ParticleVolume::kLaguerreCell);
+  EXPECT_EQ(tbc::read_scene(dir / "paper.toml").particle_volume, tbc::ParticleVolume::kPackingFraction);
+  try {
+    tbc::read_scene(dir / "typo.toml");
+    FAIL() << "no error";
+  } catch (const tbc::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("did you mean \"laguerre\""), std::string::npos) << e.what();
+  }
+  tbc::run_scene(tbc::read_scene(dir / "paper.toml"), dir / "paper.h5");
+  tbc::run_scene(cells, dir / "cells.h5");
+  auto hp = tbc::h5::File::open_read(dir / "paper.h5");
+  auto hc = tbc::h5::File::open_read(dir / "cells.h5");
+  EXPECT_EQ(hp.read<double>("/frames/0/ux"), hc.read<double>("/frames/0/ux"));
+  EXPECT_NE(hp.read<double>("/frames/0/sxx"), hc.read<double>("/frames/0/sxx"));
+}
+
 TEST(Scene, ImplicitAndExplicitRunsAgree) {
   const auto dir = std::filesystem::temp_directory_path() / "tbc_test_scene";
   std::filesystem::create_directories(dir);

@@ -58,6 +58,9 @@ struct TimeLoopOptions {
   double relaxation_tolerance = 1e-8;
   std::int64_t relaxation_max_steps = 10'000'000;
   bool plane_strain = false;         ///< EffectContext::plane_strain
+  /// Omega_i of Zhou's stress, which the frames and the rate laws (creep) see (stress.hpp).
+  ParticleVolume particle_volume = kDefaultParticleVolume;
+  std::vector<double> particle_areas;  ///< explicit Omega_i [m^2]; overrides particle_volume when set
   std::vector<double> output_times;  ///< strictly increasing, >= 0 [s]; 0 gives the initial state
   double tolerance = 1e-3;           ///< error per step of the rate states / their scale (2nd vs 1st order)
   double first_step = 0;             ///< first trial step [s]; 0: the stable-step bound

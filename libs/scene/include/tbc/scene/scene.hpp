@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tbc/lattice/lattice.hpp"
+#include "tbc/lattice/stress.hpp"
 #include "tbc/solver/boundary.hpp"
 
 namespace tbc {
@@ -67,6 +68,9 @@ struct Scene {
   /// Plane strain (eps_zz = 0): the lattice is calibrated to E' = E / (1 - nu^2), nu' = nu / (1 - nu),
   /// thermal strains act as (1 + nu) alpha dT, sigma_zz is computed and written (docs/effects.md).
   bool plane_strain = false;
+  /// stress_volume: Omega_i of Zhou's stress in every output stress and in the creep law
+  /// (tbc/lattice/stress.hpp): Laguerre cells ("laguerre") or the paper's pi r^2 / phi.
+  ParticleVolume particle_volume = kDefaultParticleVolume;
   std::map<std::uint8_t, SceneMaterial> materials;  ///< by layer label
   std::vector<BoundaryCondition> bcs;
   std::vector<Load> loads;

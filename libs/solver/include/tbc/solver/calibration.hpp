@@ -10,6 +10,7 @@
 
 #include "tbc/core/packing.hpp"
 #include "tbc/lattice/lattice.hpp"
+#include "tbc/lattice/stress.hpp"
 
 namespace tbc {
 
@@ -28,8 +29,9 @@ struct TensileResult {
 std::vector<std::int32_t> interior_particles(const Lattice& lat, double margin);
 
 /// Implicit tensile test along x of a single-material lattice with traction `sigma` [Pa]. The strain
-/// is the least-squares displacement gradient of the particles more than 3 mean radii inside.
-TensileResult tensile_test(const Lattice& lat, double sigma = 1e6);
+/// is the least-squares displacement gradient of the particles more than 3 mean radii inside; their
+/// Zhou stress with `volume` over that strain is the interior modulus E.
+TensileResult tensile_test(const Lattice& lat, double sigma = 1e6, ParticleVolume volume = kDefaultParticleVolume);
 
 /// The fitted maps and what they hold for.
 struct Calibration {
