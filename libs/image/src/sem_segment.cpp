@@ -2,9 +2,10 @@
 // Each path minimises, column by column, the misfit of the pixels above and below it to the layer
 // grey levels (truncated quadratic, so pores and cracks weigh the same in every layer), minus a
 // horizontal-edge reward, plus a penalty per pixel of jump between columns (at most max_step).
-// TGO/TC: top coat and voids (darker than the oxide) above, oxide below. BC/TGO where oxide and
-// bond coat share a grey level: the edge, plus a region fit of the texture (local mean gradient
-// magnitude: pores, cracks, inclusions) when oxide and bond coat differ in it.
+// TGO/TC: top coat and voids (darker than the oxide, or oxide-grey among small bright specks)
+// above, oxide below. BC/TGO where oxide and bond coat share a grey level: the edge (a dark line's
+// middle rather than its flanks), plus a region fit of the texture (local mean gradient magnitude:
+// pores, cracks, inclusions) when oxide and bond coat differ in it.
 // Solved exactly by dynamic programming over columns: O(W H max_step) time, W H bytes of memory.
 #include "tbc/image/sem_segment.hpp"
 

@@ -2,7 +2,8 @@
 // optimal paths across the width (dynamic programming over columns, bounded slope): TGO/TC from the
 // top-coat grey level against the rest (voids between top coat and oxide go with the top coat), then
 // BC/TGO from the oxide and bond-coat grey levels plus a horizontal-edge term, or, where the two
-// share one grey level, from the edge and a texture fit (local gradient energy). Pores are the
+// share one grey level, from the edge (a dark line's middle, not its flanks) and a texture fit
+// (local gradient energy); oxide-grey matrix among small bright specks goes with the top coat. Pores are the
 // dark connected components above a minimum area inside each layer. Grey levels come from
 // multi-level Otsu (tbc/image/multi_otsu.hpp).
 #pragma once
@@ -57,10 +58,11 @@ struct SegmentOptions {
   double void_weight = 0.5;      ///< TGO/TC fit: cost of a void pixel (darker than the oxide) counted as oxide
   double void_split = 0.2;       ///< TGO/TC fit: voids are darker than oxide - void_split (oxide - pore level)
   double texture_weight = 0.02;  ///< edge-only BC/TGO: weight per pixel of the texture region fit
-  double speck_radius = 0.014;      ///< TGO/TC fit: pixels this near (share of the height) a small bright speck weigh as voids; 0: off
+  double speck_radius = 0.014;   ///< TGO/TC fit: pixels this near (share of the height) a small bright speck
+                                 ///< weigh as voids (oxide-grey matrix among specks is not oxide); 0: off
   double speck_area = 6e-5;      ///< largest speck, share of the image area
-  double valley_depth = 0.007;   ///< edge-only BC/TGO: a rising edge this far (share of the height) under a
-                                 ///< falling one is the far flank of a dark line and loses that much; 0: |d/dy|
+  double valley_depth = 0.007;   ///< edge-only BC/TGO: half-width (share of the height) of a dark line between
+                                 ///< oxide and bond coat; its middle, not its flanks, is the edge; 0: |d/dy|
 };
 
 /// Result of a segmentation; rows count from the top of the (turned) image.
