@@ -308,6 +308,62 @@ cv::Mat speck_zone_t(const cv::Mat& smooth, int tf, double level_ox, double leve
   return t;
 }
 
+/// Horizontal-edge map, transposed (columns as rows): |d/dy| of the denoised image clipped to the
+/// oxide and bond-coat grey range +- kClip (so that pores and cracks, far darker, give weak edges),
+/// averaged along x (an interface line is long, a pore short). Edge-only mode (`by_intensity`
+/// false) averages over 4 % of the width and, with `valley_depth`, takes a dark line's middle.
+cv::Mat edge_map_t(const cv::Mat& smooth, double level_ox, double level_bc, bool by_intensity, double valley_depth) {
+  const int W = smooth.cols, H = smooth.rows;
+  cv::Mat edge;
+  {
+    cv::Mat clipped;
+    const double lo = std::min(level_ox, level_bc) - kClip, hi = std::max(level_ox, level_bc) + kClip;
+    cv::min(cv::max(smooth, lo), hi, clipped);
+    cv::Sobel(clipped, edge, CV_32F, 0, 1, 3);
+  }
+  const int bw = std::max(3, by_intensity ? W / 100 : W / 25) | 1;
+  if (!by_intensity && valley_depth > 0)
+    return dark_line_edge_t(edge, bw, std::max(1, static_cast<int>(std::lround(valley_depth * H))));
+  cv::absdiff(edge, cv::Scalar::all(0), edge);  // in place (cv::abs would allocate another W x H float image)
+  cv::blur(edge, edge, cv::Size(bw, 1));
+  cv::Mat edge_t;
+  cv::transpose(edge, edge_t);
+  return edge_t;
+}
+
+/// Scale of an edge map: 1 / its 99th percentile, and its median so scaled, over the rows from
+/// `gap` below the TGO/TC path down (a sample of columns is enough for percentiles).
+struct EdgeScale {
+  float scale = 1;
+  double median = 0;
+};
+EdgeScale edge_scale(const cv::Mat& edge_t, const std::vector<int>& tgo_top, int gap) {
+  const int W = edge_t.rows, H = edge_t.cols;
+  std::vector<float> sorted;
+  for (int x = 0; x < W; x += std::max(1, W / 512)) {
+    const float* e = edge_t.ptr<float>(x);
+    for (int y = std::min(H - 1, tgo_top[x] + gap); y < H; ++y) sorted.push_back(e[y]);
+  }
+  EdgeScale es;
+  const std::size_t k99 = sorted.size() * 99 / 100;
+  std::nth_element(sorted.begin(), sorted.begin() + k99, sorted.end());
+  es.scale = sorted[k99] > 0 ? 1.0f / sorted[k99] : 1.0f;
+  const std::size_t k50 = sorted.size() / 2;
+  std::nth_element(sorted.begin(), sorted.begin() + k50, sorted.end());
+  es.median = sorted[k50] * es.scale;
+  return es;
+}
+
+/// Mean scaled edge (capped at 1) along `path` over the median edge, floored at one Sobel unit
+/// (1/8 grey level per pixel) so that a noise-free flat layer (median 0) does not make a
+/// quantisation step look like a boundary.
+double path_contrast(const cv::Mat& edge_t, const EdgeScale& es, const std::vector<int>& path) {
+  double on_path = 0;
+  for (int x = 0; x < edge_t.rows; ++x) on_path += std::min(1.0f, edge_t.ptr<float>(x)[path[x]] * es.scale);
+  on_path /= edge_t.rows;
+  return on_path / std::max(es.median, static_cast<double>(kEdgeFloor * es.scale));
+}
+
 /// Most frequent grey level (histogram smoothed over 7 levels): robust to pores and inclusions.
 double mode_of(const std::vector<std::uint8_t>& v) {
   std::vector<double> h(256, 0), hs(256, 0);
@@ -405,41 +461,13 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
   const bool by_intensity = contrast >= 20;
   s.bc_tgo_method = by_intensity ? "intensity+edge" : "edge";
 
-  // Horizontal-edge map: |d/dy| of the denoised image clipped to the oxide and bond-coat grey range +- kClip
-  // (so that pores and cracks, far darker, give weak edges), averaged along x (an interface line is
-  // long, a pore short), scaled to [0, 1]. Edge-only mode averages over 4 % of the width.
-  cv::Mat edge;
-  {
-    cv::Mat clipped;
-    const double lo = std::min(s.level_tgo, s.level_bc) - kClip, hi = std::max(s.level_tgo, s.level_bc) + kClip;
-    cv::min(cv::max(smooth, lo), hi, clipped);
-    cv::Sobel(clipped, edge, CV_32F, 0, 1, 3);
-  }
-  const int bw = std::max(3, by_intensity ? W / 100 : W / 25) | 1;
-  cv::Mat edge_t;
-  if (!by_intensity && opt.valley_depth > 0) {
-    edge_t = dark_line_edge_t(edge, bw, std::max(1, static_cast<int>(std::lround(opt.valley_depth * H))));
-  } else {
-    cv::absdiff(edge, cv::Scalar::all(0), edge);  // in place (cv::abs would allocate another W x H float image)
-    cv::blur(edge, edge, cv::Size(bw, 1));
-    cv::transpose(edge, edge_t);
-  }
+  const cv::Mat edge_t = edge_map_t(smooth, s.level_tgo, s.level_bc, by_intensity, opt.valley_depth);
 
   // Edge-only mode keeps clear of the blurred TGO/TC edge (smoothing + Sobel reach about 4 sigma).
   const int gap = by_intensity ? 1 : std::max(static_cast<int>(4 * sigma) + 2, static_cast<int>(opt.edge_gap * H));
   {
-    std::vector<float> allowed;
-    for (int x = 0; x < W; x += std::max(1, W / 512)) {  // a sample of columns is enough for percentiles
-      const float* e = edge_t.ptr<float>(x);
-      for (int y = std::min(H - 1, s.tgo_top[x] + gap); y < H; ++y) allowed.push_back(e[y]);
-    }
-    std::vector<float> sorted = allowed;
-    const std::size_t k99 = sorted.size() * 99 / 100;
-    std::nth_element(sorted.begin(), sorted.begin() + k99, sorted.end());
-    const float scale = sorted[k99] > 0 ? 1.0f / sorted[k99] : 1.0f;
-    const std::size_t k50 = sorted.size() / 2;
-    std::nth_element(sorted.begin(), sorted.begin() + k50, sorted.end());
-    const double median_edge = sorted[k50] * scale;
+    const EdgeScale es = edge_scale(edge_t, s.tgo_top, gap);
+    const float scale = es.scale;
 
     // Texture (edge-only mode): where oxide and bond coat share a grey level they may still differ
     // in how busy they are (pores, cracks, scratches, inclusions). The texture is the local mean of
@@ -519,12 +547,21 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
       }
     }
     s.bc_top = best_path(cost, opt.max_step, static_cast<float>(by_intensity ? opt.step_penalty : 0.25 * opt.edge_weight * opt.step_penalty), back);
-    double on_path = 0;
-    for (int x = 0; x < W; ++x) on_path += std::min(1.0f, edge_t.ptr<float>(x)[s.bc_top[x]] * scale);
-    on_path /= W;
-    // Against the median edge, floored at one Sobel unit (1/8 grey level per pixel) so that a
-    // noise-free flat layer (median 0) does not make a quantisation step look like a boundary.
-    s.bc_tgo_edge_contrast = on_path / std::max(median_edge, static_cast<double>(kEdgeFloor * scale));
+    s.bc_tgo_edge_contrast = path_contrast(edge_t, es, s.bc_top);
+    if (!by_intensity && tf > 1) {
+      // The contrast grows with the image size at the same content: a NASA image scaled up 2x had
+      // its median edge at 0.27 of the 99th percentile instead of 0.23 and fell below the limit
+      // (3.5). So it is measured on the image reduced to about 1024 px, where the limit was set.
+      cv::Mat small;
+      cv::resize(smooth, small, cv::Size(W / tf, H / tf), 0, 0, cv::INTER_AREA);
+      const cv::Mat small_t = edge_map_t(small, s.level_tgo, s.level_bc, false, opt.valley_depth);
+      std::vector<int> top(small.cols), path(small.cols);
+      for (int x = 0; x < small.cols; ++x) {
+        top[x] = std::min(small.rows - 1, s.tgo_top[x * tf + tf / 2] / tf);
+        path[x] = std::min(small.rows - 1, s.bc_top[x * tf + tf / 2] / tf);
+      }
+      s.bc_tgo_edge_contrast = path_contrast(small_t, edge_scale(small_t, top, std::max(1, gap / tf)), path);
+    }
     double thick = 0;
     for (int x = 0; x < W; ++x) thick += s.bc_top[x] - s.tgo_top[x];
     thick /= W;

@@ -95,4 +95,20 @@ TEST(RealSemScaled, FourTimesThePixels) {
   EXPECT_LE(std::abs(sc.thickness_error), 0.05);
 }
 
+// 070516 at twice the pixels (2048 px): its BC/TGO edge contrast, measured at full size, was 3.5
+// (< 4: "no TGO found") though the path was right; measured on the image reduced to 1024 px it is
+// as at 1x. Issue 5 targets.
+TEST(RealSemScaled, TwiceThePixels) {
+  const std::filesystem::path dir = std::filesystem::path(TBC_SOURCE_DIR) / ".." / "shared" / "data" / "sem";
+  const auto image = dir / "nasa_ebc_070516-3_S2470007.tif", annot = dir / "nasa_ebc_070516-3_S2470007_annot.tif";
+  if (!std::filesystem::exists(image) || !std::filesystem::exists(annot)) GTEST_SKIP() << "no " << image;
+  cv::Mat img = tbc::read_sem_image(image).grey, truth = cv::imread(annot.string(), cv::IMREAD_UNCHANGED);
+  cv::resize(img, img, img.size() * 2, 0, 0, cv::INTER_CUBIC);
+  cv::resize(truth, truth, truth.size() * 2, 0, 0, cv::INTER_NEAREST);
+  const auto sc = tbc::score_oxide(tbc::segment_sem(img, {}, image.string()), truth);
+  std::printf("[ 2x ] oxide IoU %.3f, thickness error %+.1f %%\n", sc.iou, 100 * sc.thickness_error);
+  EXPECT_GE(sc.iou, 0.85);
+  EXPECT_LE(std::abs(sc.thickness_error), 0.05);
+}
+
 }  // namespace
