@@ -549,11 +549,14 @@ Segmentation segment_sem(const cv::Mat& grey, const SegmentOptions& opt, const s
     s.bc_top = best_path(cost, opt.max_step, static_cast<float>(by_intensity ? opt.step_penalty : 0.25 * opt.edge_weight * opt.step_penalty), back);
     s.bc_tgo_edge_contrast = path_contrast(edge_t, es, s.bc_top);
     if (!by_intensity && tf > 1) {
-      // The contrast grows with the image size at the same content: a NASA image scaled up 2x had
+      // The contrast falls with the image size at the same content: a NASA image scaled up 2x had
       // its median edge at 0.27 of the 99th percentile instead of 0.23 and fell below the limit
-      // (3.5). So it is measured on the image reduced to about 1024 px, where the limit was set.
+      // (3.5; 3.0-3.9 at 4x). So it is measured as at 1024 px, where the limit was set: the input
+      // reduced to about that size and denoised at that size's 1.5 px (the denoised image reduced
+      // is less smooth, since sigma grows only as the square root: 3.0-3.9 at 4x again).
       cv::Mat small;
-      cv::resize(smooth, small, cv::Size(W / tf, H / tf), 0, 0, cv::INTER_AREA);
+      cv::resize(grey, small, cv::Size(W / tf, H / tf), 0, 0, cv::INTER_AREA);
+      cv::GaussianBlur(small, small, cv::Size(0, 0), 1.5);
       const cv::Mat small_t = edge_map_t(small, s.level_tgo, s.level_bc, false, opt.valley_depth);
       std::vector<int> top(small.cols), path(small.cols);
       for (int x = 0; x < small.cols; ++x) {

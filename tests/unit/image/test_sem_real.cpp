@@ -96,8 +96,8 @@ TEST(RealSemScaled, FourTimesThePixels) {
 }
 
 // 070516 at twice the pixels (2048 px): its BC/TGO edge contrast, measured at full size, was 3.5
-// (< 4: "no TGO found") though the path was right; measured on the image reduced to 1024 px it is
-// as at 1x. Issue 5 targets.
+// (< 4: "no TGO found") though the path was right; measured as at 1024 px it is 5.78 (5.74 at 1x,
+// 5.63 at 4x). Issue 5 targets.
 TEST(RealSemScaled, TwiceThePixels) {
   const std::filesystem::path dir = std::filesystem::path(TBC_SOURCE_DIR) / ".." / "shared" / "data" / "sem";
   const auto image = dir / "nasa_ebc_070516-3_S2470007.tif", annot = dir / "nasa_ebc_070516-3_S2470007_annot.tif";

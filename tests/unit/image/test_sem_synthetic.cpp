@@ -65,7 +65,7 @@ TEST(SyntheticSem, DeterministicBySeed) {
 namespace {
 
 // Two layers and no oxide (top coat 200 over bond coat 150, Gaussian noise): "no TGO found".
-// 2048 px: the edge contrast is measured on the image reduced to 1024 px there (0.7-1.5 then).
+// 2048 px: the edge contrast is measured on the image reduced to 1024 px there (0.3-1.5 then).
 TEST(SyntheticSem, TwoLayersWithoutOxideAreRefused) {
   for (int n : {64, 256, 512, 2048})
     for (double sigma : {2.0, 8.0, 20.0}) {
