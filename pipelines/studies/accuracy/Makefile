@@ -1,49 +1,84 @@
 # Accuracy against time (issue 8, first part): sweeps the knobs that trade accuracy for time and
 # records, per run, wall time, peak memory and the error against a reference.
 #
-#   make -j2                     the default sweep (about 15-20 min on 2 cores), into out/
-#   make -j2 QUICK=1             a small version (1k and 4k discs; under 3 min)
-#   make -j2 PARTICLES="1000 4000 16000 45000 180000"   adds the 180k cell (the reference moves there)
+#   make -j2                     the default sweep, into out/ (the full sweep: one command; about
+#                                20 min on 2 idle cores, 45-60 min on the loaded machine of 2026-12-13)
+#   make -j2 QUICK=1             a small version (1k, 2k, 4k discs, 2 creep cases; about 3 min)
+#   make -j2 PARTICLES="1000 4000 16000 45000 180000"   adds the 180k cell to the extrapolation
 #   make clean
 #
 # What runs:
 #   case tbc_cell       the TBC reference cell of pipelines/tbc (conventions.md case 3, all four effects,
 #                       mirror conditions, the 10 h reference cycle) through run_case.sh: every
 #                       PARTICLES x TOLERANCES with the RKC creep integrator (route implicit-rkc), and
-#                       HEUN_RUNS with Heun's (route implicit-heun). Error: against the finest run
-#                       (the last of PARTICLES at the last of TOLERANCES), see gather.sh.
+#                       HEUN_RUNS with Heun's (route implicit-heun). Measured (measure.sh) at the cycle
+#                       points A (end of heating) and D (back at 25 degC): the probes P1..P6 (sigma_xx
+#                       averaged over the particles of the probe's layer within PROBE_RADIUS), the
+#                       WINDOWS (sigma_xx averaged over fixed boxes of one layer where the interior
+#                       extremes sit) and the interior layer means (a fixed EDGE_MARGIN).
+#                       Why windows, not the per-layer extremes of issue 8: the extreme of a per-particle
+#                       field is the extreme of its packing noise and grows with the particle count
+#                       (the BC max at D 1.11 / 1.34 / 1.82 / 1.98 GPa at 4k / 16k / 45k / 180k), so it
+#                       has no converged value; a mean over a box of fixed physical size converges.
+#                       Error (errors.awk): against the converged values, estimated by Richardson
+#                       extrapolation in the mean particle radius r from the RKC runs at the tightest
+#                       tolerance (q = q* + c r^p, one p fitted to all probes and windows by least
+#                       squares), so the finest run carries its own size error; with 4 or more sizes the
+#                       extrapolation from the finest 3 gives the reference's uncertainty.
 #   case tensile_*, shear, relaxation
-#                       the creep checks of pipelines/validation (effects_validation creep, fixed at
-#                       1,000 discs and step tolerance 1e-3: it has no options); error against theory.
-#   case elastic_tension  simulate --elastic-check at ELASTIC_PARTICLES: the explicit dynamic
-#                       relaxation route (residual 1e-8) against the implicit one, error of E against
-#                       the target (the effects refuse the explicit solver, so this is the only case
-#                       where both routes run).
-# Outputs: out/runs.csv (one row per run, columns in gather.sh), out/pareto.png (post pareto: error
-# against wall time, log-log, one marker per route), out/table.md (recommended settings per accuracy
-# class and the measured convergence orders), out/runs/<name>/ (one folder per TBC run).
+#                       the creep checks of pipelines/validation as a sweep: effects_validation study
+#                       CASE particles=N tolerance=T for CREEP_CASES x CREEP_PARTICLES x
+#                       CREEP_TOLERANCES (implicit, RKC); error: the case's max relative error of the
+#                       gauge creep strain against theory (it includes the lattice's own discretisation
+#                       error, which does not fall with the step).
+#   explicit route      EXPLICIT_RUNS (CASE:N:STEP_TOL:RELAX_TOL): the same creep cases with every
+#                       increment relaxed by dynamic relaxation (effects_validation study route=explicit,
+#                       the equilibrium of simulate's [solver] type = "explicit" with effects) to the
+#                       relaxation residual RELAX_TOL, against the implicit rows of the same N and step
+#                       tolerance; and case elastic_tension: simulate --elastic-check at
+#                       ELASTIC_PARTICLES, dynamic relaxation to 1e-8 against the implicit solve, error
+#                       of E against the target. (The TBC cell through the explicit route is not run:
+#                       at 1k discs one elastic relaxation takes 3e4-1e5 steps, and the cycle has
+#                       ~150 increments of several stages each.)
+# Outputs: out/runs.csv (one row per run, columns in gather.sh), out/reference.txt (the extrapolated
+# values and fitted orders), out/pareto.png (post pareto: error against wall time, log-log, one marker
+# per route), out/table.md (recommended settings per accuracy class, convergence orders, the creep
+# sweep), out/runs/<name>/ (one folder per TBC run), out/creep/ (one JSON per creep run).
 #
 # Variables: BIN (the tools), PARTICLES, TOLERANCES (creep step tolerances, loosest first),
-# HEUN_RUNS (N:TOL pairs), ELASTIC_PARTICLES, PROBE_RADIUS (m, the probes' averaging radius),
-# SEED, KEEP_RESULTS=1 (keep each run's results.h5, 150 MB at 45k).
+# HEUN_RUNS (N:TOL pairs), ELASTIC_PARTICLES, PROBE_RADIUS (m; 2 um: at 1k discs the probe next to
+# the BC peak on the mirror edge, P1, still holds few particles, see probe_min_count), EDGE_MARGIN (m),
+# WINDOWS (name:layer:x0,y0,x1,y1 in um), CREEP_CASES, CREEP_PARTICLES, CREEP_TOLERANCES,
+# EXPLICIT_RUNS, SEED, KEEP_RESULTS=1 (keep each run's results.h5, 150 MB at 45k; measure.sh needs
+# it to measure again without a rerun).
 # Timings are wall seconds of pack + simulate; runs side by side under make -j share the cores.
 ROOT := $(abspath ../../..)
 BIN  ?= $(ROOT)/build/bin
 SEED ?= 1
-PROBE_RADIUS ?= 5e-7
+PROBE_RADIUS ?= 2e-6
+EDGE_MARGIN ?= 2e-6
+WINDOWS ?= BC_valley:BC:5,9.9,7,11.9 BC_peak_l:BC:0,19.5,1.5,21.5 BC_peak_r:BC:10.5,19.5,12,21.5 \
+  TGO_valley:TGO:5,10.5,7,12.5 TGO_valley_top:TGO:5,15.8,7,17.8 TGO_peak_l:TGO:0,20.5,1.5,22.5 TGO_peak_r:TGO:10.5,20.5,12,22.5 \
+  TC_valley:TC:5,17.5,7,19.5 TC_flank_l:TC:2,22,4,24 TC_flank_r:TC:8,22,10,24
 QUICK ?=
 ifeq ($(QUICK),1)
-PARTICLES  ?= 1000 4000
+PARTICLES  ?= 1000 2000 4000
 TOLERANCES ?= 3e-2 1e-2 1e-3 1e-4
 HEUN_RUNS  ?= 1000:1e-2 1000:1e-3
 ELASTIC_PARTICLES ?= 1000
-VALIDATION ?=
+CREEP_CASES ?= tensile_constant shear
+CREEP_PARTICLES ?= 250 1000
+CREEP_TOLERANCES ?= 1e-2 1e-3 1e-4
+EXPLICIT_RUNS ?= tensile_constant:60:1e-2:1e-3
 else
 PARTICLES  ?= 1000 4000 16000 45000
 TOLERANCES ?= 3e-2 1e-2 1e-3 1e-4
 HEUN_RUNS  ?= 1000:1e-2 1000:1e-3 4000:1e-2 4000:1e-3 16000:1e-2
 ELASTIC_PARTICLES ?= 1000 4000
-VALIDATION ?= creep
+CREEP_CASES ?= tensile_constant tensile_linear tensile_cyclic tensile_n3 tensile_n5 shear relaxation
+CREEP_PARTICLES ?= 250 1000 4000
+CREEP_TOLERANCES ?= 1e-2 1e-3 1e-4
+EXPLICIT_RUNS ?= tensile_constant:60:1e-2:1e-2 tensile_constant:60:1e-2:1e-3 tensile_constant:60:1e-2:1e-4 shear:60:1e-2:1e-3
 endif
 export OPENBLAS_NUM_THREADS ?= 1
 
@@ -53,9 +88,13 @@ heun_name = tbc-heun-n$(1)-t$(2)
 RKC_RUNS  := $(foreach n,$(PARTICLES),$(foreach t,$(TOLERANCES),$(call rkc_name,$(n),$(t))))
 HEUN_NAMES := $(foreach r,$(HEUN_RUNS),$(call heun_name,$(word 1,$(subst :, ,$(r))),$(word 2,$(subst :, ,$(r)))))
 REPORTS := $(foreach r,$(RKC_RUNS) $(HEUN_NAMES),$(RUN_DIR)/$(r)/report.json)
-REFERENCE := $(call rkc_name,$(lastword $(PARTICLES)),$(lastword $(TOLERANCES)))
+MEASURES := $(REPORTS:report.json=measures.txt)
 ELASTIC := $(foreach n,$(ELASTIC_PARTICLES),out/elastic/n$(n).json)
-CREEP := $(if $(filter creep,$(VALIDATION)),out/validation/creep.json,)
+CREEP := $(foreach c,$(CREEP_CASES),$(foreach n,$(CREEP_PARTICLES),$(foreach t,$(CREEP_TOLERANCES),out/creep/$(c)-implicit-n$(n)-t$(t).json)))
+ex_w = $(word $(2),$(subst :, ,$(1)))
+EXPLICIT := $(foreach r,$(EXPLICIT_RUNS),out/creep/$(call ex_w,$(r),1)-explicit-n$(call ex_w,$(r),2)-t$(call ex_w,$(r),3)-r$(call ex_w,$(r),4).json)
+# the implicit run of each explicit one (same case, packing, step tolerance), where the sweep lacks it
+TWINS := $(filter-out $(CREEP),$(sort $(foreach r,$(EXPLICIT_RUNS),out/creep/$(call ex_w,$(r),1)-implicit-n$(call ex_w,$(r),2)-t$(call ex_w,$(r),3).json)))
 
 .PHONY: all clean
 all: out/runs.csv out/pareto.png out/table.md
@@ -70,17 +109,26 @@ out/packings/n%/packing.h5: | $(BIN)/pack
 define tbc_run
 $(RUN_DIR)/$(1)/report.json: out/packings/n$(3)/packing.h5 run_case.sh | $(BIN)/simulate
 	@DIR=$(RUN_DIR)/$(1) PACKING=out/packings/n$(3)/packing.h5 BIN=$(BIN) ROOT=$(ROOT) STEP_TOLERANCE=$(4) \
-	  INTEGRATOR=$(2) PROBE_RADIUS=$(PROBE_RADIUS) PARTICLES=$(3) SEED=$(SEED) KEEP_RESULTS=$(KEEP_RESULTS) bash run_case.sh
+	  INTEGRATOR=$(2) PROBE_RADIUS=$(PROBE_RADIUS) EDGE_MARGIN=$(EDGE_MARGIN) WINDOWS="$(WINDOWS)" PARTICLES=$(3) SEED=$(SEED) KEEP_RESULTS=$(KEEP_RESULTS) bash run_case.sh
 endef
+# measures.txt is written by run_case.sh; after a change of measure.sh or WINDOWS it is measured again
+# from the kept results.h5 (KEEP_RESULTS=1), or the case is run again.
+$(RUN_DIR)/%/measures.txt: $(RUN_DIR)/%/report.json measure.sh
+	@if [ -f $(RUN_DIR)/$*/results.h5 ]; then DIR=$(RUN_DIR)/$* BIN=$(BIN) WINDOWS="$(WINDOWS)" bash measure.sh; \
+	else rm -f $<; $(MAKE) --no-print-directory $< KEEP_RESULTS=$(KEEP_RESULTS); fi
+	@touch $@
+
 $(foreach n,$(PARTICLES),$(foreach t,$(TOLERANCES),$(eval $(call tbc_run,$(call rkc_name,$(n),$(t)),rkc,$(n),$(t)))))
 $(foreach r,$(HEUN_RUNS),$(eval $(call tbc_run,$(call heun_name,$(word 1,$(subst :, ,$(r))),$(word 2,$(subst :, ,$(r)))),heun,$(word 1,$(subst :, ,$(r))),$(word 2,$(subst :, ,$(r))))))
 
-# --- theory references: creep checks (fixed options) and the elastic explicit/implicit check
-out/validation/creep.json: | $(BIN)/effects_validation
+# --- creep sweep against theory: effects_validation study, one JSON per run (name: CASE-ROUTE-nN-tTOL[-rRELAX])
+out/creep/%.json: | $(BIN)/effects_validation
 	@mkdir -p $(@D)
-	/usr/bin/time -f '%M %e' -o $(@D)/creep.time $(BIN)/effects_validation creep $@.tmp \
-	  > $(@D)/log.creep 2>&1 || { cat $(@D)/log.creep; exit 1; }
-	@mv $@.tmp $@
+	@set -e; n='$*'; c=$${n%%-*}; rest=$${n#*-}; route=$${rest%%-*}; rest=$${rest#*-n}; N=$${rest%%-t*}; rest=$${rest#*-t}; \
+	  tol=$${rest%%-r*}; rt=1e-8; case $$rest in *-r*) rt=$${rest#*-r} ;; esac; \
+	  /usr/bin/time -f '%M %e' -o $(@D)/$*.time $(BIN)/effects_validation study $$c particles=$$N tolerance=$$tol route=$$route \
+	    relaxation_tolerance=$$rt json=$@.tmp > $(@D)/log.$* 2>&1 || { cat $(@D)/log.$*; exit 1; }; \
+	  mv $@.tmp $@; echo "creep: $* $$(awk '{ print $$2 " s" }' $(@D)/$*.time)"
 
 out/elastic/n%.json: | $(BIN)/pack $(BIN)/simulate
 	@mkdir -p $(@D)
@@ -90,12 +138,12 @@ out/elastic/n%.json: | $(BIN)/pack $(BIN)/simulate
 	  2> $(@D)/log.n$* || { cat $(@D)/log.n$*; exit 1; }
 
 # --- the table of all runs, the plot, the recommendations
-out/runs.csv: $(REPORTS) $(ELASTIC) $(CREEP) gather.sh flatten_json.awk
-	@REFERENCE=$(REFERENCE) RUNS="$(RKC_RUNS) $(HEUN_NAMES)" ELASTIC="$(ELASTIC)" CREEP="$(CREEP)" bash gather.sh > $@.tmp && mv $@.tmp $@
+out/runs.csv: $(MEASURES) $(ELASTIC) $(CREEP) $(TWINS) $(EXPLICIT) gather.sh errors.awk
+	@RUNS="$(RKC_RUNS) $(HEUN_NAMES)" ELASTIC="$(ELASTIC)" CREEP="$(CREEP) $(TWINS) $(EXPLICIT)" REF_OUT=out/reference.txt bash gather.sh > $@.tmp && mv $@.tmp $@
 	@echo "runs: $@ ($$(($$(wc -l < $@) - 1)) rows)"
 
 out/pareto.png: out/runs.csv | $(BIN)/post
-	$(BIN)/post -q pareto $< --title "Accuracy against time: TBC cell (error vs the finest run, not drawn) and theory checks" -o $@
+	$(BIN)/post -q pareto $< --title "Accuracy against time: TBC cell (error vs the extrapolated converged values), creep against theory" -o $@
 
 out/table.md: out/runs.csv recommend.sh
 	@bash recommend.sh $< > $@.tmp && mv $@.tmp $@

@@ -1,65 +1,82 @@
 #!/usr/bin/env bash
 # Writes the CSV of the accuracy study (issue 8) to stdout from the run folders. Environment (set by
-# the Makefile): RUNS (TBC run names under out/runs), REFERENCE (the finest TBC run), ELASTIC (the
-# elastic-check JSONs), CREEP (the effects_validation creep JSON, or empty).
+# the Makefile): RUNS (TBC run names under out/runs), ELASTIC (the elastic-check JSONs), CREEP (the
+# creep-sweep JSONs of effects_validation study, each with a .time beside), REF_OUT (where
+# errors.awk writes the extrapolated reference and the fitted orders).
 # Columns:
 #   case, route (implicit-rkc | implicit-heun | explicit | implicit), integrator, particles,
-#   mean_radius_um, tolerance (the route's accuracy knob: the creep step tolerance; explicit: the
-#   relaxation residual), step_tolerance, seconds (wall: pack + simulate), simulate_seconds,
-#   pack_seconds, peak_rss_mb (the larger of pack's and simulate's), creep_steps, rejected_steps,
-#   factorisations, error (TBC: the larger of error_probes and error_layers; theory cases: the
-#   check's max relative error), error_probes, error_layers, error_means (compare.awk), error_same_n
-#   (TBC: against the RKC run of the same packing at the tightest tolerance: the time-step error
-#   alone), probes_compared (probe values at A, D non-null in both runs, of 12: a probe with no
-#   particle of its layer within PROBE_RADIUS, e.g. P1/P3 at 1,000 discs, or P5/P6 in the oxide at D,
-#   is left out), reference (what the error is against), name
+#   mean_radius_um, tolerance (the route's accuracy knob: implicit: the creep step tolerance;
+#   explicit: the relaxation residual), step_tolerance, relaxation_tolerance, seconds (wall: TBC
+#   pack + simulate; creep: the whole effects_validation call), simulate_seconds, pack_seconds,
+#   peak_rss_mb (TBC: the larger of pack's and simulate's), creep_steps, rejected_steps,
+#   factorisations, relaxation_steps, error (TBC: max(error_probes, error_windows) against the
+#   extrapolated converged values, errors.awk; theory cases: the case's max relative error against
+#   theory), error_probes, error_windows, error_means, error_same_n (TBC: against the RKC run of the
+#   same packing at the tightest tolerance: the step error alone), error_size (TBC: that tightest run
+#   against the extrapolation: the size error alone), compared (quantities compared),
+#   probe_min_count / window_min_count (the fewest particles behind one probe / window value), worst
+#   (TBC: the probe or window of the largest error),
+#   reference (what the error is against), name
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 jget() { grep -o "\"$1\": *[^,}]*" "$2" | head -1 | sed -e 's/^[^:]*: *//' -e 's/^"//' -e 's/"$//'; }
-ref_dir=out/runs/$REFERENCE
-tight=${REFERENCE##*-t}
-echo "case,route,integrator,particles,mean_radius_um,tolerance,step_tolerance,seconds,simulate_seconds,pack_seconds,peak_rss_mb,creep_steps,rejected_steps,factorisations,error,error_probes,error_layers,error_means,error_same_n,probes_compared,reference,name"
-for name in $RUNS; do
-  d=out/runs/$name
-  integ=$(echo "$name" | cut -d- -f2); n=$(echo "$name" | sed 's/.*-n\([0-9]*\)-t.*/\1/'); tol=${name##*-t}
-  read -r ep el em nc < <(awk -f "$here/compare.awk" "$ref_dir/flat.txt" "$d/flat.txt")
-  same=out/runs/tbc-rkc-n$n-t$tight
-  if [[ -f $same/flat.txt ]]; then
-    read -r sp sl _ _ < <(awk -f "$here/compare.awk" "$same/flat.txt" "$d/flat.txt")
-    es=$(awk -v a="$sp" -v b="$sl" 'BEGIN { printf "%.6g", (a > b ? a : b) }')
-  else es=""; fi
-  ss=$(jget seconds "$d/simulate.json"); ps=$(jget seconds "$d/pack.json")
-  sm=$(jget peak_rss_mb "$d/simulate.json"); pm=$(jget peak_rss_mb "$d/pack.json")
-  awk -v OFS=, -v name="$name" -v integ="$integ" -v n="$(jget particles "$d/simulate.json")" \
-      -v r="$(jget mean_radius "$d/pack.json")" -v tol="$tol" -v ss="$ss" -v ps="$ps" -v sm="$sm" -v pm="$pm" \
-      -v steps="$(jget creep_steps "$d/simulate.json")" -v rej="$(jget rejected_steps "$d/simulate.json")" \
-      -v fac="$(jget factorisations "$d/simulate.json")" -v ep="$ep" -v el="$el" -v em="$em" -v es="$es" -v nc="$nc" -v ref="$REFERENCE" \
-      'BEGIN { e = ep > el ? ep : el
-               print "tbc_cell", "implicit-" integ, integ, n, sprintf("%.4g", r * 1e6), tol, tol, sprintf("%.2f", ss + ps),
-                     sprintf("%.2f", ss), sprintf("%.2f", ps), sprintf("%.1f", sm > pm ? sm : pm), steps, rej, fac,
-                     sprintf("%.4g", e), sprintf("%.4g", ep), sprintf("%.4g", el), sprintf("%.4g", em), es, nc, ref, name }'
-done
-# Elastic check: the explicit route (dynamic relaxation to a residual of 1e-8) and the implicit one on
-# the same packing; error: E against the target 183 GPa (the explicit route's E differs from the
+echo "case,route,integrator,particles,mean_radius_um,tolerance,step_tolerance,relaxation_tolerance,seconds,simulate_seconds,pack_seconds,peak_rss_mb,creep_steps,rejected_steps,factorisations,relaxation_steps,error,error_probes,error_windows,error_means,error_same_n,error_size,compared,probe_min_count,window_min_count,worst,reference,name"
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+# --- TBC cell: manifest + all measures, errors against the extrapolation (errors.awk)
+if [[ -n ${RUNS// /} ]]; then
+  for name in $RUNS; do
+    d=out/runs/$name
+    integ=$(echo "$name" | cut -d- -f2); tol=${name##*-t}
+    r=$(awk -v r="$(jget mean_radius "$d/pack.json")" 'BEGIN { printf "%.6g", r * 1e6 }')
+    echo "$name $integ $(jget particles "$d/simulate.json") $r $tol" >> "$tmp/manifest"
+    awk -v n="$name" '{ print n, $1, $2 }' "$d/measures.txt" >> "$tmp/long"
+  done
+  awk -v REF_OUT="${REF_OUT:-}" -f "$here/errors.awk" "$tmp/manifest" "$tmp/long" > "$tmp/errors"
+  ext=$(awk '$1 == "extrapolated" { print $2 }' "${REF_OUT:-/dev/null}" 2>/dev/null || echo 1)
+  refw=$(awk '$1 == "sizes" { $1 = ""; s = $0 } $1 == "tolerance" { t = $2 } $1 == "extrapolated" { e = $2 } $1 == "finest" { f = $2 }
+    END { gsub(/^ /, "", s); gsub(/ /, "/", s); print (e == 1 ? "extrapolated from " s " discs at tol " t : "the finest run " f " (not extrapolated)") }' "${REF_OUT:-/dev/null}")
+  while read -r name e ep ew em esn es nc pm wm worst; do
+    d=out/runs/$name
+    integ=$(echo "$name" | cut -d- -f2); tol=${name##*-t}
+    ss=$(jget seconds "$d/simulate.json"); ps=$(jget seconds "$d/pack.json")
+    sm=$(jget peak_rss_mb "$d/simulate.json"); pm2=$(jget peak_rss_mb "$d/pack.json")
+    awk -v OFS=, -v name="$name" -v integ="$integ" -v n="$(jget particles "$d/simulate.json")" \
+        -v r="$(jget mean_radius "$d/pack.json")" -v tol="$tol" -v ss="$ss" -v ps="$ps" -v sm="$sm" -v pm="$pm2" \
+        -v steps="$(jget creep_steps "$d/simulate.json")" -v rej="$(jget rejected_steps "$d/simulate.json")" \
+        -v fac="$(jget factorisations "$d/simulate.json")" -v e="$e" -v ep="$ep" -v ew="$ew" -v em="$em" -v esn="$esn" -v es="$es" \
+        -v nc="$nc" -v pmin="$pm" -v wmin="$wm" -v worst="$worst" -v ref="$refw" \
+        'function d(x) { return x == "-" ? "" : x }
+         BEGIN { print "tbc_cell", "implicit-" integ, integ, n, sprintf("%.4g", r * 1e6), tol, tol, "", sprintf("%.2f", ss + ps),
+                       sprintf("%.2f", ss), sprintf("%.2f", ps), sprintf("%.1f", sm > pm ? sm : pm), steps, rej, fac, "",
+                       sprintf("%.4g", e), sprintf("%.4g", ep), sprintf("%.4g", ew), sprintf("%.4g", em), d(esn), d(es), nc, d(pmin), d(wmin), d(worst), ref, name }'
+  done < "$tmp/errors"
+fi
+# --- Elastic check: the explicit route (dynamic relaxation to a residual of 1e-8) and the implicit one
+# on the same packing; error: E against the target 183 GPa (the explicit route's E differs from the
 # implicit's by at most explicit_implicit_rel_diff, added). Memory: the whole check's peak.
 for f in $ELASTIC; do
   t=${f%.json}.time
   awk -v OFS=, -v n="$(jget particles "$f")" -v e="$(jget E_rel_error "$f")" -v d="$(jget explicit_implicit_rel_diff "$f")" \
       -v xs="$(jget explicit_seconds "$f")" -v fs="$(jget implicit_factorisation_seconds "$f")" -v so="$(jget implicit_solve_seconds "$f")" \
       -v m="$(awk '{ print $1 / 1024 }' "$t")" -v steps="$(jget explicit_steps "$f")" -v name="$(basename "$f" .json)" \
-      'BEGIN { print "elastic_tension", "explicit", "", n, "", "1e-8", "", sprintf("%.3f", xs), sprintf("%.3f", xs), "", sprintf("%.1f", m), steps, "", "",
-                     sprintf("%.4g", e + d), "", "", "", "", "", "theory: E = 183 GPa", "elastic-" name
-               print "elastic_tension", "implicit", "", n, "", "", "", sprintf("%.3f", fs + so), sprintf("%.3f", fs + so), "", sprintf("%.1f", m), 1, "", 1,
-                     sprintf("%.4g", e), "", "", "", "", "", "theory: E = 183 GPa", "elastic-" name }'
+      'BEGIN { print "elastic_tension", "explicit", "", n, "", "1e-8", "", "1e-8", sprintf("%.3f", xs), sprintf("%.3f", xs), "", sprintf("%.1f", m), "", "", "", steps,
+                     sprintf("%.4g", e + d), "", "", "", "", "", "", "", "", "", "theory: E = 183 GPa", "elastic-" name
+               print "elastic_tension", "implicit", "", n, "", "", "", "", sprintf("%.3f", fs + so), sprintf("%.3f", fs + so), "", sprintf("%.1f", m), "", "", 1, "",
+                     sprintf("%.4g", e), "", "", "", "", "", "", "", "", "", "theory: E = 183 GPa", "elastic-" name }'
 done
-# Creep checks against theory (effects_validation creep: 1,000 discs, step tolerance 1e-3, RKC).
-if [[ -n ${CREEP:-} ]]; then
-  t=${CREEP%.json}.time
-  m=$(awk '{ print $1 / 1024 }' "$t")
-  awk -f "$here/flatten_json.awk" "$CREEP" | awk -v OFS=, -v m="$m" '
-    { split($1, k, "."); v[k[1], k[2]] = $2; if (!(k[1] in seen)) { seen[k[1]] = 1; order[++n] = k[1] } }
-    END { for (i = 1; i <= n; ++i) { c = order[i]
-            print c, "implicit-rkc", "rkc", v[c, "particles"], "", "1e-3", "1e-3", sprintf("%.3f", v[c, "wall_seconds"]),
-                  sprintf("%.3f", v[c, "wall_seconds"]), "", sprintf("%.1f", m), v[c, "creep_steps"], v[c, "rejected_steps"], "",
-                  sprintf("%.4g", v[c, "max_rel_error"]), "", "", "", "", "", "theory", "creep-" c } }'
-fi
+# --- Creep sweep against theory (effects_validation study CASE particles= tolerance= route= ...):
+# error = the case's max_rel_error (the gauge's particle-mean creep strain against the analytic one,
+# creep_cases.hpp); seconds = the whole call (packing, calibration, run; /usr/bin/time).
+for f in ${CREEP:-}; do
+  t=${f%.json}.time
+  route=$(jget route "$f"); integ=$(jget integrator "$f")
+  awk -v OFS=, -v c="$(jget case "$f")" -v route="$route" -v integ="$integ" -v n="$(jget particles "$f")" \
+      -v st="$(jget tolerance "$f")" -v rt="$(jget relaxation_tolerance "$f")" -v ws="$(jget wall_seconds "$f")" \
+      -v m="$(awk '{ print $1 / 1024 }' "$t")" -v s="$(awk '{ print $2 }' "$t")" -v steps="$(jget creep_steps "$f")" \
+      -v rej="$(jget rejected_steps "$f")" -v rs="$(jget relaxation_steps "$f")" -v e="$(jget max_rel_error "$f")" \
+      -v name="creep-$(basename "$f" .json)" \
+      'BEGIN { if (c !~ /^(shear|relaxation)$/) c = "tensile_" c
+               r = route == "explicit" ? "explicit" : "implicit-" integ
+               print c, r, integ, n, "", route == "explicit" ? rt : st, st, route == "explicit" ? rt : "", sprintf("%.3f", s), sprintf("%.3f", ws), "",
+                     sprintf("%.1f", m), steps, rej, "", route == "explicit" ? rs : "", sprintf("%.4g", e), "", "", "", "", "", "", "", "", "", "theory", name }'
+done

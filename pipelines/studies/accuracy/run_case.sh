@@ -5,9 +5,12 @@
 #   DIR          run folder (created); PACKING  the packing to use (pack --reference-cell)
 #   BIN ROOT     the tools and the repository root
 #   STEP_TOLERANCE  creep error per step;  INTEGRATOR  rkc | heun;  PROBE_RADIUS [m]
+#   EDGE_MARGIN [m]  the fixed margin of the layers' interior means (post report --edge-margin)
+#   WINDOWS POINTS   the fixed boxes and cycle points of measure.sh
 #   EFFECTS DWELL SEED PARTICLES  as in pipelines/tbc;  KEEP_RESULTS=1 keeps results.h5 (else removed)
 # Writes DIR/scene.toml, run.json, simulate.json, report.json, flat.txt (report.json as "key value"
-# lines, flatten_json.awk) and one log per stage.
+# lines, flatten_json.awk), measures.txt (measure.sh: the probes, windows and means the errors use)
+# and one log per stage.
 set -euo pipefail
 : "${DIR:?}" "${PACKING:?}" "${BIN:?}" "${ROOT:?}" "${STEP_TOLERANCE:?}" "${INTEGRATOR:?}"
 here=$(cd "$(dirname "$0")" && pwd)
@@ -26,8 +29,9 @@ log=$DIR/log.simulate
 "$BIN/simulate" "$DIR/scene.toml" -o "$DIR/results.h5" --summary "$DIR/simulate.json" 2> "$log" || { cat "$log" >&2; exit 1; }
 log=$DIR/log.report
 "$BIN/post" -q report "$DIR/results.h5" --stage pack="$DIR/pack.json" --stage simulate="$DIR/simulate.json" \
-  --run "$DIR/run.json" --times "$(cat "$DIR/points")" --title "accuracy study: $(basename "$DIR")" \
+  --run "$DIR/run.json" --times "$(cat "$DIR/points")" --edge-margin "${EDGE_MARGIN:-2e-6}" --title "accuracy study: $(basename "$DIR")" \
   -o "$DIR/report.json" 2> "$log" || { cat "$log" >&2; exit 1; }
 awk -f "$here/flatten_json.awk" "$DIR/report.json" > "$DIR/flat.txt"
+DIR=$DIR BIN=$BIN POINTS=${POINTS:-A D} WINDOWS=${WINDOWS:-} bash "$here/measure.sh"
 [[ ${KEEP_RESULTS:-} == 1 ]] || rm -f "$DIR/results.h5"
 echo "run: $(basename "$DIR"): $(grep -o '"seconds": *[0-9.e+-]*' "$DIR/simulate.json" | head -1)"
