@@ -159,7 +159,8 @@ int body(int argc, char** argv) {
     o.particle_volume = o.particle_volume == tbc::ParticleVolume::kLaguerreCell ? tbc::ParticleVolume::kPackingFraction
                                                                                  : tbc::ParticleVolume::kLaguerreCell;
     json other;
-    for (auto& [k, v] : creep_cases(o).items())
+    const json cases = creep_cases(o);  // a named value: items() of a temporary would dangle
+    for (auto& [k, v] : cases.items())
       other[k] = {{"max_rel_error", v["max_rel_error"]}, {"max_rel_error_x", v["max_rel_error_x"]},
                   {"max_rel_error_y", v["max_rel_error_y"]}, {"displacement_rel_error_x", v["displacement_rel_error_x"]},
                   {"gauge_stress_xx", v["gauge_stress_xx"]}, {"gauge_stress_yy", v["gauge_stress_yy"]}};

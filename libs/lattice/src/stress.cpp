@@ -117,6 +117,7 @@ Polygon clip_to_body(const Lattice& lat, std::size_t p, double cx, double cy, Po
 
 std::vector<double> laguerre_areas(const Lattice& lat, const std::vector<CentreSide>& sides) {
   const std::size_t n = lat.particles();
+  if (n == 0) return {};
   double r_max = 0;
   for (double r : lat.radius) r_max = std::max(r_max, r);
   const double r_mean = lat.mean_radius > 0 ? lat.mean_radius : r_max;
@@ -160,6 +161,7 @@ std::vector<double> laguerre_areas(const Lattice& lat, const std::vector<CentreS
 
 std::vector<double> particle_volumes(const Lattice& lat, ParticleVolume v, const std::vector<CentreSide>& sides) {
   if (v == ParticleVolume::kLaguerreCell) return laguerre_areas(lat, sides);
+  if (!sides.empty()) throw InputError("particle areas: cells ending at the centres need the Laguerre cells (laguerre)");
   std::vector<double> omega(lat.particles());
   for (std::size_t p = 0; p < omega.size(); ++p)
     omega[p] = std::numbers::pi * lat.radius[p] * lat.radius[p] / lat.packing_fraction;
