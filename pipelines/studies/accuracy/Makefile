@@ -1,10 +1,15 @@
 # Accuracy against time (issue 8, first part): sweeps the knobs that trade accuracy for time and
 # records, per run, wall time, peak memory and the error against a reference.
 #
-#   make -j2                     the default sweep, into out/ (the full sweep: one command; about
-#                                20 min on 2 idle cores, 45-60 min on the loaded machine of 2026-12-13)
-#   make -j2 QUICK=1             a small version (1k, 2k, 4k discs, 2 creep cases; about 3 min)
+#   make -j2                     the default sweep, into out/ (the full sweep: one command; 50 min on
+#                                the loaded 2-core machine of 2026-12-13: TBC runs 43 min, 45k at 1e-4
+#                                18 min of it; creep sweep 3 min; explicit rows 4 min. Serial sum of
+#                                the rows 5,340 s; the idle machine about 2-2.5x faster)
+#   make -j2 QUICK=1             a small version (1k, 2k, 4k discs, 2 creep cases; about 3 min from
+#                                scratch); it writes the same out/ files (out/config.txt notes the
+#                                settings, and a change gathers out/runs.csv again)
 #   make -j2 PARTICLES="1000 4000 16000 45000 180000"   adds the 180k cell to the extrapolation
+#                                (not run yet: 180k at 1e-2 took 13 min idle on 2026-12-12)
 #   make clean
 #
 # What runs:
@@ -31,11 +36,12 @@
 #                       CREEP_TOLERANCES (implicit, RKC); error: the case's max relative error of the
 #                       gauge creep strain against theory (it includes the lattice's own discretisation
 #                       error, which does not fall with the step).
-#   explicit route      EXPLICIT_RUNS (CASE:N:STEP_TOL:RELAX_TOL): the same creep cases with every
+#   explicit route      EXPLICIT_RUNS (CASE:N:STEP_TOL:RELAX_TOL, at EXPLICIT_OUTPUTS output times;
+#                       60 discs: 250 discs at 10 outputs did not finish in 300 s): the same creep cases with every
 #                       increment relaxed by dynamic relaxation (effects_validation study route=explicit,
 #                       the equilibrium of simulate's [solver] type = "explicit" with effects) to the
-#                       relaxation residual RELAX_TOL, against the implicit rows of the same N and step
-#                       tolerance; and case elastic_tension: simulate --elastic-check at
+#                       relaxation residual RELAX_TOL, against the implicit run of the same N, step
+#                       tolerance and outputs; and case elastic_tension: simulate --elastic-check at
 #                       ELASTIC_PARTICLES, dynamic relaxation to 1e-8 against the implicit solve, error
 #                       of E against the target. (The TBC cell through the explicit route is not run:
 #                       at 1k discs one elastic relaxation takes 3e4-1e5 steps, and the cycle has
@@ -46,8 +52,9 @@
 # sweep), out/runs/<name>/ (one folder per TBC run), out/creep/ (one JSON per creep run).
 #
 # Variables: BIN (the tools), PARTICLES, TOLERANCES (creep step tolerances, loosest first),
-# HEUN_RUNS (N:TOL pairs), ELASTIC_PARTICLES, PROBE_RADIUS (m; 2 um: at 1k discs the probe next to
-# the BC peak on the mirror edge, P1, still holds few particles, see probe_min_count), EDGE_MARGIN (m),
+# HEUN_RUNS (N:TOL pairs), ELASTIC_PARTICLES, PROBE_RADIUS (m; 2 um: at 0.5 um P1 and P3 held no
+# particle at 1k discs; at 2 um P1 holds 5, the others 10-25 at A, but P6 at D 1: the top coat there
+# has turned to oxide; probe_min_count / window_min_count in runs.csv), EDGE_MARGIN (m),
 # WINDOWS (name:layer:x0,y0,x1,y1 in um), CREEP_CASES, CREEP_PARTICLES, CREEP_TOLERANCES,
 # EXPLICIT_RUNS, SEED, KEEP_RESULTS=1 (keep each run's results.h5, 150 MB at 45k; measure.sh needs
 # it to measure again without a rerun).
@@ -70,6 +77,7 @@ CREEP_CASES ?= tensile_constant shear
 CREEP_PARTICLES ?= 250 1000
 CREEP_TOLERANCES ?= 1e-2 1e-3 1e-4
 EXPLICIT_RUNS ?= tensile_constant:60:1e-2:1e-3
+EXPLICIT_OUTPUTS ?= 2
 else
 PARTICLES  ?= 1000 4000 16000 45000
 TOLERANCES ?= 3e-2 1e-2 1e-3 1e-4
@@ -79,6 +87,7 @@ CREEP_CASES ?= tensile_constant tensile_linear tensile_cyclic tensile_n3 tensile
 CREEP_PARTICLES ?= 250 1000 4000
 CREEP_TOLERANCES ?= 1e-2 1e-3 1e-4
 EXPLICIT_RUNS ?= tensile_constant:60:1e-2:1e-2 tensile_constant:60:1e-2:1e-3 tensile_constant:60:1e-2:1e-4 shear:60:1e-2:1e-3
+EXPLICIT_OUTPUTS ?= 2
 endif
 export OPENBLAS_NUM_THREADS ?= 1
 
@@ -92,12 +101,17 @@ MEASURES := $(REPORTS:report.json=measures.txt)
 ELASTIC := $(foreach n,$(ELASTIC_PARTICLES),out/elastic/n$(n).json)
 CREEP := $(foreach c,$(CREEP_CASES),$(foreach n,$(CREEP_PARTICLES),$(foreach t,$(CREEP_TOLERANCES),out/creep/$(c)-implicit-n$(n)-t$(t).json)))
 ex_w = $(word $(2),$(subst :, ,$(1)))
-EXPLICIT := $(foreach r,$(EXPLICIT_RUNS),out/creep/$(call ex_w,$(r),1)-explicit-n$(call ex_w,$(r),2)-t$(call ex_w,$(r),3)-r$(call ex_w,$(r),4).json)
-# the implicit run of each explicit one (same case, packing, step tolerance), where the sweep lacks it
-TWINS := $(filter-out $(CREEP),$(sort $(foreach r,$(EXPLICIT_RUNS),out/creep/$(call ex_w,$(r),1)-implicit-n$(call ex_w,$(r),2)-t$(call ex_w,$(r),3).json)))
+EXPLICIT := $(foreach r,$(EXPLICIT_RUNS),out/creep/$(call ex_w,$(r),1)-explicit-n$(call ex_w,$(r),2)-t$(call ex_w,$(r),3)-r$(call ex_w,$(r),4)-o$(EXPLICIT_OUTPUTS).json)
+# the implicit run of each explicit one (same case, packing, step tolerance, output times)
+TWINS := $(sort $(foreach r,$(EXPLICIT_RUNS),out/creep/$(call ex_w,$(r),1)-implicit-n$(call ex_w,$(r),2)-t$(call ex_w,$(r),3)-o$(EXPLICIT_OUTPUTS).json))
 
-.PHONY: all clean
+.PHONY: all clean FORCE
 all: out/runs.csv out/pareto.png out/table.md
+
+# the sweep's settings: a change (QUICK=1 and back, other PARTICLES, ...) gathers out/runs.csv again
+CONFIG := $(PARTICLES) | $(TOLERANCES) | $(HEUN_RUNS) | $(ELASTIC_PARTICLES) | $(CREEP_CASES) | $(CREEP_PARTICLES) | $(CREEP_TOLERANCES) | $(EXPLICIT_RUNS) | $(EXPLICIT_OUTPUTS) | $(PROBE_RADIUS) | $(EDGE_MARGIN) | $(WINDOWS)
+out/config.txt: FORCE
+	@mkdir -p $(@D); echo '$(CONFIG)' | cmp -s - $@ || echo '$(CONFIG)' > $@
 
 # --- packings, one per particle count (shared by the runs; their seconds count in each run's)
 out/packings/n%/packing.h5: | $(BIN)/pack
@@ -121,13 +135,16 @@ $(RUN_DIR)/%/measures.txt: $(RUN_DIR)/%/report.json measure.sh
 $(foreach n,$(PARTICLES),$(foreach t,$(TOLERANCES),$(eval $(call tbc_run,$(call rkc_name,$(n),$(t)),rkc,$(n),$(t)))))
 $(foreach r,$(HEUN_RUNS),$(eval $(call tbc_run,$(call heun_name,$(word 1,$(subst :, ,$(r))),$(word 2,$(subst :, ,$(r)))),heun,$(word 1,$(subst :, ,$(r))),$(word 2,$(subst :, ,$(r))))))
 
-# --- creep sweep against theory: effects_validation study, one JSON per run (name: CASE-ROUTE-nN-tTOL[-rRELAX])
+# --- creep sweep against theory: effects_validation study, one JSON per run (name:
+# CASE-ROUTE-nN-tTOL[-rRELAX][-oOUTPUTS]; outputs: the number of output times, default 10; each ends
+# a creep step, and the explicit route relaxes at every one)
 out/creep/%.json: | $(BIN)/effects_validation
 	@mkdir -p $(@D)
 	@set -e; n='$*'; c=$${n%%-*}; rest=$${n#*-}; route=$${rest%%-*}; rest=$${rest#*-n}; N=$${rest%%-t*}; rest=$${rest#*-t}; \
+	  outs=10; case $$rest in *-o*) outs=$${rest##*-o}; rest=$${rest%-o*} ;; esac; \
 	  tol=$${rest%%-r*}; rt=1e-8; case $$rest in *-r*) rt=$${rest#*-r} ;; esac; \
 	  /usr/bin/time -f '%M %e' -o $(@D)/$*.time $(BIN)/effects_validation study $$c particles=$$N tolerance=$$tol route=$$route \
-	    relaxation_tolerance=$$rt json=$@.tmp > $(@D)/log.$* 2>&1 || { cat $(@D)/log.$*; exit 1; }; \
+	    relaxation_tolerance=$$rt outputs=$$outs json=$@.tmp > $(@D)/log.$* 2>&1 || { cat $(@D)/log.$*; exit 1; }; \
 	  mv $@.tmp $@; echo "creep: $* $$(awk '{ print $$2 " s" }' $(@D)/$*.time)"
 
 out/elastic/n%.json: | $(BIN)/pack $(BIN)/simulate
@@ -138,12 +155,12 @@ out/elastic/n%.json: | $(BIN)/pack $(BIN)/simulate
 	  2> $(@D)/log.n$* || { cat $(@D)/log.n$*; exit 1; }
 
 # --- the table of all runs, the plot, the recommendations
-out/runs.csv: $(MEASURES) $(ELASTIC) $(CREEP) $(TWINS) $(EXPLICIT) gather.sh errors.awk
+out/runs.csv: $(MEASURES) $(ELASTIC) $(CREEP) $(TWINS) $(EXPLICIT) gather.sh errors.awk out/config.txt
 	@RUNS="$(RKC_RUNS) $(HEUN_NAMES)" ELASTIC="$(ELASTIC)" CREEP="$(CREEP) $(TWINS) $(EXPLICIT)" REF_OUT=out/reference.txt bash gather.sh > $@.tmp && mv $@.tmp $@
 	@echo "runs: $@ ($$(($$(wc -l < $@) - 1)) rows)"
 
 out/pareto.png: out/runs.csv | $(BIN)/post
-	$(BIN)/post -q pareto $< --title "Accuracy against time: TBC cell (error vs the extrapolated converged values), creep against theory" -o $@
+	$(BIN)/post -q pareto $< --title "Accuracy against time: TBC cell vs extrapolation, creep vs theory" -o $@
 
 out/table.md: out/runs.csv recommend.sh
 	@bash recommend.sh $< > $@.tmp && mv $@.tmp $@

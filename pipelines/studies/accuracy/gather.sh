@@ -78,5 +78,5 @@ for f in ${CREEP:-}; do
       'BEGIN { if (c !~ /^(shear|relaxation)$/) c = "tensile_" c
                r = route == "explicit" ? "explicit" : "implicit-" integ
                print c, r, integ, n, "", route == "explicit" ? rt : st, st, route == "explicit" ? rt : "", sprintf("%.3f", s), sprintf("%.3f", ws), "",
-                     sprintf("%.1f", m), steps, rej, "", route == "explicit" ? rs : "", sprintf("%.4g", e), "", "", "", "", "", "", "", "", "", "theory", name }'
+                     sprintf("%.1f", m), steps, rej, "", route == "explicit" ? rs : "", sprintf("%.6g", e), "", "", "", "", "", "", "", "", "", "theory", name }'
 done

@@ -89,7 +89,7 @@ END {
   if (hl != "") printf "Heun'"'"'s integrator (route implicit-heun): %s.\n\n", hl
   # creep sweep against theory
   nc = 0
-  for (r = 2; r <= rows; ++r) if (f(r, "reference") == "theory" && f(r, "route") != "explicit") {
+  for (r = 2; r <= rows; ++r) if (f(r, "reference") == "theory" && f(r, "route") != "explicit" && f(r, "name") !~ /-o[0-9]+$/) {
     k = f(r, "case"); if (!(k in seenc)) { seenc[k] = 1; cl[++nc] = k }
     N = f(r, "particles"); t = f(r, "step_tolerance")
     if (!((k, N) in seenn)) { seenn[k, N] = 1; nl[k, ++nn[k]] = N }
@@ -124,10 +124,13 @@ END {
   xl = 0
   for (r = 2; r <= rows; ++r) if (f(r, "route") == "explicit") {
     if (!xl++) { print "Explicit route (dynamic relaxation of every increment) against the implicit one on the same problem:"; print ""
-      print "| case | discs | step tolerance | relaxation residual | error explicit | seconds explicit | relaxation steps | error implicit | seconds implicit |"; print "|---|---|---|---|---|---|---|---|---|" }
+      print "| case | discs | step tolerance | relaxation residual | error explicit | seconds explicit | relaxation steps | error implicit | seconds implicit | explicit - implicit error |"; print "|---|---|---|---|---|---|---|---|---|---|" }
     im = 0
-    for (s = 2; s <= rows; ++s) if (f(s, "case") == f(r, "case") && f(s, "particles") == f(r, "particles") && f(s, "route") ~ /^implicit/ && f(s, "step_tolerance") == f(r, "step_tolerance") && (f(s, "route") == "implicit" || f(s, "integrator") == f(r, "integrator"))) im = s
-    printf "| %s | %s | %s | %s | %s | %.3g s | %s | %s | %s |\n", f(r, "case"), f(r, "particles"), f(r, "step_tolerance") == "" ? "-" : f(r, "step_tolerance"), f(r, "relaxation_tolerance"), pct(f(r, "error")), f(r, "seconds"), f(r, "relaxation_steps"),
-      im ? pct(f(im, "error")) : "-", im ? sprintf("%.3g s", f(im, "seconds")) : "-" }
+    # the implicit twin: same case, packing, step tolerance (and output times: the name'"'"'s -oK)
+    for (s = 2; s <= rows; ++s) if (f(s, "case") == f(r, "case") && f(s, "particles") == f(r, "particles") && f(s, "route") ~ /^implicit/ && f(s, "step_tolerance") == f(r, "step_tolerance") && (f(s, "route") == "implicit" || f(s, "integrator") == f(r, "integrator"))) {
+      o1 = f(r, "name"); o2 = f(s, "name"); sub(/.*-o/, "", o1); sub(/.*-o/, "", o2)
+      if (f(r, "name") !~ /-o[0-9]+$/ || o1 == o2) im = s }
+    printf "| %s | %s | %s | %s | %s | %.3g s | %s | %s | %s | %s |\n", f(r, "case"), f(r, "particles"), f(r, "step_tolerance") == "" ? "-" : f(r, "step_tolerance"), f(r, "relaxation_tolerance"), pct(f(r, "error")), f(r, "seconds"), f(r, "relaxation_steps"),
+      im ? pct(f(im, "error")) : "-", im ? sprintf("%.3g s", f(im, "seconds")) : "-", im ? sprintf("%+.2g %%", (f(r, "error") - f(im, "error")) * 100) : "-" }
   if (xl) print ""
 }' "$csv"
