@@ -5,7 +5,7 @@
 #                                the loaded 2-core machine of 2026-12-13: TBC runs 43 min, 45k at 1e-4
 #                                18 min of it; creep sweep 3 min; explicit rows 4 min. Serial sum of
 #                                the rows 5,340 s; the idle machine about 2-2.5x faster)
-#   make -j2 QUICK=1             a small version (1k, 2k, 4k discs, 2 creep cases; about 3 min from
+#   make -j2 QUICK=1             a small version (1k, 2k, 4k discs, 2 creep cases; 2 min 38 s from
 #                                scratch); it writes the same out/ files (out/config.txt notes the
 #                                settings, and a change gathers out/runs.csv again)
 #   make -j2 PARTICLES="1000 4000 16000 45000 180000"   adds the 180k cell to the extrapolation
@@ -127,8 +127,10 @@ $(RUN_DIR)/$(1)/report.json: out/packings/n$(3)/packing.h5 run_case.sh | $(BIN)/
 endef
 # measures.txt is written by run_case.sh; after a change of measure.sh or WINDOWS it is measured again
 # from the kept results.h5 (KEEP_RESULTS=1), or the case is run again.
+# (make sees it missing before run_case.sh wrote it, hence the test of its age first)
 $(RUN_DIR)/%/measures.txt: $(RUN_DIR)/%/report.json measure.sh
-	@if [ -f $(RUN_DIR)/$*/results.h5 ]; then DIR=$(RUN_DIR)/$* BIN=$(BIN) WINDOWS="$(WINDOWS)" bash measure.sh; \
+	@if [ -f $@ ] && [ $@ -nt $< ] && [ $@ -nt measure.sh ]; then :; \
+	elif [ -f $(RUN_DIR)/$*/results.h5 ]; then DIR=$(RUN_DIR)/$* BIN=$(BIN) WINDOWS="$(WINDOWS)" bash measure.sh; \
 	else rm -f $<; $(MAKE) --no-print-directory $< KEEP_RESULTS=$(KEEP_RESULTS); fi
 	@touch $@
 
