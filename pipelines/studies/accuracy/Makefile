@@ -105,7 +105,7 @@ EXPLICIT := $(foreach r,$(EXPLICIT_RUNS),out/creep/$(call ex_w,$(r),1)-explicit-
 # the implicit run of each explicit one (same case, packing, step tolerance, output times)
 TWINS := $(sort $(foreach r,$(EXPLICIT_RUNS),out/creep/$(call ex_w,$(r),1)-implicit-n$(call ex_w,$(r),2)-t$(call ex_w,$(r),3)-o$(EXPLICIT_OUTPUTS).json))
 
-.PHONY: all clean FORCE
+.PHONY: all clean FORCE seeds
 all: out/runs.csv out/pareto.png out/table.md
 
 # the sweep's settings: a change (QUICK=1 and back, other PARTICLES, ...) gathers out/runs.csv again
@@ -167,6 +167,31 @@ out/pareto.png: out/runs.csv | $(BIN)/post
 out/table.md: out/runs.csv recommend.sh
 	@bash recommend.sh $< > $@.tmp && mv $@.tmp $@
 	@cat $@
+
+# --- packing scatter (make seeds): the cell at SEED_PARTICLES on each of SEEDS, step tolerance
+# SEED_TOLERANCE; out/seed_scatter.txt gives, per size, the largest standard deviation over the seeds
+# of a probe or window value (normalised as the errors are): what a single packing can resolve.
+SEEDS ?= 1 2 3 4
+SEED_PARTICLES ?= 4000 16000
+SEED_TOLERANCE ?= 1e-2
+seed_name = tbc-rkc-n$(1)-t$(SEED_TOLERANCE)-s$(2)
+SEED_RUNS := $(foreach n,$(SEED_PARTICLES),$(foreach s,$(SEEDS),$(call seed_name,$(n),$(s))))
+out/seeds/packings/n%/packing.h5: | $(BIN)/pack
+	@mkdir -p $(@D)
+	$(BIN)/pack --reference-cell --particles $(word 1,$(subst -s, ,$*)) --seed $(word 2,$(subst -s, ,$*)) -q -o $@ \
+	  --summary $(@D)/pack.json 2> $(@D)/log.pack || { cat $(@D)/log.pack; exit 1; }
+define seed_run
+out/seeds/$(call seed_name,$(1),$(2))/measures.txt: out/seeds/packings/n$(1)-s$(2)/packing.h5 run_case.sh measure.sh | $(BIN)/simulate
+	@DIR=out/seeds/$(call seed_name,$(1),$(2)) PACKING=$$< BIN=$(BIN) ROOT=$(ROOT) STEP_TOLERANCE=$(SEED_TOLERANCE) \
+	  INTEGRATOR=rkc PROBE_RADIUS=$(PROBE_RADIUS) EDGE_MARGIN=$(EDGE_MARGIN) WINDOWS="$(WINDOWS)" PARTICLES=$(1) SEED=$(2) bash run_case.sh
+endef
+$(foreach n,$(SEED_PARTICLES),$(foreach s,$(SEEDS),$(eval $(call seed_run,$(n),$(s)))))
+out/seed_scatter.txt: $(foreach r,$(SEED_RUNS),out/seeds/$(r)/measures.txt) seed_scatter.awk
+	@for r in $(SEED_RUNS); do echo "$$r $$(echo $$r | sed 's/.*-n\([0-9]*\)-.*/\1/') $${r##*-s}"; done > out/seeds/manifest.txt
+	@for r in $(SEED_RUNS); do awk -v r=$$r '{ print r, $$1, $$2 }' out/seeds/$$r/measures.txt; done > out/seeds/long.txt
+	@awk -f seed_scatter.awk out/seeds/manifest.txt out/seeds/long.txt | sort -k2n > $@.tmp && mv $@.tmp $@
+	@cat $@
+seeds: out/seed_scatter.txt
 
 clean:
 	rm -rf out
