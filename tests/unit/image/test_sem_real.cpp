@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <optional>
+#include <ostream>
 
 #include "tbc/image/sem_accuracy.hpp"
 
@@ -21,6 +22,10 @@ struct RealCase {
   double max_thick_err;  // reached plus 1 %-point, never above the issue target 5 %
   bool thickness_target; // the image meets the 5 % target (asserted on its own below)
 };
+
+// Printed by the test list as the parameter: the image's stem (the default prints the struct's
+// bytes, a pointer among them, and the ctest names then change from build to build).
+void PrintTo(const RealCase& c, std::ostream* os) { *os << c.stem; }
 
 class RealSem : public ::testing::TestWithParam<RealCase> {};
 
