@@ -22,10 +22,11 @@ NortonCreep::NortonCreep(const EffectParams& p) : params_(p) {
   safety_ = p.number("safety");
   tolerance_ = p.number("tolerance");
   boundary_forces_ = p.string("boundary_stress") == "love_weber";
+  if (p.string("stress_smoothing") == "halo") halo_radius_ = p.number("halo_radius");
 }
 
 std::vector<ParamSpec> NortonCreep::schema() {
-  std::vector<ParamSpec> s(5);
+  std::vector<ParamSpec> s(7);
   s[0].key = "tolerance";
   s[0].unit = "-";
   s[0].min = 0;
@@ -59,6 +60,19 @@ std::vector<ParamSpec> NortonCreep::schema() {
   s[4].default_string = "zhou";
   s[4].doc = "stress of the rate law: zhou (bonds only); love_weber adds a loaded or supported particle's "
              "external force at its boundary point r n_out";
+  s[5].key = "stress_smoothing";
+  s[5].type = ParamType::kString;
+  s[5].unit = "-";
+  s[5].choices = {"none", "halo"};
+  s[5].default_string = "none";
+  s[5].doc = "none: each particle creeps with its own Zhou stress; halo: rate = S g(S sigma), S a symmetric "
+             "mean over the same-layer particles within halo_radius";
+  s[6].key = "halo_radius";
+  s[6].unit = "mean radii";
+  s[6].min = 1;
+  s[6].max = 20;
+  s[6].default_number = 4;
+  s[6].doc = "radius of the halo of stress_smoothing = halo, in mean particle radii";
   return s;
 }
 
@@ -73,6 +87,7 @@ void NortonCreep::init(EffectContext& ctx) {
   strain_.assign(nc_ * ctx.lattice->particles(), 0.0);
   inplane_.assign(ctx.lattice->particles(), {0.0, 0.0, 0.0});
   ctx.eigenstrain_sources.push_back(&inplane_);
+  if (halo_radius_ > 0) halo_ = HaloSmoothing(*ctx.lattice, halo_radius_);
   if (ctx.plane_strain) ctx.creep_ezz.assign(ctx.lattice->particles(), 0.0);
   for (std::size_t p = 0; p < ctx.lattice->particles(); ++p) {
     const MaterialTable& m = ctx.material_of(p);
@@ -133,12 +148,25 @@ ParticleStress NortonCreep::creep_stress(const EffectContext& ctx) const {
   return st;
 }
 
+ParticleStress NortonCreep::law_stress(const EffectContext& ctx, std::vector<double>& szz) const {
+  ParticleStress st = creep_stress(ctx);
+  szz = out_of_plane_stress(ctx, st);  // 0 in plane stress
+  if (halo_radius_ <= 0) return st;
+  halo_.update(*ctx.lattice, st.omega);
+  std::vector<double> tmp;
+  for (std::vector<double>* c : {&st.xx, &st.yy, &st.xy, &szz}) {
+    halo_.apply(*c, tmp);
+    c->swap(tmp);
+  }
+  return st;
+}
+
 void NortonCreep::rate(const EffectContext& ctx, std::vector<double>& r) const {
-  const ParticleStress st = creep_stress(ctx);
+  std::vector<double> szz;
+  const ParticleStress st = law_stress(ctx, szz);
   const std::size_t n = ctx.lattice->particles(), nc = nc_;
   r.assign(nc * n, 0.0);
   const double T = ctx.temperature;
-  const std::vector<double> szz = out_of_plane_stress(ctx, st);  // 0 in plane stress
   for (std::size_t p = 0; p < n; ++p) {
     const MaterialTable& m = ctx.material_of(p);
     if (!m.creep_active(T)) continue;
@@ -152,12 +180,22 @@ void NortonCreep::rate(const EffectContext& ctx, std::vector<double>& r) const {
     r[nc * p + 2] = c * sxy;
     if (nc == 4) r[nc * p + 3] = c * (sz - mean);
   }
+  if (halo_radius_ <= 0) return;
+  // rate = S g(S sigma): the same symmetric S again, so the creep operator stays self-adjoint
+  std::vector<double> comp(n), smooth;
+  for (std::size_t k = 0; k < nc; ++k) {
+    for (std::size_t p = 0; p < n; ++p) comp[p] = r[nc * p + k];
+    halo_.apply(comp, smooth);
+    for (std::size_t p = 0; p < n; ++p) r[nc * p + k] = smooth[p];
+  }
 }
 
 double NortonCreep::spectral_radius(const EffectContext& ctx) const {
-  const ParticleStress st = creep_stress(ctx);
+  // With the halo: S is doubly stochastic and self-adjoint (norm 1), so the smoothed stress's
+  // per-particle bound bounds S dg S too.
+  std::vector<double> szz;
+  const ParticleStress st = law_stress(ctx, szz);
   const double T = ctx.temperature;
-  const std::vector<double> szz = out_of_plane_stress(ctx, st);
   double rate_max = 0;  // largest 1 / tau
   for (std::size_t p = 0; p < ctx.lattice->particles(); ++p) {
     const MaterialTable& m = ctx.material_of(p);

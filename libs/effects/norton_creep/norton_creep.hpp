@@ -11,8 +11,13 @@
 //   [effects.norton_creep]
 //   tolerance = 1e-3   # error per step / strain scale (Heun vs Euler)
 //   boundary_stress = "zhou"   # or "love_weber": loaded/supported particles add F_ext (x) r n_out
+//   stress_smoothing = "none"  # or "halo": rate = S g(S sigma) over halo_radius (halo_smoothing.hpp)
+//   halo_radius = 4            # mean particle radii
 #pragma once
 #include <array>
+#include <memory>
+
+#include "norton_creep/halo_smoothing.hpp"
 
 #include "tbc/effects/effect.hpp"
 
@@ -59,6 +64,10 @@ class NortonCreep : public Effect {
   bool boundary_forces_ = false;  ///< boundary_stress = "love_weber": the external forces' term
   /// The stress the rate law sees: Zhou's, plus the boundary term at loaded/supported particles.
   ParticleStress creep_stress(const EffectContext& ctx) const;
+  /// The stress of the rate law (creep_stress, halo-smoothed when asked) and its sigma_zz.
+  ParticleStress law_stress(const EffectContext& ctx, std::vector<double>& szz) const;
+  double halo_radius_ = 0;  ///< 0: no smoothing; else the halo radius in mean particle radii
+  mutable HaloSmoothing halo_;  ///< rebuilt when the layers change (tgo_growth)
   std::size_t nc_ = 3;          ///< state components per particle: xx, yy, xy (+ zz in plane strain)
   std::vector<double> strain_;  ///< nc_ per particle
   std::vector<std::array<double, 3>> inplane_;  ///< the in-plane eigenstrain the lattice sees, per particle

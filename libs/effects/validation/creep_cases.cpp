@@ -9,7 +9,9 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iomanip>
 #include <numbers>
+#include <sstream>
 
 #include "norton_creep/norton_creep.hpp"
 #include "tbc/core/errors.hpp"
@@ -138,10 +140,12 @@ std::vector<double> edge_forces(const Lattice& lat, const std::vector<Load>& loa
 }
 
 std::vector<std::unique_ptr<Effect>> creep_effects(const CreepCaseOptions& opt) {
+  std::ostringstream os;  // %.17g: std::to_string would print a tolerance of 1e-7 as 0.000000
+  os << std::setprecision(17) << "tolerance = " << opt.tolerance << "\nsafety = " << opt.safety
+     << "\nboundary_stress = \"" << opt.boundary_stress << "\"\nstress_smoothing = \"" << opt.stress_smoothing
+     << "\"\nhalo_radius = " << opt.halo_radius;
   std::vector<std::unique_ptr<Effect>> fx;
-  fx.push_back(make_effect("norton_creep", "tolerance = " + std::to_string(opt.tolerance) +
-                                               "\nsafety = " + std::to_string(opt.safety) +
-                                               "\nboundary_stress = \"" + opt.boundary_stress + "\""));
+  fx.push_back(make_effect("norton_creep", os.str()));
   return fx;
 }
 
@@ -160,6 +164,16 @@ std::vector<double> output_times(double t_end, int n) {
 }
 
 }  // namespace
+
+CreepCaseOptions halo_cells_options(int particles) {
+  CreepCaseOptions o;
+  o.particles = particles;
+  o.stress_smoothing = "halo";
+  o.halo_radius = 4;
+  o.particle_volume = ParticleVolume::kLaguerreCell;
+  o.cells_end_at_load_centres = true;
+  return o;
+}
 
 CreepCaseResult tensile_creep(const std::string& load_kind, double n, const CreepCaseOptions& opt) {
   Stopwatch clock;
@@ -287,6 +301,21 @@ CreepCaseResult shear_creep(const CreepCaseOptions& opt) {
   MechanicalLoad load;
   load.f_unit = edge_forces(lat, {{"right", 0, F, false}, {"left", 0, -F, false},
                                   {"top", F, 0, false}, {"bottom", -F, 0, false}}, opt.load_by_diameter);
+  const std::vector<CentreSide> centre_sides = sides_of(lat, {"left", "right", "bottom", "top"});
+  if (opt.cells_end_at_load_centres) {
+    // The cells end at the loaded particles' centres, so the body is the square between those
+    // centre lines, a mean radius shorter on each side than the box: the same forces are a larger
+    // traction on it. Scale them so that the body's mean shear stress (the virial of the applied
+    // forces over the cells' area, exact at equilibrium) is tau.
+    const std::vector<double> area = particle_volumes(lat, opt.particle_volume, centre_sides);
+    double moment = 0, total = 0;
+    for (std::size_t p = 0; p < lat.particles(); ++p) {
+      moment += 0.5 * (lat.x0[p] * load.f_unit[3 * p + 1] + lat.y0[p] * load.f_unit[3 * p]);
+      total += area[p];
+    }
+    const double scale = tau * thickness * total / moment;
+    for (double& f : load.f_unit) f *= scale;
+  }
   std::vector<double> u_el;
   {
     Lattice el = lat;
@@ -294,7 +323,6 @@ CreepCaseResult shear_creep(const CreepCaseOptions& opt) {
     u_el = solver.solve(load.f_unit, 1.0);
   }
   const auto gauge_ids = gauge(lat, 3 * lat.mean_radius, false);
-  const std::vector<CentreSide> centre_sides = sides_of(lat, {"left", "right", "bottom", "top"});
   CreepCaseResult res;
   res.name = "shear";
   res.sigma_nominal = tau;
@@ -350,7 +378,7 @@ CreepCaseResult stress_relaxation(const CreepCaseOptions& opt) {
   MechanicalLoad load;
   load.f_unit.assign(lat.dofs(), 0.0);
   const auto gauge_ids = gauge(lat, 3 * lat.mean_radius, true);
-  const double t_end = 3.0 / (E * B);  // three relaxation times: sigma down to 5 %
+  const double t_end = opt.relaxation_times / (E * B);  // 3 relaxation times: sigma down to 5 %
   const std::vector<CentreSide> centre_sides = sides_of(lat, {"left", "right"});
   CreepCaseResult res;
   res.name = "relaxation";

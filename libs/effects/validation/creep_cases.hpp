@@ -31,6 +31,9 @@ struct CreepCaseOptions {
   /// each particle's share of the edge); false: equal shares (external_forces).
   bool load_by_diameter = false;
   std::string boundary_stress = "zhou";  ///< norton_creep boundary_stress (zhou | love_weber)
+  std::string stress_smoothing = "none";  ///< norton_creep stress_smoothing (none | halo)
+  double halo_radius = 4;                 ///< norton_creep halo_radius [mean radii]
+  double relaxation_times = 3;            ///< stress_relaxation: the history's length in tau = 1 / (E B)
   /// Omega_i of Zhou's stress, for the creep law, the gauge means and the E_mu calibration.
   ParticleVolume particle_volume = kDefaultParticleVolume;
   /// Laguerre cells of the loaded and supported edge particles end at their centres (CentreSide).
@@ -41,6 +44,12 @@ struct CreepCaseOptions {
   double relaxation_tolerance = 1e-8;
   CreepIntegrator integrator = CreepIntegrator::kRungeKuttaChebyshev;
 };
+
+/// The creep-accuracy configuration (docs/effects.md, "Creep accuracy"): the rate law sees the
+/// halo-smoothed stress (norton_creep stress_smoothing = "halo", 4 mean radii) on Laguerre cells
+/// that end at the centres of the loaded and supported particles (scene stress_volume =
+/// "laguerre_load_centres"), with `particles` discs.
+CreepCaseOptions halo_cells_options(int particles = 1000);
 
 struct CreepCaseResult {
   std::string name;

@@ -84,6 +84,9 @@ int study(int argc, char** argv) {
     else if (key == "outputs") o.outputs = std::stoi(v);
     else if (key == "load") o.load_by_diameter = v == "diameter";
     else if (key == "boundary_stress") o.boundary_stress = v;
+    else if (key == "stress_smoothing") o.stress_smoothing = v;
+    else if (key == "halo_radius") o.halo_radius = std::stod(v);
+    else if (key == "relaxation_times") o.relaxation_times = std::stod(v);
     else if (key == "route" && (v == "implicit" || v == "explicit"))
       o.equilibrium = v == "explicit" ? tbc::EquilibriumRoute::kDynamicRelaxation : tbc::EquilibriumRoute::kImplicit;
     else if (key == "relaxation_tolerance") o.relaxation_tolerance = std::stod(v);
@@ -108,7 +111,9 @@ int study(int argc, char** argv) {
     j["tolerance"] = o.tolerance;
     j["route"] = o.equilibrium == tbc::EquilibriumRoute::kDynamicRelaxation ? "explicit" : "implicit";
     j["relaxation_tolerance"] = o.relaxation_tolerance;
-    j["stress_volume"] = tbc::particle_volume_name(o.particle_volume);
+    j["stress_volume"] = o.cells_end_at_load_centres ? "laguerre_load_centres" : tbc::particle_volume_name(o.particle_volume);
+    j["stress_smoothing"] = o.stress_smoothing;
+    j["halo_radius"] = o.halo_radius;
     j["integrator"] = o.integrator == tbc::CreepIntegrator::kHeun ? "heun" : "rkc";
     std::ofstream f(json_out);
     if (!(f << j.dump(2) << "\n")) throw tbc::IoError("study: cannot write " + json_out);
@@ -165,6 +170,25 @@ int body(int argc, char** argv) {
                   {"max_rel_error_y", v["max_rel_error_y"]}, {"displacement_rel_error_x", v["displacement_rel_error_x"]},
                   {"gauge_stress_xx", v["gauge_stress_xx"]}, {"gauge_stress_yy", v["gauge_stress_yy"]}};
     out["other_stress_volume"] = {{"stress_volume", tbc::particle_volume_name(o.particle_volume)}, {"cases", other}};
+    // The creep-accuracy configuration (docs/effects.md, "Creep accuracy") at 1000 and 4000 discs.
+    json halo = {{"stress_smoothing", "halo"}, {"halo_radius_mean_radii", 4},
+                 {"stress_volume", "laguerre_load_centres"}};
+    for (int particles : {1000, 4000}) {
+      const json cases = creep_cases(halo_cells_options(particles));
+      json summary;
+      for (auto& [k, v] : cases.items()) {
+        summary[k] = {{"max_rel_error", v["max_rel_error"]}, {"max_rel_error_x", v["max_rel_error_x"]},
+                      {"max_rel_error_y", v["max_rel_error_y"]},
+                      {"displacement_rel_error_x", v["displacement_rel_error_x"]},
+                      {"displacement_rel_error_y", v["displacement_rel_error_y"]},
+                      {"edge_displacement_rel_error", v["edge_displacement_rel_error"]},
+                      {"creep_steps", v["creep_steps"]}, {"wall_seconds", v["wall_seconds"]}};
+        tbc::log_info("halo cells, " + std::to_string(particles) + " discs, " + k + ": max_rel_error " +
+                      std::to_string(v["max_rel_error"].get<double>()));
+      }
+      halo["discs_" + std::to_string(particles)] = summary;
+    }
+    out["halo_cells"] = halo;
   } else if (what == "thermal") {
     const auto r = tbc::validation::thermal_cases();
     out["free_expansion_rel_error"] = r.free_expansion_rel_error;

@@ -307,6 +307,7 @@ nlohmann::json run_scene_with_effects(const Scene& scene, const RunOptions& run,
   opt.tolerance = scene.step_tolerance;
   opt.plane_strain = scene.plane_strain;
   opt.particle_volume = scene.particle_volume;
+  opt.particle_areas = zhou_areas(scene, lat);
   opt.integrator = scene.creep_integrator == "heun" ? CreepIntegrator::kHeun : CreepIntegrator::kRungeKuttaChebyshev;
   opt.resume = run.resume;
   if (scene.solver == "explicit") {  // each increment by dynamic relaxation from the last equilibrium
@@ -430,7 +431,7 @@ nlohmann::json run_scene(const Scene& scene, const RunOptions& run) {
     log_info(os.str());
   }
   const std::size_t n = lat.particles(), nt = scene.output_times.size();
-  const std::vector<double> omega = particle_volumes(lat, scene.particle_volume);  // Zhou's Omega_i
+  const std::vector<double> omega = zhou_areas(scene, lat);  // Zhou's Omega_i
   ProbeRecorder probes(scene, lat, probe_ids, false);
   Checkpointer ckpt(scene, run, lat, "elastic");
   std::int64_t steps = 0;  // explicit: time steps; implicit co-rotational: Newton iterations
@@ -532,6 +533,25 @@ nlohmann::json run_scene(const Scene& scene, const RunOptions& run) {
   if (run.resume) j["resumed_from"] = run.resume->source;
   j["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return j;
+}
+
+std::vector<double> zhou_areas(const Scene& scene, const Lattice& lat) {
+  if (!scene.cells_end_at_load_centres) return particle_volumes(lat, scene.particle_volume);
+  // The bond virial of a particle that carries an external force or a reaction at its centre
+  // represents the body up to that centre (tbc/lattice/stress.hpp, CentreSide).
+  std::vector<CentreSide> sides;
+  auto add = [&](const std::string& set) {
+    const double nx = set == "right" ? 1.0 : set == "left" ? -1.0 : 0.0;
+    const double ny = set == "top" ? 1.0 : set == "bottom" ? -1.0 : 0.0;
+    if (nx == 0 && ny == 0) return;  // not a box side: its particles keep their cells
+    for (const CentreSide& c : sides)
+      if (c.nx == nx && c.ny == ny) return;
+    sides.push_back({resolve_set(lat, set), nx, ny});
+  };
+  for (const BoundaryCondition& bc : scene.bcs)
+    if (bc.kind != BcKind::kMirror && bc.kind != BcKind::kMirrorCoupled) add(bc.set);
+  for (const Load& l : scene.loads) add(l.set);
+  return particle_volumes(lat, ParticleVolume::kLaguerreCell, sides);
 }
 
 }  // namespace tbc

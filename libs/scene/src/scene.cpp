@@ -184,8 +184,11 @@ Scene read_scene(const std::filesystem::path& path) {
   if (root.contains("calibration")) s.calibration = dir / c.string(root, "", "calibration");
   if (root.contains("thickness")) s.thickness = c.number(root, "", "thickness", true);
   if (root.contains("plane")) s.plane_strain = c.string(root, "", "plane", {"stress", "strain"}) == "strain";
-  if (root.contains("stress_volume"))
-    s.particle_volume = particle_volume_from_name(c.string(root, "", "stress_volume", {"laguerre", "packing_fraction"}));
+  if (root.contains("stress_volume")) {
+    const std::string v = c.string(root, "", "stress_volume", {"laguerre", "laguerre_load_centres", "packing_fraction"});
+    s.cells_end_at_load_centres = v == "laguerre_load_centres";
+    s.particle_volume = particle_volume_from_name(s.cells_end_at_load_centres ? "laguerre" : v);
+  }
   if (const toml::table* m = root["materials"].as_table()) {
     for (const auto& [k, v] : *m) {
       const std::string name(k.str());

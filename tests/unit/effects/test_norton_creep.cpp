@@ -108,6 +108,76 @@ TEST(NortonCreep, TensileXAndYWithinOnePercentWithCellsEndingAtTheLoadCentres) {
   }
 }
 
+// The creep-accuracy configuration (halo_cells_options, docs/effects.md "Creep accuracy"): the rate
+// law sees the stress averaged over a symmetric halo of 4 mean radii (rate = S g(S sigma)), on
+// Laguerre cells ending at the load centres. The particle-scale scatter of Zhou's stress no longer
+// drives the creep, and the edge particles read the stress they carry. At 1000 discs the n = 1
+// cases and shear meet 1 % on seeds 3 and 5 (measured: seed 3 x 0.26/0.18/0.29 %, y 0.54/0.34/
+// 0.69 %, shear 0.27 %; seed 5 x <= 0.29 %, y <= 0.86 %, shear 0.30 %); so does the displacement
+// of the loaded edge (an extensometer reading, the issue's creep displacement) under constant load.
+TEST(NortonCreep, HaloCellsNEqualsOneAndShearWithinOnePercent) {
+  for (std::uint64_t seed : {3, 5}) {
+    validation::CreepCaseOptions o = validation::halo_cells_options(1000);
+    o.seed = seed;
+    for (const char* load : {"constant", "linear", "cyclic"}) {
+      const auto r = validation::tensile_creep(load, 1, o);
+      record(r);
+      EXPECT_LT(r.max_rel_error_x, 0.01) << load << ", seed " << seed;
+      EXPECT_LT(r.max_rel_error_y, 0.01) << load << ", seed " << seed;
+      if (std::string(load) == "constant") EXPECT_LT(r.disp_rel_error_x, 0.01) << "seed " << seed;
+    }
+    const auto r = validation::shear_creep(o);
+    record(r);
+    EXPECT_LT(r.max_rel_error, 0.01) << "shear, seed " << seed;
+  }
+}
+
+// The same at 4000 discs, where n = 3 meets 1 % too (the default model does not converge with the
+// packing: n = 3 x 2.7 %, n = 5 x 6.7 % at 4000 discs). Measured: n = 3 seed 3 x 0.34 % y 0.55 %,
+// seed 4 x 0.74 % y 0.51 %; constant load x 0.13 % y 0.35 %, extensometer x 0.35 % y 0.30 %.
+TEST(NortonCreep, HaloCellsExponentThreeWithinOnePercentAt4000Discs) {
+  validation::CreepCaseOptions o = validation::halo_cells_options(4000);
+  for (std::uint64_t seed : {3, 4}) {
+    o.seed = seed;
+    const auto r = validation::tensile_creep("constant", 3, o);
+    record(r);
+    EXPECT_LT(r.max_rel_error_x, 0.01) << "seed " << seed;
+    EXPECT_LT(r.max_rel_error_y, 0.01) << "seed " << seed;
+  }
+  o.seed = 3;
+  const auto r = validation::tensile_creep("constant", 1, o);
+  record(r);
+  EXPECT_LT(r.max_rel_error_x, 0.01);
+  EXPECT_LT(r.max_rel_error_y, 0.01);
+  EXPECT_LT(r.disp_rel_error_x, 0.01);
+  EXPECT_LT(r.disp_rel_error_y, 0.01);
+}
+
+// n = 5 with the halo at 4000 discs: seed 3 x 0.95 % y 0.70 %, seed 4 x 2.4 % y 2.2 % (halo radius
+// 5 or 6: 0.6-2.0 %). The miss is the first hour: the smoothed field's remaining scatter (a few %)
+// raised to the fifth power makes the start 2.4 % fast (Jensen), and the curve then converges
+// (+0.8 % at 10 h). Kept at the issue's 1 % and disabled, not widened.
+TEST(NortonCreep, DISABLED_HaloCellsExponentFiveWithinOnePercentAt4000Discs) {
+  validation::CreepCaseOptions o = validation::halo_cells_options(4000);
+  for (std::uint64_t seed : {3, 4}) {
+    o.seed = seed;
+    const auto r = validation::tensile_creep("constant", 5, o);
+    record(r);
+    EXPECT_LT(r.max_rel_error_x, 0.01) << "seed " << seed;
+    EXPECT_LT(r.max_rel_error_y, 0.01) << "seed " << seed;
+  }
+}
+
+// Not met with the halo either: the relaxation curve is exact at first (4000 discs: sigma/sigma0
+// within 0.03 % at 0.5 tau) but slows later (+9 % at 3 tau): bands of the packing relax at 0.7 to
+// 1.06 E B (measured by horizontal bins), a spread of relaxation times that the mean curve shows
+// once it has fallen to a few % of sigma0. Kept at the issue's 1 % and disabled, not widened.
+TEST(NortonCreep, DISABLED_HaloCellsStressRelaxationWithinOnePercent) {
+  const auto r = validation::stress_relaxation(validation::halo_cells_options(4000));
+  record(r);
+  EXPECT_LT(r.max_rel_error, 0.01);
+}
+
 // --- Criteria of issue 4 NOT met at 1000 discs (measured in the report and docs/effects.md). They
 // stay here with the issue's tolerance, disabled, so that the gap is visible and not widened:
 // run with --gtest_also_run_disabled_tests. Causes (measured, docs/effects.md): y: the gauge sigma_yy

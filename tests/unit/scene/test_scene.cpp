@@ -9,7 +9,9 @@
 
 #include "tbc/core/errors.hpp"
 #include "tbc/io/h5.hpp"
+#include "tbc/io/packing_io.hpp"
 #include "tbc/scene/run.hpp"
+#include "tbc/solver/boundary.hpp"
 
 namespace {
 
@@ -57,6 +59,45 @@ TEST(Scene, StressVolumeKey) {
   auto hc = tbc::h5::File::open_read(dir / "cells.h5");
   EXPECT_EQ(hp.read<double>("/frames/0/ux"), hc.read<double>("/frames/0/ux"));
   EXPECT_NE(hp.read<double>("/frames/0/sxx"), hc.read<double>("/frames/0/sxx"));
+}
+
+// stress_volume = "laguerre_load_centres": the cells of the particles of the loaded side (right)
+// and of the supported sides (left, bottom: symmetry) end at their centres, so they lose area
+// (most a fifth or more of their cell); the free top side and the interior keep their Laguerre cells exactly.
+TEST(Scene, StressVolumeLoadCentres) {
+  const auto dir = std::filesystem::temp_directory_path() / "tbc_test_scene_load_centres";
+  std::filesystem::create_directories(dir);
+  for (const char* f : {"sim_packing.h5", "sim_calibration.json"})
+    std::filesystem::copy_file(kInputs / f, dir / f, std::filesystem::copy_options::overwrite_existing);
+  std::ifstream in(kInputs / "sim_good.toml");
+  const std::string base((std::istreambuf_iterator<char>(in)), {});
+  std::ofstream(dir / "cells.toml") << "stress_volume = \"laguerre\"\n" << base;
+  std::ofstream(dir / "centres.toml") << "stress_volume = \"laguerre_load_centres\"\n" << base;
+  const tbc::Scene cells = tbc::read_scene(dir / "cells.toml"), centres = tbc::read_scene(dir / "centres.toml");
+  EXPECT_TRUE(centres.cells_end_at_load_centres);
+  EXPECT_FALSE(cells.cells_end_at_load_centres);
+  EXPECT_EQ(centres.particle_volume, tbc::ParticleVolume::kLaguerreCell);
+  const tbc::Lattice lat = tbc::scene_lattice(centres, tbc::read_packing(centres.packing));
+  const auto a_cells = tbc::zhou_areas(cells, lat), a_centres = tbc::zhou_areas(centres, lat);
+  std::vector<bool> on_side(lat.particles(), false);
+  for (const char* side : {"left", "right", "bottom"})
+    for (auto p : tbc::resolve_set(lat, side)) on_side[std::size_t(p)] = true;
+  std::size_t smaller = 0, sides = 0;
+  for (std::size_t p = 0; p < lat.particles(); ++p) {
+    if (!on_side[p]) {
+      ASSERT_EQ(a_centres[p], a_cells[p]) << "particle " << p << " is on no loaded or supported side";
+      continue;
+    }
+    ++sides;
+    EXPECT_LE(a_centres[p], a_cells[p] * (1 + 1e-12)) << "particle " << p;
+    smaller += a_centres[p] < 0.8 * a_cells[p];
+  }
+  // Most lose a fifth or more; a particle whose centre is within a fraction of its radius of the
+  // box edge loses little (its cell ended near its centre already).
+  EXPECT_GT(sides, 10u);
+  EXPECT_GT(smaller, 3 * sides / 4);
+  tbc::run_scene(centres, dir / "centres.h5");  // and a scene runs with them
+  EXPECT_TRUE(std::filesystem::exists(dir / "centres.h5"));
 }
 
 TEST(Scene, ImplicitAndExplicitRunsAgree) {

@@ -39,4 +39,9 @@ std::filesystem::path previous_checkpoint_path(const std::filesystem::path& chec
 Lattice scene_lattice(const Scene& scene, const Packing& packing,
                       std::map<std::uint8_t, MicroMaterial>* micro_out = nullptr);
 
+/// Omega_i of Zhou's stress for the scene's stress_volume (every output stress and the creep law).
+/// With "laguerre_load_centres" the cells of the particles of each box side that carries a load
+/// or a fixed, symmetry, coupled or prescribed condition end at their centres.
+std::vector<double> zhou_areas(const Scene& scene, const Lattice& lat);
+
 }  // namespace tbc

@@ -69,8 +69,13 @@ struct Scene {
   /// thermal strains act as (1 + nu) alpha dT, sigma_zz is computed and written (docs/effects.md).
   bool plane_strain = false;
   /// stress_volume: Omega_i of Zhou's stress in every output stress and in the creep law
-  /// (tbc/lattice/stress.hpp): Laguerre cells ("laguerre") or the paper's pi r^2 / phi.
+  /// (tbc/lattice/stress.hpp): Laguerre cells ("laguerre", "laguerre_load_centres") or the paper's
+  /// pi r^2 / phi ("packing_fraction"). zhou_areas() (run.hpp) gives the areas.
   ParticleVolume particle_volume = kDefaultParticleVolume;
+  /// stress_volume = "laguerre_load_centres": Laguerre cells, and those of the particles of a box
+  /// side ("left", "right", "bottom", "top") that carries a load or a support other than a mirror
+  /// end at their centres, where the forces act (CentreSide; docs/effects.md, creep accuracy).
+  bool cells_end_at_load_centres = false;
   std::map<std::uint8_t, SceneMaterial> materials;  ///< by layer label
   std::vector<BoundaryCondition> bcs;
   std::vector<Load> loads;

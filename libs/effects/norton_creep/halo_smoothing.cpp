@@ -1,0 +1,102 @@
+// halo_smoothing: neighbour lists by a uniform grid, the symmetric Sinkhorn scaling of the kernel.
+// Scaling: with w_j = Omega_j / mean Omega and x_i = d_i w_i, "every row of S = D K D W sums to one"
+// reads x_i (K x)_i = w_i, a symmetric matrix balancing; x <- sqrt(x w / (K x)) converges to it for
+// a symmetric K with a positive diagonal (the damped fixed point of Knight and Ruiz, 2013).
+#include "norton_creep/halo_smoothing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "tbc/core/errors.hpp"
+
+namespace tbc {
+
+HaloSmoothing::HaloSmoothing(const Lattice& lat, double radius_in_mean_radii) {
+  const std::size_t n = lat.particles();
+  if (n == 0) return;
+  const double rmean = std::accumulate(lat.radius.begin(), lat.radius.end(), 0.0) / double(n);
+  const double h = radius_in_mean_radii * rmean;
+  double xmin = lat.x0[0], ymin = lat.y0[0], xmax = xmin, ymax = ymin;
+  for (std::size_t p = 0; p < n; ++p) {
+    xmin = std::min(xmin, lat.x0[p]), xmax = std::max(xmax, lat.x0[p]);
+    ymin = std::min(ymin, lat.y0[p]), ymax = std::max(ymax, lat.y0[p]);
+  }
+  const std::size_t nx = std::size_t((xmax - xmin) / h) + 1, ny = std::size_t((ymax - ymin) / h) + 1;
+  std::vector<std::size_t> head(nx * ny + 1, 0);
+  std::vector<std::int32_t> order(n);
+  auto cell = [&](std::size_t p) {
+    return std::size_t((lat.y0[p] - ymin) / h) * nx + std::size_t((lat.x0[p] - xmin) / h);
+  };
+  for (std::size_t p = 0; p < n; ++p) ++head[cell(p) + 1];
+  std::partial_sum(head.begin(), head.end(), head.begin());
+  std::vector<std::size_t> fill(head.begin(), head.end() - 1);
+  for (std::size_t p = 0; p < n; ++p) order[fill[cell(p)]++] = std::int32_t(p);
+  offset_.assign(n + 1, 0);
+  for (std::size_t p = 0; p < n; ++p) {
+    const std::size_t cx = std::size_t((lat.x0[p] - xmin) / h), cy = std::size_t((lat.y0[p] - ymin) / h);
+    for (std::size_t gy = cy > 0 ? cy - 1 : 0; gy <= std::min(cy + 1, ny - 1); ++gy)
+      for (std::size_t gx = cx > 0 ? cx - 1 : 0; gx <= std::min(cx + 1, nx - 1); ++gx)
+        for (std::size_t k = head[gy * nx + gx]; k < head[gy * nx + gx + 1]; ++k) {
+          const std::int32_t q = order[k];
+          const double dx = lat.x0[q] - lat.x0[p], dy = lat.y0[q] - lat.y0[p];
+          const double s = (dx * dx + dy * dy) / (h * h);
+          if (s >= 1.0) continue;
+          index_.push_back(q);
+          kernel_.push_back((1.0 - s) * (1.0 - s));
+        }
+    offset_[p + 1] = index_.size();
+  }
+}
+
+void HaloSmoothing::update(const Lattice& lat, const std::vector<double>& omega) {
+  if (offset_.empty() || (lat.layer == layers_ && omega == omega_)) return;
+  layers_ = lat.layer;
+  omega_ = omega;
+  const std::size_t n = offset_.size() - 1;
+  const double mean = std::accumulate(omega.begin(), omega.end(), 0.0) / double(n);
+  std::vector<double> w(n), x(n), kx(n);
+  for (std::size_t p = 0; p < n; ++p) w[p] = omega[p] / mean, x[p] = std::sqrt(w[p]);
+  auto same = [&](std::size_t p, std::size_t k) { return lat.layer[std::size_t(index_[k])] == lat.layer[p]; };
+  auto multiply = [&] {
+    for (std::size_t p = 0; p < n; ++p) {
+      double s = 0;
+      for (std::size_t k = offset_[p]; k < offset_[p + 1]; ++k)
+        if (same(p, k)) s += kernel_[k] * x[std::size_t(index_[k])];
+      kx[p] = s;
+    }
+  };
+  double worst = 1;
+  for (int it = 0; it < 5000 && worst > 1e-13; ++it) {
+    multiply();
+    worst = 0;
+    for (std::size_t p = 0; p < n; ++p) worst = std::max(worst, std::abs(x[p] * kx[p] / w[p] - 1.0));
+    for (std::size_t p = 0; p < n; ++p) x[p] = std::sqrt(x[p] * w[p] / kx[p]);
+  }
+  if (!(worst <= 1e-9))
+    throw NumericalError("norton_creep: the halo smoothing's row scaling did not converge (row sums off by " +
+                         std::to_string(worst) + ")");
+  weight_.assign(index_.size(), 0.0);
+  for (std::size_t p = 0; p < n; ++p)
+    for (std::size_t k = offset_[p]; k < offset_[p + 1]; ++k)
+      if (same(p, k)) weight_[k] = x[p] / w[p] * kernel_[k] * x[std::size_t(index_[k])];
+}
+
+void HaloSmoothing::apply(const std::vector<double>& in, std::vector<double>& out) const {
+  const std::size_t n = offset_.size() - 1;
+  out.assign(n, 0.0);
+  for (std::size_t p = 0; p < n; ++p) {
+    double s = 0;
+    for (std::size_t k = offset_[p]; k < offset_[p + 1]; ++k) s += weight_[k] * in[std::size_t(index_[k])];
+    out[p] = s;
+  }
+}
+
+double HaloSmoothing::mean_halo_size() const {
+  if (offset_.empty()) return 0;
+  std::size_t c = 0;
+  for (std::size_t k = 0; k < weight_.size(); ++k) c += weight_[k] > 0;
+  return double(c) / double(offset_.size() - 1);
+}
+
+}  // namespace tbc
