@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include "tbc/core/log.hpp"
+#include "norton_creep/halo_smoothing.hpp"
 #include "tbc/effects/registry.hpp"
 #include "tbc/effects/time_loop.hpp"
 #include "tbc/packing/pack.hpp"
@@ -78,10 +79,10 @@ void BM_ElasticTimeLoopIdleCreep(benchmark::State& state) { run_loop(state, true
 struct CreepPoint {
   Scene s;
   EffectContext ctx;
-  std::unique_ptr<Effect> creep = make_effect("norton_creep", "");
+  std::unique_ptr<Effect> creep;
   std::vector<double> u, state, rate;
   ParticleStress stress;
-  explicit CreepPoint(int n) : s(n) {
+  explicit CreepPoint(int n, const std::string& params = "") : s(n), creep(make_effect("norton_creep", params)) {
     ctx.lattice = &s.lat;
     ctx.materials = &s.mats;
     ctx.micro = s.micro;
@@ -106,6 +107,32 @@ void BM_CreepRate(benchmark::State& state) {
   for (auto _ : state) {
     c.creep->rate(c.ctx, c.rate);
     benchmark::DoNotOptimize(c.rate.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+/// The same rate with stress_smoothing = "halo" (4 mean radii): two halo means per component on
+/// top of the Norton law; the row scaling is built by the first call (before the timing).
+void BM_CreepRateHalo(benchmark::State& state) {
+  set_quiet(true);
+  CreepPoint c(int(state.range(0)), "stress_smoothing = \"halo\"");
+  c.creep->rate(c.ctx, c.rate);
+  for (auto _ : state) {
+    c.creep->rate(c.ctx, c.rate);
+    benchmark::DoNotOptimize(c.rate.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+/// The one-off cost of the halo: neighbour lists and the symmetric Sinkhorn scaling (again after
+/// each tgo_growth conversion).
+void BM_HaloSetup(benchmark::State& state) {
+  set_quiet(true);
+  CreepPoint c(int(state.range(0)));
+  for (auto _ : state) {
+    HaloSmoothing h(c.s.lat, 4.0);
+    h.update(c.s.lat, c.stress.omega);
+    benchmark::DoNotOptimize(h.mean_halo_size());
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
@@ -135,6 +162,8 @@ void BM_ZhouStress(benchmark::State& state) {
 }
 
 BENCHMARK(BM_CreepRate)->Arg(45000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CreepRateHalo)->Arg(45000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HaloSetup)->Arg(45000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CreepSetState)->Arg(45000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ZhouStress)->Arg(45000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ElasticPlainSolver)->Arg(10000)->Unit(benchmark::kMillisecond)->MinTime(2.0);

@@ -10,6 +10,9 @@
 #   DWELL       dwell [s] (36000 = the reference cycle preset; else a temperature table)
 #   PROBE_RADIUS averaging radius [m] of P1..P6;  STEP_TOLERANCE time-loop error per step
 #   HEAT_FRAMES frames per ramp;  DWELL_FRAMES uniform frames in the dwell (plus early log-spaced)
+#   CREEP_STRESS zhou (the paper's: each particle creeps with its own Zhou stress) | halo (the
+#               creep-accuracy configuration, docs/effects.md: norton_creep stress_smoothing = "halo"
+#               and stress_volume = "laguerre_load_centres")
 #   ROOT        the repository root;  NAME, PARTICLES, SEED, EDGES (copied into run.json)
 # Output: DIR/scene.toml (rewritten only when it changes, so an unchanged scene does not rerun
 # simulate), DIR/run.json, DIR/points (the cycle points A..D as A=T,B=T,...), DIR/zoom (x0,y0,x1,y1
@@ -19,11 +22,14 @@ set -euo pipefail
 EFFECTS=${EFFECTS-thermal_expansion,temperature_dependent_elasticity,norton_creep,tgo_growth}
 PLANE=${PLANE:-stress} SOLVER=${SOLVER:-implicit} SYMMETRY=${SYMMETRY:-mirror} RIGHT=${RIGHT:-mirror_coupled}
 DWELL=${DWELL:-36000} PROBE_RADIUS=${PROBE_RADIUS:-2.5e-7} STEP_TOLERANCE=${STEP_TOLERANCE:-1e-2}
-HEAT_FRAMES=${HEAT_FRAMES:-10} DWELL_FRAMES=${DWELL_FRAMES:-20}
+HEAT_FRAMES=${HEAT_FRAMES:-10} DWELL_FRAMES=${DWELL_FRAMES:-20} CREEP_STRESS=${CREEP_STRESS:-zhou}
 die() { echo "make_scene.sh: $*" >&2; exit 2; }
 
 case $PLANE in stress | strain) ;; *) die "PLANE=$PLANE: expected stress or strain" ;; esac
 case $SOLVER in implicit | explicit) ;; *) die "SOLVER=$SOLVER: expected implicit or explicit" ;; esac
+case $CREEP_STRESS in zhou | halo) ;; *) die "CREEP_STRESS=$CREEP_STRESS: expected zhou or halo" ;; esac
+volume_line=""
+[[ $CREEP_STRESS == halo ]] && volume_line='stress_volume = "laguerre_load_centres"  # CREEP_STRESS=halo (docs/effects.md, creep accuracy)'
 IFS=, read -r -a effects <<< "$EFFECTS"
 has() { local e; for e in "${effects[@]}"; do [[ $e == "$1" ]] && return 0; done; return 1; }
 awk -v d="$DWELL" 'BEGIN { exit !(d + 0 > 0) }' || die "DWELL=$DWELL: expected a dwell > 0 s"
@@ -84,7 +90,8 @@ trap 'rm -f "$tmp"' EXIT
 sed -e "s|@PACKING@|packing.h5|" -e "s|@CALIBRATION@|$(rel "$ROOT/data/calibration/rcp_s0.3.json")|" \
     -e "s|@MATERIALS@|$(rel "$ROOT/data/materials/tbc_paper.toml")|" -e "s|@SYMMETRY@|$SYMMETRY|g" -e "s|@RIGHT@|$RIGHT|" \
     -e "s|@SOLVER@|$SOLVER|" -e "s|@PLANE@|$PLANE|" -e "s|@STEP_TOLERANCE@|$STEP_TOLERANCE|" "$ROOT/data/scenes/tbc_cycle.toml.in" |
-  awk -v t="$temperature" '$0 == "@TEMPERATURE@" { print t; next } { print }' > "$tmp"
+  awk -v t="$temperature" -v v="$volume_line" '$0 == "@TEMPERATURE@" { print t; next }
+    { print } /^plane = / && v != "" { print v }' > "$tmp"
 {
   echo
   echo "[output]"
@@ -98,6 +105,7 @@ sed -e "s|@PACKING@|packing.h5|" -e "s|@CALIBRATION@|$(rel "$ROOT/data/calibrati
   for e in "${effects[@]}"; do
     [[ -z $e ]] && continue
     echo "[effects.$e]"
+    if [[ $e == norton_creep && $CREEP_STRESS == halo ]]; then echo 'stress_smoothing = "halo"'; fi
   done
   echo
   echo "# Probes: the mean over the particles of the layer within the radius (docs/formats.md)"
@@ -121,6 +129,7 @@ cat > "$DIR/run.json" <<EOF
   "effects": $(json_list "${effects[@]}"),
   "plane": "$PLANE",
   "solver": "$SOLVER",
+  "creep_stress": "$CREEP_STRESS",
   "bc": "bottom, left: $SYMMETRY; right: $RIGHT; top free",
   "dwell_seconds": $DWELL,
   "cycle_points": "A=$A, B=$B, C=$C, D=$D s",
