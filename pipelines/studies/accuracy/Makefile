@@ -35,7 +35,8 @@
 #                       CASE particles=N tolerance=T for CREEP_CASES x CREEP_PARTICLES x
 #                       CREEP_TOLERANCES (implicit, RKC); error: the case's max relative error of the
 #                       gauge creep strain against theory (it includes the lattice's own discretisation
-#                       error, which does not fall with the step).
+#                       error, which does not fall with the step). The same with the creep-accuracy
+#                       model (route halo) for CREEP_HALO_CASES x CREEP_HALO_PARTICLES x CREEP_TOLERANCES.
 #   explicit route      EXPLICIT_RUNS (CASE:N:STEP_TOL:RELAX_TOL, at EXPLICIT_OUTPUTS output times;
 #                       60 discs: 250 discs at 10 outputs did not finish in 300 s): the same creep cases with every
 #                       increment relaxed by dynamic relaxation (effects_validation study route=explicit,
@@ -56,6 +57,7 @@
 # particle at 1k discs; at 2 um P1 holds 5, the others 10-25 at A, but P6 at D 1: the top coat there
 # has turned to oxide; probe_min_count / window_min_count in runs.csv), EDGE_MARGIN (m),
 # WINDOWS (name:layer:x0,y0,x1,y1 in um), CREEP_CASES, CREEP_PARTICLES, CREEP_TOLERANCES,
+# CREEP_HALO_CASES, CREEP_HALO_PARTICLES,
 # EXPLICIT_RUNS, SEED, KEEP_RESULTS=1 (keep each run's results.h5, 150 MB at 45k; measure.sh needs
 # it to measure again without a rerun).
 # Timings are wall seconds of pack + simulate; runs side by side under make -j share the cores.
@@ -75,6 +77,8 @@ HEUN_RUNS  ?= 1000:1e-2 1000:1e-3
 ELASTIC_PARTICLES ?= 1000
 CREEP_CASES ?= tensile_constant shear
 CREEP_PARTICLES ?= 250 1000
+CREEP_HALO_CASES ?= tensile_constant shear
+CREEP_HALO_PARTICLES ?= 1000
 CREEP_TOLERANCES ?= 1e-2 1e-3 1e-4
 EXPLICIT_RUNS ?= tensile_constant:60:1e-2:1e-3
 EXPLICIT_OUTPUTS ?= 2
@@ -86,6 +90,8 @@ ELASTIC_PARTICLES ?= 1000 4000
 CREEP_CASES ?= tensile_constant tensile_linear tensile_cyclic tensile_n3 tensile_n5 shear relaxation
 CREEP_PARTICLES ?= 250 1000 4000
 CREEP_TOLERANCES ?= 1e-2 1e-3 1e-4
+CREEP_HALO_CASES ?= $(CREEP_CASES)
+CREEP_HALO_PARTICLES ?= 1000 4000 16000
 EXPLICIT_RUNS ?= tensile_constant:60:1e-2:1e-2 tensile_constant:60:1e-2:1e-3 tensile_constant:60:1e-2:1e-4 shear:60:1e-2:1e-3
 EXPLICIT_OUTPUTS ?= 2
 endif
@@ -100,6 +106,9 @@ REPORTS := $(foreach r,$(RKC_RUNS) $(HEUN_NAMES),$(RUN_DIR)/$(r)/report.json)
 MEASURES := $(REPORTS:report.json=measures.txt)
 ELASTIC := $(foreach n,$(ELASTIC_PARTICLES),out/elastic/n$(n).json)
 CREEP := $(foreach c,$(CREEP_CASES),$(foreach n,$(CREEP_PARTICLES),$(foreach t,$(CREEP_TOLERANCES),out/creep/$(c)-implicit-n$(n)-t$(t).json)))
+# the same cases with the creep-accuracy model (route "halo": implicit, RKC, the halo-smoothed
+# stress on Laguerre cells ending at the load centres; docs/effects.md, "Creep accuracy")
+CREEP += $(foreach c,$(CREEP_HALO_CASES),$(foreach n,$(CREEP_HALO_PARTICLES),$(foreach t,$(CREEP_TOLERANCES),out/creep/$(c)-halo-n$(n)-t$(t).json)))
 ex_w = $(word $(2),$(subst :, ,$(1)))
 EXPLICIT := $(foreach r,$(EXPLICIT_RUNS),out/creep/$(call ex_w,$(r),1)-explicit-n$(call ex_w,$(r),2)-t$(call ex_w,$(r),3)-r$(call ex_w,$(r),4)-o$(EXPLICIT_OUTPUTS).json)
 # the implicit run of each explicit one (same case, packing, step tolerance, output times)
@@ -109,7 +118,7 @@ TWINS := $(sort $(foreach r,$(EXPLICIT_RUNS),out/creep/$(call ex_w,$(r),1)-impli
 all: out/runs.csv out/pareto.png out/table.md
 
 # the sweep's settings: a change (QUICK=1 and back, other PARTICLES, ...) gathers out/runs.csv again
-CONFIG := $(PARTICLES) | $(TOLERANCES) | $(HEUN_RUNS) | $(ELASTIC_PARTICLES) | $(CREEP_CASES) | $(CREEP_PARTICLES) | $(CREEP_TOLERANCES) | $(EXPLICIT_RUNS) | $(EXPLICIT_OUTPUTS) | $(PROBE_RADIUS) | $(EDGE_MARGIN) | $(WINDOWS)
+CONFIG := $(PARTICLES) | $(TOLERANCES) | $(HEUN_RUNS) | $(ELASTIC_PARTICLES) | $(CREEP_CASES) | $(CREEP_PARTICLES) | $(CREEP_TOLERANCES) | $(CREEP_HALO_CASES) | $(CREEP_HALO_PARTICLES) | $(EXPLICIT_RUNS) | $(EXPLICIT_OUTPUTS) | $(PROBE_RADIUS) | $(EDGE_MARGIN) | $(WINDOWS)
 out/config.txt: FORCE
 	@mkdir -p $(@D); echo '$(CONFIG)' | cmp -s - $@ || echo '$(CONFIG)' > $@
 
@@ -145,8 +154,9 @@ out/creep/%.json: | $(BIN)/effects_validation
 	@set -e; n='$*'; c=$${n%%-*}; rest=$${n#*-}; route=$${rest%%-*}; rest=$${rest#*-n}; N=$${rest%%-t*}; rest=$${rest#*-t}; \
 	  outs=10; case $$rest in *-o*) outs=$${rest##*-o}; rest=$${rest%-o*} ;; esac; \
 	  tol=$${rest%%-r*}; rt=1e-8; case $$rest in *-r*) rt=$${rest#*-r} ;; esac; \
+	  model=""; if [ "$$route" = halo ]; then route=implicit; model="stress_smoothing=halo stress_volume=laguerre centre_sides=1"; fi; \
 	  /usr/bin/time -f '%M %e' -o $(@D)/$*.time $(BIN)/effects_validation study $$c particles=$$N tolerance=$$tol route=$$route \
-	    relaxation_tolerance=$$rt outputs=$$outs json=$@.tmp > $(@D)/log.$* 2>&1 || { cat $(@D)/log.$*; exit 1; }; \
+	    relaxation_tolerance=$$rt outputs=$$outs $$model json=$@.tmp > $(@D)/log.$* 2>&1 || { cat $(@D)/log.$*; exit 1; }; \
 	  mv $@.tmp $@; echo "creep: $* $$(awk '{ print $$2 " s" }' $(@D)/$*.time)"
 
 out/elastic/n%.json: | $(BIN)/pack $(BIN)/simulate

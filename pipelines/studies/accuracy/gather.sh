@@ -70,13 +70,15 @@ done
 for f in ${CREEP:-}; do
   t=${f%.json}.time
   route=$(jget route "$f"); integ=$(jget integrator "$f")
+  [[ $(jget stress_smoothing "$f") == halo ]] && route=halo  # the creep-accuracy model
   awk -v OFS=, -v c="$(jget case "$f")" -v route="$route" -v integ="$integ" -v n="$(jget particles "$f")" \
       -v st="$(jget tolerance "$f")" -v rt="$(jget relaxation_tolerance "$f")" -v ws="$(jget wall_seconds "$f")" \
       -v m="$(awk '{ print $1 / 1024 }' "$t")" -v s="$(awk '{ print $2 }' "$t")" -v steps="$(jget creep_steps "$f")" \
       -v rej="$(jget rejected_steps "$f")" -v rs="$(jget relaxation_steps "$f")" -v e="$(jget max_rel_error "$f")" \
       -v name="creep-$(basename "$f" .json)" \
       'BEGIN { if (c !~ /^(shear|relaxation)$/) c = "tensile_" c
-               r = route == "explicit" ? "explicit" : "implicit-" integ
+               r = route == "explicit" ? "explicit" : route == "halo" ? "implicit-" integ "-halo" : "implicit-" integ
+               if (route == "halo") c = c "+halo"
                print c, r, integ, n, "", route == "explicit" ? rt : st, st, route == "explicit" ? rt : "", sprintf("%.3f", s), sprintf("%.3f", ws), "",
                      sprintf("%.1f", m), steps, rej, "", route == "explicit" ? rs : "", sprintf("%.6g", e), "", "", "", "", "", "", "", "", "", "theory", name }'
 done
