@@ -166,19 +166,22 @@ TEST(HardCases, UnloadedAndStressFreeCreepStaysZero) {
   }
 }
 
-TEST(HardCases, NortonFiveToTwentyPercentInOneTenOrAThousandSteps) {
+// The same for the plain rate law and the halo-smoothed one (stress_smoothing = "halo": its
+// operator S dg S is self-adjoint and positive semi-definite, so the same stability bounds hold).
+void norton_five_in_one_ten_or_a_thousand_steps(const std::string& creep_table) {
   // n = 5 and B such that the bilayer's initial mismatch stress (about 64 MPa) would give 20 %
   // creep strain in 10 h if held (B sigma^5 t = 0.2): the 10 h dwell asked for in 1, 10 and 1000
   // fixed steps (error control off). A step beyond the 64-stage stability reach of the
   // Runge-Kutta-Chebyshev method is split (reported); every run is finite, relaxes the stress,
   // and its final stress approaches the error-controlled reference as the steps grow.
   const double B = 0.2 / (36000 * std::pow(64e6, 5));
+  SCOPED_TRACE(creep_table);
   auto final_stress = [&](int steps, double tolerance) {
     Bilayer b(183e9, 17.5e9, B, 5);
     const DofMap map = make_dof_map(b.lat, b.bcs());
     MechanicalLoad load;
     load.f_unit.assign(b.lat.dofs(), 0.0);
-    auto fx = parse_effects("[effects.thermal_expansion]\n[effects.norton_creep]\n", "hard.toml");
+    auto fx = parse_effects("[effects.thermal_expansion]\n" + creep_table, "hard.toml");
     TimeLoopOptions opt;
     opt.output_times = {1, 36001};
     if (steps > 0) opt.max_increment = 36000.0 / steps;
@@ -200,6 +203,14 @@ TEST(HardCases, NortonFiveToTwentyPercentInOneTenOrAThousandSteps) {
     EXPECT_LE(err, prev * (1 + 1e-6) + 1e-9);
     prev = err;
   }
+}
+
+TEST(HardCases, NortonFiveToTwentyPercentInOneTenOrAThousandSteps) {
+  norton_five_in_one_ten_or_a_thousand_steps("[effects.norton_creep]\n");
+}
+
+TEST(HardCases, NortonFiveToTwentyPercentInOneTenOrAThousandStepsWithTheHalo) {
+  norton_five_in_one_ten_or_a_thousand_steps("[effects.norton_creep]\nstress_smoothing = \"halo\"\n");
 }
 
 TEST(HardCases, ThousandHourDwellTurnsTheWholeTopCoatIntoOxide) {
