@@ -65,8 +65,11 @@ TEST(HaloSmoothing, NothingCrossesALayerInterface) {
   for (std::size_t p = 0; p < bc.size(); ++p) bc[p] = t.lat.layer[p] == kBondCoat ? 1.0 : 0.0;
   s.apply(bc, out);
   for (std::size_t p = 0; p < bc.size(); ++p) ASSERT_EQ(out[p] == 0.0, bc[p] == 0.0) << "particle " << p;
-  for (std::size_t p = 0; p < bc.size(); ++p)
-    if (bc[p] > 0) ASSERT_NEAR(out[p], 1.0, 1e-12) << "particle " << p;
+  for (std::size_t p = 0; p < bc.size(); ++p) {
+    if (bc[p] > 0) {
+      ASSERT_NEAR(out[p], 1.0, 1e-12) << "particle " << p;
+    }
+  }
 }
 
 TEST(HaloSmoothing, FollowsAConvertedParticle) {

@@ -124,7 +124,9 @@ TEST(NortonCreep, HaloCellsNEqualsOneAndShearWithinOnePercent) {
       record(r);
       EXPECT_LT(r.max_rel_error_x, 0.01) << load << ", seed " << seed;
       EXPECT_LT(r.max_rel_error_y, 0.01) << load << ", seed " << seed;
-      if (std::string(load) == "constant") EXPECT_LT(r.disp_rel_error_x, 0.01) << "seed " << seed;
+      if (std::string(load) == "constant") {
+        EXPECT_LT(r.disp_rel_error_x, 0.01) << "seed " << seed;
+      }
     }
     const auto r = validation::shear_creep(o);
     record(r);
