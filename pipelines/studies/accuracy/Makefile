@@ -96,6 +96,11 @@ EXPLICIT_RUNS ?= tensile_constant:60:1e-2:1e-2 tensile_constant:60:1e-2:1e-3 ten
 EXPLICIT_OUTPUTS ?= 2
 endif
 export OPENBLAS_NUM_THREADS ?= 1
+# One OpenMP thread per run as well: make -j2 runs two at a time on the two cores, and the bond
+# kernel's threads (from 32,768 bonds on: 16k discs and more) would oversubscribe them, with
+# libgomp's spinning waits making a run several times slower (scripts/run-tests.sh says the same).
+export OMP_NUM_THREADS ?= 1
+export OMP_WAIT_POLICY ?= passive
 
 RUN_DIR := out/runs
 rkc_name  = tbc-rkc-n$(1)-t$(2)
