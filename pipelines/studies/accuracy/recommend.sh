@@ -16,7 +16,7 @@
 set -euo pipefail
 csv=${1:?usage: recommend.sh runs.csv [reference.txt]}
 ref=${2:-$(dirname "$csv")/reference.txt}
-awk -F, -v date="$(date -u +%Y-%m-%d)" -v host="$(nproc) cores, $(uname -m), $(awk -F': ' '/model name/ { print $2; exit }' /proc/cpuinfo 2>/dev/null)" \
+awk -F, -v date="$(date -u +%Y-%m-%d)" -v host="$(nproc --all) cores, $(uname -m), $(awk -F': ' '/model name/ { print $2; exit }' /proc/cpuinfo 2>/dev/null)" \
     -v REF="$ref" '
 function f(r, name) { return row[r, c[name]] }
 function fit(n, xs, ys,   i, mx, my, sxx, sxy) {   # slope of ys on xs (logs taken by the caller)
