@@ -1,10 +1,10 @@
 # Accuracy against time (issue 8, first part): sweeps the knobs that trade accuracy for time and
 # records, per run, wall time, peak memory and the error against a reference.
 #
-#   make -j2                     the default sweep, into out/ (the full sweep: one command; 50 min on
-#                                the loaded 2-core machine of 2026-12-13: TBC runs 43 min, 45k at 1e-4
-#                                18 min of it; creep sweep 3 min; explicit rows 4 min. Serial sum of
-#                                the rows 5,340 s; the idle machine about 2-2.5x faster)
+#   make -j2                     the default sweep, into out/ (the full sweep: one command; about
+#                                25 min on the otherwise idle 2-core machine of 2026-12-19, one thread
+#                                per run; 50 min on 2026-12-13, loaded and with two OpenMP threads per
+#                                run oversubscribing the cores)
 #   make -j2 QUICK=1             a small version (1k, 2k, 4k discs, 2 creep cases; 2 min 38 s from
 #                                scratch); it writes the same out/ files (out/config.txt notes the
 #                                settings, and a change gathers out/runs.csv again)
