@@ -52,9 +52,13 @@ cv::Scalar colour(double t, bool diverging) {
 }
 
 cv::Scalar series_colour(std::size_t i) {
-  static const int rgb[10][3] = {{31, 119, 180}, {255, 127, 14}, {44, 160, 44}, {214, 39, 40}, {148, 103, 189},
-                                 {140, 86, 75}, {227, 119, 194}, {127, 127, 127}, {188, 189, 34}, {23, 190, 207}};
-  const int* c = rgb[i % 10];
+  // Tableau's 10 colours, then their light partners (tab20), so that up to 20 series differ
+  // (the accuracy study's Pareto plot has 14 cases).
+  static const int rgb[20][3] = {{31, 119, 180},  {255, 127, 14},  {44, 160, 44},   {214, 39, 40},   {148, 103, 189},
+                                 {140, 86, 75},   {227, 119, 194}, {127, 127, 127}, {188, 189, 34},  {23, 190, 207},
+                                 {174, 199, 232}, {255, 187, 120}, {152, 223, 138}, {255, 152, 150}, {197, 176, 213},
+                                 {196, 156, 148}, {247, 182, 210}, {199, 199, 199}, {219, 219, 141}, {158, 218, 229}};
+  const int* c = rgb[i % 20];
   return {double(c[2]), double(c[1]), double(c[0])};
 }
 
