@@ -152,8 +152,7 @@ std::vector<std::unique_ptr<Effect>> creep_effects(const CreepCaseOptions& opt) 
 /// The named sides with their outward normals.
 std::vector<CentreSide> sides_of(const Lattice& lat, const std::vector<std::string>& names) {
   std::vector<CentreSide> out;
-  for (const auto& s : names)
-    out.push_back({resolve_set(lat, s), s == "right" ? 1.0 : s == "left" ? -1.0 : 0.0, s == "top" ? 1.0 : s == "bottom" ? -1.0 : 0.0});
+  for (const auto& s : names) out.push_back(*box_side(lat, s));  // the cases name box sides only
   return out;
 }
 
@@ -302,16 +301,17 @@ CreepCaseResult shear_creep(const CreepCaseOptions& opt) {
   load.f_unit = edge_forces(lat, {{"right", 0, F, false}, {"left", 0, -F, false},
                                   {"top", F, 0, false}, {"bottom", -F, 0, false}}, opt.load_by_diameter);
   const std::vector<CentreSide> centre_sides = sides_of(lat, {"left", "right", "bottom", "top"});
+  std::vector<double> centre_areas;  // Omega_i with the cells ending at the load centres
   if (opt.cells_end_at_load_centres) {
     // The cells end at the loaded particles' centres, so the body is the square between those
     // centre lines, a mean radius shorter on each side than the box: the same forces are a larger
     // traction on it. Scale them so that the body's mean shear stress (the virial of the applied
     // forces over the cells' area, exact at equilibrium) is tau.
-    const std::vector<double> area = particle_volumes(lat, opt.particle_volume, centre_sides);
+    centre_areas = particle_volumes(lat, opt.particle_volume, centre_sides);
     double moment = 0, total = 0;
     for (std::size_t p = 0; p < lat.particles(); ++p) {
       moment += 0.5 * (lat.x0[p] * load.f_unit[3 * p + 1] + lat.y0[p] * load.f_unit[3 * p]);
-      total += area[p];
+      total += centre_areas[p];
     }
     const double scale = tau * thickness * total / moment;
     for (double& f : load.f_unit) f *= scale;
@@ -334,7 +334,7 @@ CreepCaseResult shear_creep(const CreepCaseOptions& opt) {
   to.relaxation_tolerance = opt.relaxation_tolerance;
   to.integrator = opt.integrator;
   to.particle_volume = opt.particle_volume;
-  if (opt.cells_end_at_load_centres) to.particle_areas = particle_volumes(lat, opt.particle_volume, centre_sides);
+  if (opt.cells_end_at_load_centres) to.particle_areas = centre_areas;  // computed above for the load scale
   to.on_output = [&](const TimeLoopFrame& f) {
     std::vector<double> uc(f.u->size());
     for (std::size_t d = 0; d < uc.size(); ++d) uc[d] = (*f.u)[d] - u_el[d];

@@ -306,8 +306,7 @@ nlohmann::json run_scene_with_effects(const Scene& scene, const RunOptions& run,
   opt.output_times = scene.output_times;
   opt.tolerance = scene.step_tolerance;
   opt.plane_strain = scene.plane_strain;
-  opt.particle_volume = scene.particle_volume;
-  opt.particle_areas = zhou_areas(scene, lat);
+  opt.particle_areas = zhou_areas(scene, lat);  // the scene's stress_volume
   opt.integrator = scene.creep_integrator == "heun" ? CreepIntegrator::kHeun : CreepIntegrator::kRungeKuttaChebyshev;
   opt.resume = run.resume;
   if (scene.solver == "explicit") {  // each increment by dynamic relaxation from the last equilibrium
@@ -541,12 +540,11 @@ std::vector<double> zhou_areas(const Scene& scene, const Lattice& lat) {
   // represents the body up to that centre (tbc/lattice/stress.hpp, CentreSide).
   std::vector<CentreSide> sides;
   auto add = [&](const std::string& set) {
-    const double nx = set == "right" ? 1.0 : set == "left" ? -1.0 : 0.0;
-    const double ny = set == "top" ? 1.0 : set == "bottom" ? -1.0 : 0.0;
-    if (nx == 0 && ny == 0) return;  // not a box side: its particles keep their cells
+    auto side = box_side(lat, set);
+    if (!side) return;  // not a box side: its particles keep their cells
     for (const CentreSide& c : sides)
-      if (c.nx == nx && c.ny == ny) return;
-    sides.push_back({resolve_set(lat, set), nx, ny});
+      if (c.nx == side->nx && c.ny == side->ny) return;
+    sides.push_back(std::move(*side));
   };
   for (const BoundaryCondition& bc : scene.bcs)
     if (bc.kind != BcKind::kMirror && bc.kind != BcKind::kMirrorCoupled) add(bc.set);

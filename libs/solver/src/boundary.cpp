@@ -13,6 +13,13 @@
 
 namespace tbc {
 
+std::optional<CentreSide> box_side(const Lattice& lat, const std::string& name) {
+  const double nx = name == "right" ? 1.0 : name == "left" ? -1.0 : 0.0;
+  const double ny = name == "top" ? 1.0 : name == "bottom" ? -1.0 : 0.0;
+  if (nx == 0 && ny == 0) return std::nullopt;
+  return CentreSide{resolve_set(lat, name), nx, ny};
+}
+
 std::vector<std::int32_t> resolve_set(const Lattice& lat, const std::string& name) {
   if (name.rfind("nearest:", 0) == 0) {
     const std::string xy = name.substr(8);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "tbc/lattice/lattice.hpp"
+#include "tbc/lattice/stress.hpp"
 
 namespace tbc {
 
@@ -50,6 +51,10 @@ struct DofMap {
 
 /// Particle ids of a set name; InputError listing the valid names if unknown or empty.
 std::vector<std::int32_t> resolve_set(const Lattice& lat, const std::string& name);
+
+/// A box side ("left", "right", "bottom", "top") as a CentreSide: its particles and its outward
+/// normal (cells ending at the particles' centres, tbc/lattice/stress.hpp); nullopt for any other set.
+std::optional<CentreSide> box_side(const Lattice& lat, const std::string& name);
 
 /// Resolves the conditions; InputError for an unknown set, a bad normal, or conflicting conditions
 /// on the same DOF. Does not check rigid-body modes (check_rigid_body_modes does).
