@@ -1,4 +1,4 @@
-// halo_smoothing: neighbour lists by a uniform grid, the symmetric Sinkhorn scaling of the kernel.
+// halo_smoothing: neighbour lists by a uniform grid (tbc/core/point_grid.hpp), the symmetric Sinkhorn scaling of the kernel.
 // Scaling: with w_j = Omega_j / mean Omega and x_i = d_i w_i, "every row of S = D K D W sums to one"
 // reads x_i (K x)_i = w_i, a symmetric matrix balancing; x <- sqrt(x w / (K x)) converges to it for
 // a symmetric K with a positive diagonal (the damped fixed point of Knight and Ruiz, 2013).
@@ -9,6 +9,7 @@
 #include <numeric>
 
 #include "tbc/core/errors.hpp"
+#include "tbc/core/point_grid.hpp"
 
 namespace tbc {
 
@@ -17,34 +18,14 @@ HaloSmoothing::HaloSmoothing(const Lattice& lat, double radius_in_mean_radii) {
   if (n == 0) return;
   const double rmean = std::accumulate(lat.radius.begin(), lat.radius.end(), 0.0) / double(n);
   const double h = radius_in_mean_radii * rmean;
-  double xmin = lat.x0[0], ymin = lat.y0[0], xmax = xmin, ymax = ymin;
-  for (std::size_t p = 0; p < n; ++p) {
-    xmin = std::min(xmin, lat.x0[p]), xmax = std::max(xmax, lat.x0[p]);
-    ymin = std::min(ymin, lat.y0[p]), ymax = std::max(ymax, lat.y0[p]);
-  }
-  const std::size_t nx = std::size_t((xmax - xmin) / h) + 1, ny = std::size_t((ymax - ymin) / h) + 1;
-  std::vector<std::size_t> head(nx * ny + 1, 0);
-  std::vector<std::int32_t> order(n);
-  auto cell = [&](std::size_t p) {
-    return std::size_t((lat.y0[p] - ymin) / h) * nx + std::size_t((lat.x0[p] - xmin) / h);
-  };
-  for (std::size_t p = 0; p < n; ++p) ++head[cell(p) + 1];
-  std::partial_sum(head.begin(), head.end(), head.begin());
-  std::vector<std::size_t> fill(head.begin(), head.end() - 1);
-  for (std::size_t p = 0; p < n; ++p) order[fill[cell(p)]++] = std::int32_t(p);
+  const PointGrid grid(lat.x0.data(), lat.y0.data(), n, h);
   offset_.assign(n + 1, 0);
   for (std::size_t p = 0; p < n; ++p) {
-    const std::size_t cx = std::size_t((lat.x0[p] - xmin) / h), cy = std::size_t((lat.y0[p] - ymin) / h);
-    for (std::size_t gy = cy > 0 ? cy - 1 : 0; gy <= std::min(cy + 1, ny - 1); ++gy)
-      for (std::size_t gx = cx > 0 ? cx - 1 : 0; gx <= std::min(cx + 1, nx - 1); ++gx)
-        for (std::size_t k = head[gy * nx + gx]; k < head[gy * nx + gx + 1]; ++k) {
-          const std::int32_t q = order[k];
-          const double dx = lat.x0[q] - lat.x0[p], dy = lat.y0[q] - lat.y0[p];
-          const double s = (dx * dx + dy * dy) / (h * h);
-          if (s >= 1.0) continue;
-          index_.push_back(q);
-          kernel_.push_back((1.0 - s) * (1.0 - s));
-        }
+    grid.for_each_within(lat.x0[p], lat.y0[p], h, true, [&](std::size_t q, double dx, double dy) {
+      const double s = (dx * dx + dy * dy) / (h * h);
+      index_.push_back(std::int32_t(q));
+      kernel_.push_back((1.0 - s) * (1.0 - s));
+    });
     offset_[p + 1] = index_.size();
   }
 }
