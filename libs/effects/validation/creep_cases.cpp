@@ -410,6 +410,9 @@ CreepCaseResult stress_relaxation(const CreepCaseOptions& opt) {
   res.error_measure = "max over output times (to 3 relaxation times) of |sigma/sigma0 - exp(-E B t)| / exp(-E B t)";
   res.max_rel_error_x = max_error(res.sim_x, res.theory_x, false);
   res.max_rel_error = res.max_rel_error_x;
+  res.max_error_of_initial = 0;
+  for (std::size_t k = 0; k < res.sim_x.size(); ++k)
+    res.max_error_of_initial = std::max(res.max_error_of_initial, std::abs(res.sim_x[k] - res.theory_x[k]));
   res.wall_seconds = clock.seconds();
   return res;
 }

@@ -65,6 +65,9 @@ struct CreepCaseResult {
   double sigma_nominal = 0;                ///< F / (t b) (tensile), tau (shear), sigma0 (relaxation) [Pa]
   std::vector<double> edge_x;              ///< loaded edge creep displacement / gauge length (tensile)
   double max_rel_error = 0, max_rel_error_x = 0, max_rel_error_y = 0;  ///< particle mean vs theory
+  /// relaxation only: max |sigma/sigma0 - exp(-E B t)|, the error as a fraction of the initial
+  /// stress (the relative error above divides by a value that falls to 5 %); -1 for the other cases
+  double max_error_of_initial = -1;
   double disp_rel_error_x = 0, disp_rel_error_y = 0, edge_rel_error = 0;  ///< displacement-based
   std::string error_measure;               ///< how the relative error is normalised
   TimeLoopReport report;

@@ -23,6 +23,7 @@ json to_json(const tbc::validation::CreepCaseResult& r) {
   j["max_rel_error_x"] = r.max_rel_error_x;
   j["max_rel_error_y"] = r.max_rel_error_y;
   j["error_measure"] = r.error_measure;
+  if (r.max_error_of_initial >= 0) j["max_error_of_initial_stress"] = r.max_error_of_initial;
   j["measured"] = "Omega-mean of the particles' creep strains over the gauge section (creep_cases.hpp)";
   j["displacement_rel_error_x"] = r.disp_rel_error_x;
   j["displacement_rel_error_y"] = r.disp_rel_error_y;

@@ -10,6 +10,14 @@
 #                                settings, and a change gathers out/runs.csv again)
 #   make -j2 PARTICLES="1000 4000 16000 45000 180000"   adds the 180k cell to the extrapolation
 #                                (not run yet: 180k at 1e-2 took 13 min idle on 2026-12-12)
+#   make -j2 seeds              the packing scatter: the cell at SEED_PARTICLES (4k 16k 45k) on SEEDS
+#                                (1..4) at SEED_TOLERANCE (1e-3): out/seed_scatter.txt (12 min idle)
+#   make -j2 ensemble            the same runs as seed ensembles (ensemble.sh): the mean over the seeds
+#                                per size, and the error of each mean and each single run against the
+#                                finest ensemble's mean: out/ensemble.txt, out/ensemble_finest.txt
+#                                (with SEED_PARTICLES="... 180000" SEEDS_180000="1 2": 2 x 15 min)
+#   make -j2 REFERENCE=out/ensemble_finest.txt   the sweep's TBC errors against that mean instead of
+#                                their own extrapolation
 #   make clean
 #
 # What runs:
@@ -119,11 +127,11 @@ EXPLICIT := $(foreach r,$(EXPLICIT_RUNS),out/creep/$(call ex_w,$(r),1)-explicit-
 # the implicit run of each explicit one (same case, packing, step tolerance, output times)
 TWINS := $(sort $(foreach r,$(EXPLICIT_RUNS),out/creep/$(call ex_w,$(r),1)-implicit-n$(call ex_w,$(r),2)-t$(call ex_w,$(r),3)-o$(EXPLICIT_OUTPUTS).json))
 
-.PHONY: all clean FORCE seeds
+.PHONY: all clean FORCE seeds ensemble
 all: out/runs.csv out/pareto.png out/table.md
 
 # the sweep's settings: a change (QUICK=1 and back, other PARTICLES, ...) gathers out/runs.csv again
-CONFIG := $(PARTICLES) | $(TOLERANCES) | $(HEUN_RUNS) | $(ELASTIC_PARTICLES) | $(CREEP_CASES) | $(CREEP_PARTICLES) | $(CREEP_TOLERANCES) | $(CREEP_HALO_CASES) | $(CREEP_HALO_PARTICLES) | $(EXPLICIT_RUNS) | $(EXPLICIT_OUTPUTS) | $(PROBE_RADIUS) | $(EDGE_MARGIN) | $(WINDOWS)
+CONFIG := $(REFERENCE) | $(PARTICLES) | $(TOLERANCES) | $(HEUN_RUNS) | $(ELASTIC_PARTICLES) | $(CREEP_CASES) | $(CREEP_PARTICLES) | $(CREEP_TOLERANCES) | $(CREEP_HALO_CASES) | $(CREEP_HALO_PARTICLES) | $(EXPLICIT_RUNS) | $(EXPLICIT_OUTPUTS) | $(PROBE_RADIUS) | $(EDGE_MARGIN) | $(WINDOWS)
 out/config.txt: FORCE
 	@mkdir -p $(@D); echo '$(CONFIG)' | cmp -s - $@ || echo '$(CONFIG)' > $@
 
@@ -172,12 +180,19 @@ out/elastic/n%.json: | $(BIN)/pack $(BIN)/simulate
 	  2> $(@D)/log.n$* || { cat $(@D)/log.n$*; exit 1; }
 
 # --- the table of all runs, the plot, the recommendations
-out/runs.csv: $(MEASURES) $(ELASTIC) $(CREEP) $(TWINS) $(EXPLICIT) gather.sh errors.awk out/config.txt
-	@RUNS="$(RKC_RUNS) $(HEUN_NAMES)" ELASTIC="$(ELASTIC)" CREEP="$(CREEP) $(TWINS) $(EXPLICIT)" REF_OUT=out/reference.txt bash gather.sh > $@.tmp && mv $@.tmp $@
+# REFERENCE=FILE: the TBC runs' errors against a given reference ("ref key value" lines, e.g.
+# out/ensemble_finest.txt of make ensemble) instead of the extrapolation from the sweep's own runs
+REFERENCE ?=
+# (with a REFERENCE, the seed ensembles of out/ensemble.txt join the table and the plot as routes
+# implicit-rkc-mean-of-K)
+ENSEMBLE ?= $(if $(REFERENCE),$(wildcard out/ensemble.txt))
+out/runs.csv: $(MEASURES) $(ELASTIC) $(CREEP) $(TWINS) $(EXPLICIT) gather.sh errors.awk out/config.txt $(REFERENCE) $(ENSEMBLE)
+	@RUNS="$(RKC_RUNS) $(HEUN_NAMES)" ELASTIC="$(ELASTIC)" CREEP="$(CREEP) $(TWINS) $(EXPLICIT)" REF_OUT=out/reference.txt \
+	  REF_IN="$(REFERENCE)" ENSEMBLE="$(ENSEMBLE)" ENSEMBLE_TOLERANCE=$(SEED_TOLERANCE) bash gather.sh > $@.tmp && mv $@.tmp $@
 	@echo "runs: $@ ($$(($$(wc -l < $@) - 1)) rows)"
 
 out/pareto.png: out/runs.csv | $(BIN)/post
-	$(BIN)/post -q pareto $< --title "Accuracy against time: TBC cell vs extrapolation, creep vs theory" -o $@
+	$(BIN)/post -q pareto $< --title "Accuracy against time: TBC cell vs $(if $(REFERENCE),the finest seed-ensemble mean,extrapolation), creep vs theory" -o $@
 
 out/table.md: out/runs.csv recommend.sh
 	@bash recommend.sh $< > $@.tmp && mv $@.tmp $@
@@ -187,10 +202,12 @@ out/table.md: out/runs.csv recommend.sh
 # SEED_TOLERANCE; out/seed_scatter.txt gives, per size, the largest standard deviation over the seeds
 # of a probe or window value (normalised as the errors are): what a single packing can resolve.
 SEEDS ?= 1 2 3 4
-SEED_PARTICLES ?= 4000 16000
-SEED_TOLERANCE ?= 1e-2
+SEED_PARTICLES ?= 4000 16000 45000
+SEED_TOLERANCE ?= 1e-3
 seed_name = tbc-rkc-n$(1)-t$(SEED_TOLERANCE)-s$(2)
-SEED_RUNS := $(foreach n,$(SEED_PARTICLES),$(foreach s,$(SEEDS),$(call seed_name,$(n),$(s))))
+# SEEDS_<N> (e.g. SEEDS_180000="1 2") gives one size its own seeds
+seeds_of = $(or $(SEEDS_$(1)),$(SEEDS))
+SEED_RUNS := $(foreach n,$(SEED_PARTICLES),$(foreach s,$(call seeds_of,$(n)),$(call seed_name,$(n),$(s))))
 out/seeds/packings/n%/packing.h5: | $(BIN)/pack
 	@mkdir -p $(@D)
 	$(BIN)/pack --reference-cell --particles $(word 1,$(subst -s, ,$*)) --seed $(word 2,$(subst -s, ,$*)) -q -o $@ \
@@ -200,13 +217,21 @@ out/seeds/$(call seed_name,$(1),$(2))/measures.txt: out/seeds/packings/n$(1)-s$(
 	@DIR=out/seeds/$(call seed_name,$(1),$(2)) PACKING=$$< BIN=$(BIN) ROOT=$(ROOT) STEP_TOLERANCE=$(SEED_TOLERANCE) \
 	  INTEGRATOR=rkc PROBE_RADIUS=$(PROBE_RADIUS) EDGE_MARGIN=$(EDGE_MARGIN) WINDOWS="$(WINDOWS)" PARTICLES=$(1) SEED=$(2) bash run_case.sh
 endef
-$(foreach n,$(SEED_PARTICLES),$(foreach s,$(SEEDS),$(eval $(call seed_run,$(n),$(s)))))
+$(foreach n,$(SEED_PARTICLES),$(foreach s,$(call seeds_of,$(n)),$(eval $(call seed_run,$(n),$(s)))))
 out/seed_scatter.txt: $(foreach r,$(SEED_RUNS),out/seeds/$(r)/measures.txt) seed_scatter.awk
 	@for r in $(SEED_RUNS); do echo "$$r $$(echo $$r | sed 's/.*-n\([0-9]*\)-.*/\1/') $${r##*-s}"; done > out/seeds/manifest.txt
 	@for r in $(SEED_RUNS); do awk -v r=$$r '{ print r, $$1, $$2 }' out/seeds/$$r/measures.txt; done > out/seeds/long.txt
 	@awk -f seed_scatter.awk out/seeds/manifest.txt out/seeds/long.txt | sort -k2n > $@.tmp && mv $@.tmp $@
 	@cat $@
 seeds: out/seed_scatter.txt
+
+# --- seed ensembles (make ensemble): the same seed runs averaged per size (ensemble.sh); the
+# reference extrapolated from the ensemble means, and the error of each mean and of each single
+# seed run against it: out/ensemble.txt, out/ensemble_reference.txt.
+out/ensemble.txt: $(foreach r,$(SEED_RUNS),out/seeds/$(r)/measures.txt) ensemble.sh errors.awk
+	@RUNS="$(SEED_RUNS)" REF_OUT=out/ensemble_reference.txt FINEST_OUT=out/ensemble_finest.txt bash ensemble.sh > $@.tmp && mv $@.tmp $@
+	@cat $@
+ensemble: out/ensemble.txt out/seed_scatter.txt
 
 clean:
 	rm -rf out

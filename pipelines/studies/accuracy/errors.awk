@@ -20,6 +20,9 @@
 # is packing noise the model cannot remove), or, with 4 or more fitted sizes, the largest change of
 # a q* when only the finest 3 are fitted, whichever is larger. With fewer than 3 sizes the finest
 # run is the reference (REF_OUT "extrapolated 0") and its size error is unknown.
+# REF_IN (optional): a file of "ref key value" lines to use as the reference instead (the mean of
+# the finest seed ensemble, ensemble.sh); then nothing is extrapolated (REF_OUT "extrapolated 0",
+# "reference_file").
 # Errors (relative): probes: max over P, X of |q - q*| / max_P |q*_P,X|; windows: max over W, X of
 # |q - q*| / (max over the windows of W's layer at X of |q*|); means: the same for the layer means,
 # normalised as the windows of the layer. error = max(probes, windows). Per run: "name error
@@ -107,7 +110,11 @@ END {
   # the scale of a quantity: its group's largest magnitude at that point (layer) in the finest run
   for (k in Q) if (usable[k]) { x = point_of(k); g = k ~ /^probe\./ ? "P" : layer_of(k); if (scale[k] > gs[g, x]) gs[g, x] = scale[k] }
   for (k in Q) if (usable[k]) { x = point_of(k); g = k ~ /^probe\./ ? "P" : layer_of(k); scale[k] = gs[g, x] }
-  if (nff >= 3) {
+  if (REF_IN != "") {   # a given reference ("ref key value" lines, ensemble.sh), no extrapolation
+    while ((getline line < REF_IN) > 0) { split(line, w, " "); if (w[1] == "ref" && (w[2] in Q)) ref[w[2]] = w[3] + 0 }
+    close(REF_IN)
+    p_err = p_mean = "n/a"; extrap = 0
+  } else if (nff >= 3) {
     p_err = fit("err", nff, ff); p_mean = fit("mean", nff, ff)
     for (k in qs) { ref[k] = qs[k]; cref[k] = cs[k] }
     extrap = 1
@@ -126,7 +133,7 @@ END {
       for (i = 1; i <= nff; ++i) { e = abs(val[ff[i], k] - ref[k] - cref[k] * rad[ff[i]] ^ p_err) / n; if (e > scat) scat = e } }
     unc = scat
   }
-  if (nff >= 4) {
+  if (nff >= 4 && REF_IN == "") {
     for (i = 1; i <= 3; ++i) f3[i] = ff[nff - 3 + i]
     delete qs; p3 = fit("err", 3, f3)
     for (k in qs) { n = norm_of(k); if (n > 0 && abs(qs[k] - ref[k]) / n > unc) unc = abs(qs[k] - ref[k]) / n }
@@ -134,6 +141,7 @@ END {
   sizes = ""; for (i = 1; i <= nff; ++i) sizes = sizes (i > 1 ? " " : "") parts[ff[i]]
   if (REF_OUT != "") {
     atb = (extrap && (p_err <= PMIN + 1e-9 || p_err >= PMAX - 1e-9)) ? 1 : 0
+    if (REF_IN != "") printf "reference_file %s\n", REF_IN > REF_OUT
     printf "extrapolated %d\nsizes %s\ntolerance %s\norder_errors %s\norder_means %s\norder_errors_finest3 %s\nuncertainty %s\nfinest %s\norder_bounds %s %s\norder_at_bound %d\nscatter %s\ndropped %s\nmin_count %s\n",
       extrap, sizes, tight, p_err, p_mean, p3, unc, finest, PMIN, PMAX, atb, scat, dropped == "" ? "-" : dropped, MINC > REF_OUT
     for (k in ref) printf "ref %s %.8g\n", k, ref[k] > REF_OUT

@@ -2,7 +2,9 @@
 # Writes the CSV of the accuracy study (issue 8) to stdout from the run folders. Environment (set by
 # the Makefile): RUNS (TBC run names under out/runs), ELASTIC (the elastic-check JSONs), CREEP (the
 # creep-sweep JSONs of effects_validation study, each with a .time beside), REF_OUT (where
-# errors.awk writes the extrapolated reference and the fitted orders).
+# errors.awk writes the extrapolated reference and the fitted orders), REF_IN (optional: a reference
+# file of "ref key value" lines, the seed-ensemble mean of ensemble.sh, used instead of the
+# extrapolation).
 # Columns:
 #   case, route (implicit-rkc | implicit-heun | explicit | implicit), integrator, particles,
 #   mean_radius_um, tolerance (the route's accuracy knob: implicit: the creep step tolerance;
@@ -31,10 +33,11 @@ if [[ -n ${RUNS// /} ]]; then
     echo "$name $integ $(jget particles "$d/simulate.json") $r $tol" >> "$tmp/manifest"
     awk -v n="$name" '{ print n, $1, $2 }' "$d/measures.txt" >> "$tmp/long"
   done
-  awk -v REF_OUT="${REF_OUT:-}" -f "$here/errors.awk" "$tmp/manifest" "$tmp/long" > "$tmp/errors"
+  awk -v REF_OUT="${REF_OUT:-}" -v REF_IN="${REF_IN:-}" -f "$here/errors.awk" "$tmp/manifest" "$tmp/long" > "$tmp/errors"
   ext=$(awk '$1 == "extrapolated" { print $2 }' "${REF_OUT:-/dev/null}" 2>/dev/null || echo 1)
   refw=$(awk '$1 == "sizes" { $1 = ""; s = $0 } $1 == "tolerance" { t = $2 } $1 == "extrapolated" { e = $2 } $1 == "finest" { f = $2 }
     END { gsub(/^ /, "", s); gsub(/ /, "/", s); print (e == 1 ? "extrapolated from " s " discs at tol " t : "the finest run " f " (not extrapolated)") }' "${REF_OUT:-/dev/null}")
+  [[ -n ${REF_IN:-} ]] && refw="the seed-ensemble mean of $(basename "$REF_IN") ($(head -1 "$REF_IN" | sed -e 's/^# *//' -e 's/,/;/g'))"
   while read -r name e ep ew em esn es nc pm wm worst; do
     d=out/runs/$name
     integ=$(echo "$name" | cut -d- -f2); tol=${name##*-t}
@@ -50,6 +53,15 @@ if [[ -n ${RUNS// /} ]]; then
                        sprintf("%.2f", ss), sprintf("%.2f", ps), sprintf("%.1f", sm > pm ? sm : pm), steps, rej, fac, "",
                        sprintf("%.4g", e), sprintf("%.4g", ep), sprintf("%.4g", ew), sprintf("%.4g", em), d(esn), d(es), nc, d(pmin), d(wmin), d(worst), ref, name }'
   done < "$tmp/errors"
+fi
+# --- Seed ensembles (ensemble.sh's out/ensemble.txt, with the same reference as REF_IN): one row per
+# ensemble mean, route implicit-rkc-mean-of-K; seconds: K runs (pack + simulate, the seeds' mean
+# times K); the finest ensemble (the reference itself, error 0) is left out.
+if [[ -n ${ENSEMBLE:-} ]]; then
+  awk -v OFS=, -v tol="${ENSEMBLE_TOLERANCE:-}" -v ref="the seed-ensemble mean of $(basename "${REF_IN:-none}")" \
+    '$1 == "ensemble" && $5 + 0 > 0 {
+       print "tbc_cell", "implicit-rkc-mean-of-" $4, "rkc", $3, "", tol, tol, "", sprintf("%.2f", $4 * $9), "", "", $10, "", "", "", "",
+             sprintf("%.4g", $5), sprintf("%.4g", $6), sprintf("%.4g", $7), sprintf("%.4g", $8), "", "", "", "", "", $11, ref, $2 "-k" $4 }' "$ENSEMBLE"
 fi
 # --- Elastic check: the explicit route (dynamic relaxation to a residual of 1e-8) and the implicit one
 # on the same packing; error: E against the target 183 GPa (the explicit route's E differs from the

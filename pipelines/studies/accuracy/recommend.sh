@@ -40,6 +40,9 @@ END {
     if (info["order_at_bound"] == 1) printf " The order sits at the bound of its search (%s): the values scatter more than they converge.", info["order_bounds"]
     if (unc != "n/a") printf " The reference'"'"'s own uncertainty is %.2g %% (in the error'"'"'s normalisation): the largest scatter of the fitted runs'"'"' values about the fitted curves (%.2g %%: packing noise, each size is another random packing)%s; errors below it are not resolved.", unc * 100, info["scatter"] * 100, info["order_errors_finest3"] != "n/a" ? sprintf(", or the change of the converged values when only the finest 3 sizes are fitted (p = %s), whichever is larger", info["order_errors_finest3"]) : ""
     print "\n"
+  } else if (info["reference_file"] != "") {
+    ref_head = ""; if ((getline ref_head < info["reference_file"]) > 0) sub(/^# */, "", ref_head)
+    printf "Error: against a given reference, %s (%s; make REFERENCE=...): not extrapolated, so its own size error is unknown.\n\n", info["reference_file"], ref_head
   } else printf "Error: against the finest run %s (fewer than 3 particle counts: not extrapolated, so the finest run'"'"'s own size error is unknown and its error is 0 by construction).\n\n", info["finest"]
   split("error|error_means", meas, "|")
   split("probe sigma_xx at A, D (P1..P6, averaged over the probe radius) and the window means of sigma_xx (fixed 2 x 2 um boxes where the interior extremes sit)|the interior layer means of sigma_xx at A, D: a smoother quantity, for comparison", mwords, "|")

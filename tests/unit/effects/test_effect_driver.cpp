@@ -85,8 +85,9 @@ TEST_P(EffectCase, TwoBondSceneMatchesExpectation) {
     energy += N * N * b.length0 / (2 * b.section.E * b.section.A);
   }
   EXPECT_NEAR(energy, ex["energy"].value<double>().value(), ex["energy_tolerance"].value<double>().value()) << GetParam();
-  if (auto c = ex["converted"].value<int>())
+  if (auto c = ex["converted"].value<int>()) {
     EXPECT_EQ(int(dynamic_cast<const TgoGrowth*>(fx[0].get())->converted()), *c);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Effects, EffectCase, ::testing::ValuesIn(known_effects()),

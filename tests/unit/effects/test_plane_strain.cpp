@@ -155,7 +155,9 @@ TEST(PlaneStrain, ClampedCreepRelaxesMonotonically) {
     for (std::size_t k = 0; k < r.sxx.size(); ++k) {
       EXPECT_GT(r.sxx[k], 0.0);
       EXPECT_LT(r.sxx[k], prev);
-      if (plane_strain) EXPECT_LT(r.szz[k], k ? r.szz[k - 1] : 1.0);
+      if (plane_strain) {
+        EXPECT_LT(r.szz[k], k ? r.szz[k - 1] : 1.0);
+      }
       prev = r.sxx[k];
     }
     EXPECT_LT(r.sxx.back(), 0.2);  // two relaxation times: 0.135 in theory

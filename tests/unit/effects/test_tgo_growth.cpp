@@ -70,8 +70,9 @@ TEST(TgoGrowth, ConvertsTheTopCoatWithinHAndCreatesNoStressUnderZeroLoad) {
   EXPECT_EQ(std::size_t(std::count(s.lat.layer.begin(), s.lat.layer.end(), kOxide)), tgo0 + expected);
   // Bonds of converted particles carry the oxide's modulus (both ends TGO: E_mu of TGO).
   for (const auto& b : s.lat.bonds)
-    if (s.lat.layer[b.i] == kOxide && s.lat.layer[b.j] == kOxide)
+    if (s.lat.layer[b.i] == kOxide && s.lat.layer[b.j] == kOxide) {
       EXPECT_NEAR(b.section.E, s.micro[kOxide].E_mu, 1e-9 * s.micro[kOxide].E_mu);
+    }
   // No stress: round-off of E alpha dT (1e-6).
   EXPECT_LT(smax, 1e-6 * 380e9 * 10e-6 * 1075) << smax;
 }

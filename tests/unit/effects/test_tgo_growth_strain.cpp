@@ -34,7 +34,7 @@ struct Strip {
   /// ~400 interior particles are within about 1.5 % of the continuum value at this size (1200
   /// discs: 5 %, measured).
   explicit Strip(int particles = 4800) : pk(test::rectangle_packing(6e-6, 6e-6, particles, 4, 3e-6)) {
-    for (auto& l : pk.layer) l = l == kBondCoat ? kOxide : l;  // oxide below, top coat above
+    for (auto& l : pk.layer) if (l == kBondCoat) l = kOxide;  // oxide below, top coat above
     initial = pk.layer;
     const double ratio = test::micro_ratio(pk, 0.5);
     micro = {{kOxide, {kEox * ratio, 0.5, 1.0}}, {kTopCoat, {17.5e9 * ratio, 0.5, 1.0}}};
