@@ -83,3 +83,10 @@ add_test(NAME pipeline.checkpoint.kill_and_resume
                  ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} $<TARGET_FILE:compare_results>)
 set_tests_properties(pipeline.checkpoint.kill_and_resume PROPERTIES LABELS pipeline TIMEOUT 300
                      RESOURCE_LOCK pipelines_tbc_out)
+
+# The accuracy study's seed-ensemble arithmetic (issue 8; pipelines/studies/accuracy/ensemble.sh and
+# errors.awk) on made-up runs with a known answer: means, errors against the finest ensemble and
+# against the extrapolation, a missing run named. Under a second.
+add_test(NAME pipeline.accuracy.ensemble_arithmetic
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/accuracy_ensemble.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(pipeline.accuracy.ensemble_arithmetic PROPERTIES LABELS pipeline TIMEOUT 60)
