@@ -35,8 +35,7 @@ has() { local e; for e in "${effects[@]}"; do [[ $e == "$1" ]] && return 0; done
 awk -v d="$DWELL" 'BEGIN { exit !(d + 0 > 0) }' || die "DWELL=$DWELL: expected a dwell > 0 s"
 
 rel() { realpath --relative-to="$DIR" "$1"; }
-# A top-level scalar of a JSON file (no jq on a fresh machine): jget KEY FILE.
-jget() { grep -o "\"$1\": *[^,}]*" "$2" | head -1 | sed -e 's/^[^:]*: *//' -e 's/^"//' -e 's/"$//'; }
+source "$ROOT/pipelines/lib/json.sh"  # jget KEY FILE
 # Cycle: heat 25 -> 1100 degC in 300 s, dwell, cool in 300 s (conventions.md).
 read -r A B C D < <(awk -v d="$DWELL" 'BEGIN { printf "%.10g %.10g %.10g %.10g\n", 300, 300 + d / 2, 300 + d, 600 + d }')
 if awk -v d="$DWELL" 'BEGIN { exit !(d == 36000) }'; then

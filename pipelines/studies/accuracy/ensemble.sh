@@ -24,7 +24,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 : "${RUNS:?}" "${REF_OUT:?}"
-jget() { grep -o "\"$1\": *[^,}]*" "$2" | head -1 | sed -e 's/^[^:]*: *//' -e 's/^"//' -e 's/"$//'; }
+source "$here/../../lib/json.sh"  # jget KEY FILE
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 for name in $RUNS; do
   d=out/seeds/$name

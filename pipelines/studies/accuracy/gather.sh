@@ -21,7 +21,7 @@
 #   reference (what the error is against), name
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-jget() { grep -o "\"$1\": *[^,}]*" "$2" | head -1 | sed -e 's/^[^:]*: *//' -e 's/^"//' -e 's/"$//'; }
+source "$here/../../lib/json.sh"  # jget KEY FILE
 echo "case,route,integrator,particles,mean_radius_um,tolerance,step_tolerance,relaxation_tolerance,seconds,simulate_seconds,pack_seconds,peak_rss_mb,creep_steps,rejected_steps,factorisations,relaxation_steps,error,error_probes,error_windows,error_means,error_same_n,error_size,compared,probe_min_count,window_min_count,worst,reference,name"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 # --- TBC cell: manifest + all measures, errors against the extrapolation (errors.awk)
