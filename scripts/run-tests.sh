@@ -7,6 +7,10 @@
 #                                     60 s from its seed corpus (CI runs all three)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# The cores to build and test on, counted before the exports below: GNU nproc follows
+# OMP_NUM_THREADS, and with it set to 1 every build and ctest here ran one job at a time (CI from
+# 2026-12-12 on: the builds took twice as long on its two cores).
+jobs=$(env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc)
 # ctest runs the tests side by side on every core: OpenBLAS's own threads (behind CHOLMOD) would
 # oversubscribe them and spin (measured: a 45k factorisation 5.4 s instead of 1.1 s under load).
 export OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1}
@@ -22,26 +26,26 @@ if [ "${1:-}" = "--fuzz" ]; then
   bash scripts/install-deps.sh
   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTBC_FUZZ=ON \
     -DTBC_BUILD_TESTS=OFF -DTBC_BUILD_BENCH=OFF "${sanitizer_flags[@]}"
-  cmake --build build-fuzz -j"$(nproc)" --target fuzz_scene fuzz_label_mask fuzz_mask_metadata fuzz_packing_reader
+  cmake --build build-fuzz -j"$jobs" --target fuzz_scene fuzz_label_mask fuzz_mask_metadata fuzz_packing_reader
   cd build-fuzz
   # Each fuzzer is one process on one core: run them side by side.
-  ctest --output-on-failure -L fuzz -j"$(nproc)"
+  ctest --output-on-failure -L fuzz -j"$jobs"
 elif [ "${1:-}" = "--sanitize" ]; then
   bash scripts/install-deps.sh
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTBC_SANITIZE=ON -DTBC_BUILD_BENCH=OFF \
     "${sanitizer_flags[@]}"
-  cmake --build build-asan -j"$(nproc)"
+  cmake --build build-asan -j"$jobs"
   cd build-asan
   # halt_on_error: a sanitizer report fails the test that caused it.
   export ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
   # Two long accuracy runs are left out here: they go through no code that the shorter pipeline
   # and halo tests do not (reference_cell_small runs the same four tools and effects, the 1000-disc
   # halo test the same creep path), and under the sanitizers they took 195 s of the suite's 870 s.
-  ctest --output-on-failure -j"$(nproc)" --timeout 1800 \
+  ctest --output-on-failure -j"$jobs" --timeout 1800 \
     -E '^(pipeline\.tbc\.physical_checks|effects\.NortonCreep\.HaloCellsExponentThreeWithinOnePercentAt4000Discs)$'
 
 else
-  bash scripts/build.sh
+  TBC_BUILD_JOBS=$jobs bash scripts/build.sh
   cd build
-  ctest --output-on-failure -j"$(nproc)" --timeout 900
+  ctest --output-on-failure -j"$jobs" --timeout 900
 fi
