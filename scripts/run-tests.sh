@@ -43,9 +43,8 @@ elif [ "${1:-}" = "--sanitize" ]; then
   # halo test the same creep path), and under the sanitizers they took 195 s of the suite's 870 s.
   ctest --output-on-failure -j"$jobs" --timeout 1800 \
     -E '^(pipeline\.tbc\.physical_checks|effects\.NortonCreep\.HaloCellsExponentThreeWithinOnePercentAt4000Discs)$'
-
 else
-  TBC_BUILD_JOBS=$jobs bash scripts/build.sh
+  bash scripts/build.sh
   cd build
   ctest --output-on-failure -j"$jobs" --timeout 900
 fi

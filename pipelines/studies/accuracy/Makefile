@@ -225,9 +225,9 @@ out/seed_scatter.txt: $(foreach r,$(SEED_RUNS),out/seeds/$(r)/measures.txt) seed
 	@cat $@
 seeds: out/seed_scatter.txt
 
-# --- seed ensembles (make ensemble): the same seed runs averaged per size (ensemble.sh); the
-# reference extrapolated from the ensemble means, and the error of each mean and of each single
-# seed run against it: out/ensemble.txt, out/ensemble_reference.txt.
+# --- seed ensembles (make ensemble): the same seed runs averaged per size (ensemble.sh), and the
+# error of each mean and of each single seed run against the finest ensemble's mean:
+# out/ensemble.txt, out/ensemble_finest.txt (that mean, for REFERENCE=), out/ensemble_reference.txt.
 out/ensemble.txt: $(foreach r,$(SEED_RUNS),out/seeds/$(r)/measures.txt) ensemble.sh errors.awk
 	@RUNS="$(SEED_RUNS)" REF_OUT=out/ensemble_reference.txt FINEST_OUT=out/ensemble_finest.txt bash ensemble.sh > $@.tmp && mv $@.tmp $@
 	@cat $@

@@ -37,7 +37,7 @@ for name in $RUNS; do
   awk -v n="$name" '{ print n, $1, $2 }' "$d/measures.txt" >> "$tmp/long"
 done
 # ensemble means: manifest lines "ens-n<N> rkc N r tol" (the fit's runs) and "name seed N r tol"
-awk 'FNR == NR { n[$1] = $2; r[$1] = $3; t[$1] = $4; s[$1] = $5; K[$2]++; R[$2] += $3; S[$2] += $5; T[$2] = $4; if ($6 + 0 > M[$2]) M[$2] = $6 + 0; next }
+awk 'FNR == NR { n[$1] = $2; r[$1] = $3; t[$1] = $4; K[$2]++; R[$2] += $3; S[$2] += $5; T[$2] = $4; if ($6 + 0 > M[$2]) M[$2] = $6 + 0; next }
      { N = n[$1]; k = $2; e = "ens-n" N
        if (k ~ /\.count$/) { if (!((e, k) in c) || $3 + 0 < c[e, k] + 0) c[e, k] = $3 }
        else { sum[e, k] += $3; cnt[e, k]++ }

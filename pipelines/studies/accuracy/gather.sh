@@ -24,6 +24,8 @@ here=$(cd "$(dirname "$0")" && pwd)
 source "$here/../../lib/json.sh"  # jget KEY FILE
 echo "case,route,integrator,particles,mean_radius_um,tolerance,step_tolerance,relaxation_tolerance,seconds,simulate_seconds,pack_seconds,peak_rss_mb,creep_steps,rejected_steps,factorisations,relaxation_steps,error,error_probes,error_windows,error_means,error_same_n,error_size,compared,probe_min_count,window_min_count,worst,reference,name"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+# what a given reference is called in the rows (the TBC runs' and the ensembles')
+[[ -n ${REF_IN:-} ]] && ref_in_label="the seed-ensemble mean of $(basename "$REF_IN") ($(head -1 "$REF_IN" | sed -e 's/^# *//' -e 's/,/;/g'))"
 # --- TBC cell: manifest + all measures, errors against the extrapolation (errors.awk)
 if [[ -n ${RUNS// /} ]]; then
   for name in $RUNS; do
@@ -37,7 +39,7 @@ if [[ -n ${RUNS// /} ]]; then
   ext=$(awk '$1 == "extrapolated" { print $2 }' "${REF_OUT:-/dev/null}" 2>/dev/null || echo 1)
   refw=$(awk '$1 == "sizes" { $1 = ""; s = $0 } $1 == "tolerance" { t = $2 } $1 == "extrapolated" { e = $2 } $1 == "finest" { f = $2 }
     END { gsub(/^ /, "", s); gsub(/ /, "/", s); print (e == 1 ? "extrapolated from " s " discs at tol " t : "the finest run " f " (not extrapolated)") }' "${REF_OUT:-/dev/null}")
-  [[ -n ${REF_IN:-} ]] && refw="the seed-ensemble mean of $(basename "$REF_IN") ($(head -1 "$REF_IN" | sed -e 's/^# *//' -e 's/,/;/g'))"
+  [[ -n ${REF_IN:-} ]] && refw=$ref_in_label
   while read -r name e ep ew em esn es nc pm wm worst; do
     d=out/runs/$name
     integ=$(echo "$name" | cut -d- -f2); tol=${name##*-t}
@@ -58,7 +60,7 @@ fi
 # ensemble mean, route implicit-rkc-mean-of-K; seconds: K runs (pack + simulate, the seeds' mean
 # times K); the finest ensemble (the reference itself, error 0) is left out.
 if [[ -n ${ENSEMBLE:-} ]]; then
-  awk -v OFS=, -v tol="${ENSEMBLE_TOLERANCE:-}" -v ref="the seed-ensemble mean of $(basename "${REF_IN:-none}")" \
+  awk -v OFS=, -v tol="${ENSEMBLE_TOLERANCE:-}" -v ref="${ref_in_label:-}" \
     '$1 == "ensemble" && $5 + 0 > 0 {
        print "tbc_cell", "implicit-rkc-mean-of-" $4, "rkc", $3, "", tol, tol, "", sprintf("%.2f", $4 * $9), "", "", $10, "", "", "", "",
              sprintf("%.4g", $5), sprintf("%.4g", $6), sprintf("%.4g", $7), sprintf("%.4g", $8), "", "", "", "", "", $11, ref, $2 "-k" $4 }' "$ENSEMBLE"

@@ -37,10 +37,6 @@ class PointGrid {
     return (std::floor((*x1 - *x0) / cell) + 1) * (std::floor((*y1 - *y0) / cell) + 1);
   }
 
-  /// Number of cells along x and y.
-  std::size_t cells_x() const { return nx_; }
-  std::size_t cells_y() const { return ny_; }
-
   /// Calls f(j, dx, dy) for every point j within distance r (<= the cell size) of (px, py),
   /// (dx, dy) = (x[j] - px, y[j] - py), in cell order; `strict` leaves out the points at exactly r.
   template <class F>
