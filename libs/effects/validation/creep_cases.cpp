@@ -162,6 +162,25 @@ std::vector<double> output_times(double t_end, int n) {
   return t;
 }
 
+/// Gauge sigma_xx [Pa] of the relaxation bar at its imposed end displacement (map) with a uniform
+/// uniaxial creep strain (eps_c, -eps_c / 2, 0) on every bond: one linear solve. Relaxation's
+/// diagnostics: how much a creep strain that stays uniform relieves the gauge (docs/effects.md).
+double gauge_stress_with_uniform_creep(const Lattice& lat, const DofMap& map, const std::vector<double>& omega,
+                                       const std::vector<std::int32_t>& gauge_ids, double eps_c) {
+  Lattice el = lat;
+  EffectContext ctx;
+  ctx.lattice = &el;
+  const std::vector<std::array<double, 3>> creep(el.particles(), {eps_c, -0.5 * eps_c, 0.0});
+  ctx.eigenstrain_sources.push_back(&creep);
+  set_bond_eigenstrains(ctx);
+  ImplicitSolver solver(el, map);
+  const std::vector<double> u = solver.solve(std::vector<double>(el.dofs(), 0.0), 1.0);
+  std::vector<double> f;
+  std::vector<BondForces> bf;
+  internal_forces(el, u, Kinematics::kLinear, f, &bf);
+  return average_stress(el, zhou_stress(el, u, bf, omega), gauge_ids).xx;
+}
+
 }  // namespace
 
 CreepCaseOptions halo_cells_options(int particles) {
@@ -413,6 +432,24 @@ CreepCaseResult stress_relaxation(const CreepCaseOptions& opt) {
   res.max_error_of_initial = 0;
   for (std::size_t k = 0; k < res.sim_x.size(); ++k)
     res.max_error_of_initial = std::max(res.max_error_of_initial, std::abs(res.sim_x[k] - res.theory_x[k]));
+  // The lattice's elastic share of the error (creep_cases.hpp): a uniform creep strain shortens
+  // the bar between the clamped end centres, L_c < L, and relieves sigma0 by eps_c L_c / (eps0 L);
+  // a bar whose creep stayed uniform at the rate B sigma_gauge relaxes as exp(-m E B t), m the
+  // modulus between the clamp centres over E.
+  const std::vector<double> omega =
+      to.particle_areas.empty() ? particle_volumes(lat, opt.particle_volume) : to.particle_areas;
+  const double s_el = gauge_stress_with_uniform_creep(lat, map, omega, gauge_ids, 0.0);
+  const double s_crept = gauge_stress_with_uniform_creep(lat, map, omega, gauge_ids, eps0);
+  res.uniform_creep_relief_ratio = (s_el - s_crept) / s_el;
+  res.specimen_modulus_ratio = s_el / (E * eps0) * res.uniform_creep_relief_ratio;
+  res.uniform_creep_rel_error = std::exp(opt.relaxation_times * (1.0 - res.specimen_modulus_ratio)) - 1.0;
+  auto mean_x = [&](const char* set) {
+    const auto ids = resolve_set(lat, set);
+    double x = 0;
+    for (auto p : ids) x += lat.x0[std::size_t(p)];
+    return x / double(ids.size());
+  };
+  res.clamp_length_ratio = (mean_x("right") - mean_x("left")) / L;
   res.wall_seconds = clock.seconds();
   return res;
 }

@@ -68,6 +68,15 @@ struct CreepCaseResult {
   /// relaxation only: max |sigma/sigma0 - exp(-E B t)|, the error as a fraction of the initial
   /// stress (the relative error above divides by a value that falls to 5 %); -1 for the other cases
   double max_error_of_initial = -1;
+  /// relaxation only (-1 otherwise), the lattice's elastic share of max_rel_error:
+  /// uniform_creep_relief_ratio: the gauge stress a uniform creep strain eps0 relieves, over
+  /// sigma0 (with the clamps at the end particles' centres: their distance over L,
+  /// clamp_length_ratio); specimen_modulus_ratio: sigma0 / (E eps0) times it, the modulus a creep
+  /// strain acts against (the bar between the clamp centres); uniform_creep_rel_error: the error
+  /// at the last output of a bar whose creep strain stayed uniform at the rate B sigma_gauge,
+  /// exp(-m E B t) against exp(-E B t), which no creep law read from the gauge stress removes.
+  double specimen_modulus_ratio = -1, uniform_creep_relief_ratio = -1, uniform_creep_rel_error = -1;
+  double clamp_length_ratio = -1;
   double disp_rel_error_x = 0, disp_rel_error_y = 0, edge_rel_error = 0;  ///< displacement-based
   std::string error_measure;               ///< how the relative error is normalised
   TimeLoopReport report;

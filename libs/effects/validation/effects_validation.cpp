@@ -24,6 +24,12 @@ json to_json(const tbc::validation::CreepCaseResult& r) {
   j["max_rel_error_y"] = r.max_rel_error_y;
   j["error_measure"] = r.error_measure;
   if (r.max_error_of_initial >= 0) j["max_error_of_initial_stress"] = r.max_error_of_initial;
+  if (r.specimen_modulus_ratio >= 0) {
+    j["specimen_modulus_ratio"] = r.specimen_modulus_ratio;
+    j["uniform_creep_relief_ratio"] = r.uniform_creep_relief_ratio;
+    j["uniform_creep_rel_error"] = r.uniform_creep_rel_error;
+    j["clamp_length_ratio"] = r.clamp_length_ratio;
+  }
   j["measured"] = "Omega-mean of the particles' creep strains over the gauge section (creep_cases.hpp)";
   j["displacement_rel_error_x"] = r.disp_rel_error_x;
   j["displacement_rel_error_y"] = r.disp_rel_error_y;
@@ -128,6 +134,10 @@ int study(int argc, char** argv) {
               r.stress_xy.empty() ? 0 : r.stress_xy[e] / r.sigma_nominal, r.stress_cov.empty() ? 0 : r.stress_cov[e],
               r.body_sxx.empty() ? 0 : r.body_sxx.back() / r.sigma_nominal,
               r.body_syy.empty() ? 0 : r.body_syy.back() / r.sigma_nominal, r.report.steps, r.wall_seconds);
+  if (r.specimen_modulus_ratio >= 0)
+    std::printf("  lattice: modulus between the clamps / E %.5f, uniform-creep relief %.5f (clamp distance / L %.5f), "
+                "uniform-creep error %.4f\n",
+                r.specimen_modulus_ratio, r.uniform_creep_relief_ratio, r.clamp_length_ratio, r.uniform_creep_rel_error);
   for (std::size_t k = 0; k < r.time.size(); ++k)
     std::printf("  t %8.1f sim %.6g %.6g theory %.6g %.6g\n", r.time[k], r.sim_x[k], r.sim_y.empty() ? 0.0 : r.sim_y[k],
                 r.theory_x[k], r.theory_y.empty() ? 0.0 : r.theory_y[k]);

@@ -171,13 +171,34 @@ TEST(NortonCreep, DISABLED_HaloCellsExponentFiveWithinOnePercentAt4000Discs) {
 }
 
 // Not met with the halo either: the relaxation curve is exact at first (4000 discs: sigma/sigma0
-// within 0.03 % at 0.5 tau) but slows later (+9 % at 3 tau): bands of the packing relax at 0.7 to
-// 1.06 E B (measured by horizontal bins), a spread of relaxation times that the mean curve shows
-// once it has fallen to a few % of sigma0. Kept at the issue's 1 % and disabled, not widened.
+// within 0.03 % at 0.5 tau) but slows later (+9 % at 3 tau). Most of it is the lattice's
+// elasticity, not the creep law (RelaxationUniformCreepReliefIsTheClampDistance below): the bar
+// between the clamped end centres is 2.2 % softer than E (end layers in series), and a creep strain
+// that stayed uniform would already be +6.8 % off at 3 tau; the rest (about 2 %) is the law's own
+// spread of relaxation times (docs/effects.md). Kept at the issue's 1 % and disabled, not widened.
 TEST(NortonCreep, DISABLED_HaloCellsStressRelaxationWithinOnePercent) {
   const auto r = validation::stress_relaxation(validation::halo_cells_options(4000));
   record(r);
   EXPECT_LT(r.max_rel_error, 0.01);
+}
+
+// The relaxation case's elastic diagnostics against geometry: a uniform creep strain eps shortens
+// the stress-free length of the bar between the clamped end centres by eps L_c, so it relieves
+// the gauge stress by the fraction L_c / L of what the imposed strain eps0 = eps put in. 1e-3: the
+// end particles' centres scatter by about 0.3 radii about their mean x (measured: 2e-4 at 1000
+// and 16000 discs, 5e-4 at 4000). A short history: the diagnostics do not depend on it.
+TEST(NortonCreep, RelaxationUniformCreepReliefIsTheClampDistance) {
+  validation::CreepCaseOptions o = validation::halo_cells_options(1000);
+  o.relaxation_times = 0.05;
+  o.outputs = 1;
+  const auto r = validation::stress_relaxation(o);
+  std::printf("clamp distance / L %.5f, uniform-creep relief %.5f, modulus between the clamps / E %.5f\n",
+              r.clamp_length_ratio, r.uniform_creep_relief_ratio, r.specimen_modulus_ratio);
+  EXPECT_GT(r.clamp_length_ratio, 0.9);
+  EXPECT_LT(r.clamp_length_ratio, 0.999);  // the clamps hold centres a radius inside the walls
+  EXPECT_NEAR(r.uniform_creep_relief_ratio, r.clamp_length_ratio, 1e-3);
+  // the calibrated interior modulus is E; the whole bar between the clamps is within a few % of it
+  EXPECT_NEAR(r.specimen_modulus_ratio, 1.0, 0.05);
 }
 
 // --- Criteria of issue 4 NOT met at 1000 discs (measured in the report and docs/effects.md). They
