@@ -173,7 +173,7 @@ TEST(NortonCreep, DISABLED_HaloCellsExponentFiveWithinOnePercentAt4000Discs) {
 // Not met with the halo either: the relaxation curve is exact at first (4000 discs: sigma/sigma0
 // within 0.03 % at 0.5 tau) but slows later (+9 % at 3 tau). Most of it is the lattice's
 // elasticity, not the creep law (RelaxationUniformCreepReliefIsTheClampDistance below): the bar
-// between the clamped end centres is 2.2 % softer than E (end layers in series), and a creep strain
+// between the clamped end centres is 2.2 % softer than E (docs/effects.md), and a creep strain
 // that stayed uniform would already be +6.8 % off at 3 tau; the rest (about 2 %) is the law's own
 // spread of relaxation times (docs/effects.md). Kept at the 1 % and disabled, not widened.
 TEST(NortonCreep, DISABLED_HaloCellsStressRelaxationWithinOnePercent) {
