@@ -424,18 +424,10 @@ CreepCaseResult stress_relaxation(const CreepCaseOptions& opt) {
     res.sim_x.push_back(a.xx / sigma0);
     res.theory_x.push_back(std::exp(-E * B * f.time));
   };
-  auto fx = creep_effects(opt);
-  res.report = run_time_loop(lat, map, s.mats, s.micro, load, TemperatureHistory::constant(kT), fx, to);
-  res.error_measure = "max over output times (to 3 relaxation times) of |sigma/sigma0 - exp(-E B t)| / exp(-E B t)";
-  res.max_rel_error_x = max_error(res.sim_x, res.theory_x, false);
-  res.max_rel_error = res.max_rel_error_x;
-  res.max_error_of_initial = 0;
-  for (std::size_t k = 0; k < res.sim_x.size(); ++k)
-    res.max_error_of_initial = std::max(res.max_error_of_initial, std::abs(res.sim_x[k] - res.theory_x[k]));
-  // The lattice's elastic share of the error (creep_cases.hpp): a uniform creep strain shortens
-  // the bar between the clamped end centres, L_c < L, and relieves sigma0 by eps_c L_c / (eps0 L);
-  // a bar whose creep stayed uniform at the rate B sigma_gauge relaxes as exp(-m E B t), m the
-  // modulus between the clamp centres over E.
+  // The lattice's elastic share of the error (creep_cases.hpp), before the run changes the bonds:
+  // a uniform creep strain shortens the bar between the clamped end centres, L_c < L, and relieves
+  // sigma0 by eps_c L_c / (eps0 L); a bar whose creep stayed uniform at the rate B sigma_gauge
+  // relaxes as exp(-m E B t), m the modulus between the clamp centres over E.
   const std::vector<double> omega =
       to.particle_areas.empty() ? particle_volumes(lat, opt.particle_volume) : to.particle_areas;
   const double s_el = gauge_stress_with_uniform_creep(lat, map, omega, gauge_ids, 0.0);
@@ -450,6 +442,14 @@ CreepCaseResult stress_relaxation(const CreepCaseOptions& opt) {
     return x / double(ids.size());
   };
   res.clamp_length_ratio = (mean_x("right") - mean_x("left")) / L;
+  auto fx = creep_effects(opt);
+  res.report = run_time_loop(lat, map, s.mats, s.micro, load, TemperatureHistory::constant(kT), fx, to);
+  res.error_measure = "max over output times (to 3 relaxation times) of |sigma/sigma0 - exp(-E B t)| / exp(-E B t)";
+  res.max_rel_error_x = max_error(res.sim_x, res.theory_x, false);
+  res.max_rel_error = res.max_rel_error_x;
+  res.max_error_of_initial = 0;
+  for (std::size_t k = 0; k < res.sim_x.size(); ++k)
+    res.max_error_of_initial = std::max(res.max_error_of_initial, std::abs(res.sim_x[k] - res.theory_x[k]));
   res.wall_seconds = clock.seconds();
   return res;
 }
