@@ -162,23 +162,37 @@ std::vector<double> output_times(double t_end, int n) {
   return t;
 }
 
-/// Gauge sigma_xx [Pa] of the relaxation bar at its imposed end displacement (map) with a uniform
-/// uniaxial creep strain (eps_c, -eps_c / 2, 0) on every bond: one linear solve. Relaxation's
+/// Mean reference x [m] of the particles `ids` (a clamped or loaded end's line of centres).
+double mean_x0(const Lattice& lat, const std::vector<std::int32_t>& ids) {
+  double x = 0;
+  for (auto p : ids) x += lat.x0[std::size_t(p)];
+  return x / double(ids.size());
+}
+
+/// Gauge sigma_xx [Pa] of the relaxation bar at its imposed end displacement (map), first as
+/// built, then with a uniform uniaxial creep strain (eps_c, -eps_c / 2, 0) on every bond: one
+/// factorisation (the eigen-elongations enter the right-hand side only). Relaxation's
 /// diagnostics: how much a creep strain that stays uniform relieves the gauge (docs/effects.md).
-double gauge_stress_with_uniform_creep(const Lattice& lat, const DofMap& map, const std::vector<double>& omega,
-                                       const std::vector<std::int32_t>& gauge_ids, double eps_c) {
+std::array<double, 2> gauge_stress_without_and_with_uniform_creep(const Lattice& lat, const DofMap& map,
+                                                                   const std::vector<double>& omega,
+                                                                   const std::vector<std::int32_t>& gauge_ids,
+                                                                   double eps_c) {
   Lattice el = lat;
+  ImplicitSolver solver(el, map);
+  auto gauge_sxx = [&] {
+    const std::vector<double> u = solver.solve(std::vector<double>(el.dofs(), 0.0), 1.0);
+    std::vector<double> f;
+    std::vector<BondForces> bf;
+    internal_forces(el, u, Kinematics::kLinear, f, &bf);
+    return average_stress(el, zhou_stress(el, u, bf, omega), gauge_ids).xx;
+  };
+  const double as_built = gauge_sxx();
   EffectContext ctx;
   ctx.lattice = &el;
   const std::vector<std::array<double, 3>> creep(el.particles(), {eps_c, -0.5 * eps_c, 0.0});
   ctx.eigenstrain_sources.push_back(&creep);
   set_bond_eigenstrains(ctx);
-  ImplicitSolver solver(el, map);
-  const std::vector<double> u = solver.solve(std::vector<double>(el.dofs(), 0.0), 1.0);
-  std::vector<double> f;
-  std::vector<BondForces> bf;
-  internal_forces(el, u, Kinematics::kLinear, f, &bf);
-  return average_stress(el, zhou_stress(el, u, bf, omega), gauge_ids).xx;
+  return {as_built, gauge_sxx()};
 }
 
 }  // namespace
@@ -225,12 +239,7 @@ CreepCaseResult tensile_creep(const std::string& load_kind, double n, const Cree
   const auto right = resolve_set(lat, "right");
   const auto left = resolve_set(lat, "left");
   const std::vector<CentreSide> centre_sides = sides_of(lat, {"left", "right"});
-  const double Lc = [&] {
-    double xr = 0, xl = 0;
-    for (auto p : right) xr += lat.x0[p];
-    for (auto p : left) xl += lat.x0[p];
-    return xr / double(right.size()) - xl / double(left.size());
-  }();
+  const double Lc = mean_x0(lat, right) - mean_x0(lat, left);
   // Probes DE1..DE6 (conventions.md, case 1): the particles nearest to these points.
   const double P[6][2] = {{0, 0.5}, {0.5, 0.5}, {1, 0.5}, {0.4, 0.2}, {0.6, 0.8}, {0.2, 0.7}};
   std::size_t probes[6];
@@ -430,18 +439,11 @@ CreepCaseResult stress_relaxation(const CreepCaseOptions& opt) {
   // relaxes as exp(-m E B t), m the modulus between the clamp centres over E.
   const std::vector<double> omega =
       to.particle_areas.empty() ? particle_volumes(lat, opt.particle_volume) : to.particle_areas;
-  const double s_el = gauge_stress_with_uniform_creep(lat, map, omega, gauge_ids, 0.0);
-  const double s_crept = gauge_stress_with_uniform_creep(lat, map, omega, gauge_ids, eps0);
+  const auto [s_el, s_crept] = gauge_stress_without_and_with_uniform_creep(lat, map, omega, gauge_ids, eps0);
   res.uniform_creep_relief_ratio = (s_el - s_crept) / s_el;
   res.specimen_modulus_ratio = s_el / (E * eps0) * res.uniform_creep_relief_ratio;
   res.uniform_creep_rel_error = std::exp(opt.relaxation_times * (1.0 - res.specimen_modulus_ratio)) - 1.0;
-  auto mean_x = [&](const char* set) {
-    const auto ids = resolve_set(lat, set);
-    double x = 0;
-    for (auto p : ids) x += lat.x0[std::size_t(p)];
-    return x / double(ids.size());
-  };
-  res.clamp_length_ratio = (mean_x("right") - mean_x("left")) / L;
+  res.clamp_length_ratio = (mean_x0(lat, resolve_set(lat, "right")) - mean_x0(lat, resolve_set(lat, "left"))) / L;
   auto fx = creep_effects(opt);
   res.report = run_time_loop(lat, map, s.mats, s.micro, load, TemperatureHistory::constant(kT), fx, to);
   res.error_measure = "max over output times (to 3 relaxation times) of |sigma/sigma0 - exp(-E B t)| / exp(-E B t)";
