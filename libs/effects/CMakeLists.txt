@@ -32,7 +32,7 @@ add_library(tbc_effects
 target_include_directories(tbc_effects PUBLIC include ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(tbc_effects PUBLIC tbc_solver tbc_lattice tbc_materials tbc_core
-                      PRIVATE PkgConfig::TOMLPP)
+                      PRIVATE PkgConfig::TOMLPP Eigen3::Eigen)
 
 # Validation cases (creep and thermal against theory), shared by the tests and the program below.
 add_library(tbc_effects_validation validation/creep_cases.cpp)

@@ -1,8 +1,9 @@
 # Validation targets of the effects (issue 4), included by pipelines/validation/Makefile.
 #   make -C pipelines/validation creep    -> out/creep.json   (tensile_constant, tensile_linear,
-#        tensile_cyclic, shear, tensile_n3, tensile_n5, relaxation: max_rel_error, _x, _y, histories;
-#        the default model at 1000 discs; other_stress_volume: the other Omega; halo_cells: the
-#        creep-accuracy model at 1000 and 4000 discs, docs/effects.md "Creep accuracy"; ~40 s)
+#        tensile_cyclic, shear, tensile_n3, tensile_n5, relaxation, and bending, bending_n3:
+#        max_rel_error, _x, _y, histories; the patch-test configuration at 1000 discs, described in
+#        `configuration` (docs/effects.md "Patch test of the creep law"); calibrated_4000, paper_model,
+#        paper_model_other_stress_volume, halo_cells_1000/4000: the other configurations' errors; ~50 s)
 #   make -C pipelines/validation thermal  -> out/thermal.json (free_expansion_rel_error,
 #        clamped_stress_rel_error, bimetal_rel_error)
 # Until `simulate` runs these scenes, they are run by build/bin/effects_validation (source:

@@ -23,10 +23,11 @@ NortonCreep::NortonCreep(const EffectParams& p) : params_(p) {
   tolerance_ = p.number("tolerance");
   boundary_forces_ = p.string("boundary_stress") == "love_weber";
   if (p.string("stress_smoothing") == "halo") halo_radius_ = p.number("halo_radius");
+  calibrate_ = p.string("stress_calibration") == "uniform_states";
 }
 
 std::vector<ParamSpec> NortonCreep::schema() {
-  std::vector<ParamSpec> s(7);
+  std::vector<ParamSpec> s(8);
   s[0].key = "tolerance";
   s[0].unit = "-";
   s[0].min = 0;
@@ -73,6 +74,13 @@ std::vector<ParamSpec> NortonCreep::schema() {
   s[6].max = 20;
   s[6].default_number = 4;
   s[6].doc = "radius of the halo of stress_smoothing = halo, in mean particle radii";
+  s[7].key = "stress_calibration";
+  s[7].type = ParamType::kString;
+  s[7].unit = "-";
+  s[7].choices = {"none", "uniform_states"};
+  s[7].default_string = "none";
+  s[7].doc = "uniform_states: each particle's stress measure corrected by its response to uniform stress states "
+             "(stress_calibration.hpp)";
   return s;
 }
 
@@ -89,6 +97,13 @@ void NortonCreep::init(EffectContext& ctx) {
   ctx.eigenstrain_sources.push_back(&inplane_);
   if (halo_radius_ > 0) halo_ = HaloSmoothing(*ctx.lattice, halo_radius_);
   if (ctx.plane_strain) ctx.creep_ezz.assign(ctx.lattice->particles(), 0.0);
+  if (calibrate_) {
+    if (ctx.plane_strain || boundary_forces_)
+      throw InputError(params_.source + ": [effects.norton_creep] stress_calibration = \"uniform_states\" is for "
+                       "plane stress with boundary_stress = \"zhou\"");
+    calibration_ = UniformStateCalibration();
+    calibration_.prepare(*ctx.lattice);
+  }
   for (std::size_t p = 0; p < ctx.lattice->particles(); ++p) {
     const MaterialTable& m = ctx.material_of(p);
     if (m.has_creep() && m.norton_n(ctx.temperature) < 1.0)
@@ -151,12 +166,17 @@ ParticleStress NortonCreep::creep_stress(const EffectContext& ctx) const {
 ParticleStress NortonCreep::law_stress(const EffectContext& ctx, std::vector<double>& szz) const {
   ParticleStress st = creep_stress(ctx);
   szz = out_of_plane_stress(ctx, st);  // 0 in plane stress
-  if (halo_radius_ <= 0) return st;
-  halo_.update(*ctx.lattice, st.omega);
-  std::vector<double> tmp;
-  for (std::vector<double>* c : {&st.xx, &st.yy, &st.xy, &szz}) {
-    halo_.apply(*c, tmp);
-    c->swap(tmp);
+  if (halo_radius_ > 0) {
+    halo_.update(*ctx.lattice, st.omega);
+    std::vector<double> tmp;
+    for (std::vector<double>* c : {&st.xx, &st.yy, &st.xy, &szz}) {
+      halo_.apply(*c, tmp);
+      c->swap(tmp);
+    }
+  }
+  if (calibrate_) {
+    if (!calibration_.built()) calibration_.build(st.omega, halo_);
+    calibration_.apply(st);
   }
   return st;
 }

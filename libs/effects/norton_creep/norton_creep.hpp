@@ -13,11 +13,14 @@
 //   boundary_stress = "zhou"   # or "love_weber": loaded/supported particles add F_ext (x) r n_out
 //   stress_smoothing = "none"  # or "halo": rate = S g(S sigma) over halo_radius (halo_smoothing.hpp)
 //   halo_radius = 4            # mean particle radii
+//   stress_calibration = "none"  # or "uniform_states": readings corrected on uniform states
+//                                # (stress_calibration.hpp; single layer, plane stress)
 #pragma once
 #include <array>
 #include <memory>
 
 #include "norton_creep/halo_smoothing.hpp"
+#include "norton_creep/stress_calibration.hpp"
 
 #include "tbc/effects/effect.hpp"
 
@@ -67,6 +70,8 @@ class NortonCreep : public Effect {
   /// The stress of the rate law (creep_stress, halo-smoothed when asked) and its sigma_zz.
   ParticleStress law_stress(const EffectContext& ctx, std::vector<double>& szz) const;
   double halo_radius_ = 0;  ///< 0: no smoothing; else the halo radius in mean particle radii
+  bool calibrate_ = false;  ///< stress_calibration = "uniform_states"
+  mutable UniformStateCalibration calibration_;
   mutable HaloSmoothing halo_;  ///< rebuilt when the layers change (tgo_growth)
   std::size_t nc_ = 3;          ///< state components per particle: xx, yy, xy (+ zz in plane strain)
   std::vector<double> strain_;  ///< nc_ per particle

@@ -19,6 +19,7 @@
 #include "tbc/effects/registry.hpp"
 #include "tbc/lattice/stress.hpp"
 #include "tbc/materials/material_file.hpp"
+#include "tbc/packing/bond_network.hpp"
 #include "tbc/packing/pack.hpp"
 #include "tbc/solver/calibration.hpp"
 #include "tbc/solver/boundary.hpp"
@@ -121,10 +122,44 @@ Setup make_setup(const Packing& pk, const MaterialTable& layer, double thickness
   return s;
 }
 
+/// The support of an end held in x: ux prescribed on its particles (symmetry: 0) or, with
+/// opt.mirror_ends, mirror images across the box edge (bonds to them added to lat), the line fixed
+/// (ux = 0) or moved by ux. Equal ux on particles whose centres scatter by a third of a radius
+/// about the edge is not a plane: a uniform creep strain no longer fits it, and the end zone
+/// creeps slower (docs/effects.md); the mirror line is the exact plane.
+BoundaryCondition end_support(Lattice& lat, const Packing& pk, const Setup& s, const CreepCaseOptions& opt,
+                              const std::string& side, double ux) {
+  if (!opt.mirror_ends) {
+    if (ux == 0) return {BcKind::kSymmetry, side, {}, {}, {}, {}};
+    return {BcKind::kPrescribed, side, {}, ux, {}, {}};
+  }
+  const double edge = side == "left" ? lat.x_min : lat.x_max;
+  const auto pairs = mirror_bond_pairs(pk.x, pk.y, pk.radius, 0, edge, pk.generator.gap_tolerance);
+  const bool moving = ux != 0;
+  add_mirror_bonds(lat, s.micro, side, moving, pairs);
+  if (!moving) return {BcKind::kMirror, side, {}, {}, {}, {}};
+  return {BcKind::kMirrorCoupled, side, {}, ux, {}, {}};
+}
+
+/// The sides whose cells end at the particles' centres: the loaded and supported ones, less the
+/// mirror sides (their mirror bonds complete their particles).
+std::vector<std::string> centre_side_names(const CreepCaseOptions& opt, const std::vector<std::string>& names,
+                                           const std::vector<std::string>& supported_ends) {
+  std::vector<std::string> out;
+  for (const auto& n : names)
+    if (!opt.mirror_ends || std::find(supported_ends.begin(), supported_ends.end(), n) == supported_ends.end())
+      out.push_back(n);
+  return out;
+}
+
 /// Edge forces: the total (Fx, Fy) on each named set, shared in proportion to the particles'
 /// diameters (uniform traction) or equally.
-std::vector<double> edge_forces(const Lattice& lat, const std::vector<Load>& loads, bool by_diameter) {
-  if (!by_diameter) return external_forces(lat, loads);
+std::vector<double> edge_forces(const Lattice& lat, std::vector<Load> loads, const CreepCaseOptions& opt) {
+  if (opt.centred_loads) {
+    for (Load& l : loads) l.centred = true;
+    return external_forces(lat, loads);
+  }
+  if (!opt.load_by_diameter) return external_forces(lat, loads);
   std::vector<double> f(lat.dofs(), 0.0);
   for (const Load& l : loads) {
     const auto ids = resolve_set(lat, l.set);
@@ -143,7 +178,7 @@ std::vector<std::unique_ptr<Effect>> creep_effects(const CreepCaseOptions& opt) 
   std::ostringstream os;  // %.17g: std::to_string would print a tolerance of 1e-7 as 0.000000
   os << std::setprecision(17) << "tolerance = " << opt.tolerance << "\nsafety = " << opt.safety
      << "\nboundary_stress = \"" << opt.boundary_stress << "\"\nstress_smoothing = \"" << opt.stress_smoothing
-     << "\"\nhalo_radius = " << opt.halo_radius;
+     << "\"\nhalo_radius = " << opt.halo_radius << "\nstress_calibration = \"" << opt.stress_calibration << "\"";
   std::vector<std::unique_ptr<Effect>> fx;
   fx.push_back(make_effect("norton_creep", os.str()));
   return fx;
@@ -207,6 +242,15 @@ CreepCaseOptions halo_cells_options(int particles) {
   return o;
 }
 
+CreepCaseOptions calibrated_options(int particles) {
+  CreepCaseOptions o = halo_cells_options(particles);
+  o.stress_calibration = "uniform_states";
+  o.centred_loads = true;
+  o.mirror_ends = true;
+  o.relaxation_modulus = "specimen";
+  return o;
+}
+
 CreepCaseResult tensile_creep(const std::string& load_kind, double n, const CreepCaseOptions& opt) {
   Stopwatch clock;
   const double L = 1e-5, b = 6.67e-6;
@@ -223,10 +267,10 @@ CreepCaseResult tensile_creep(const std::string& load_kind, double n, const Cree
   else if (load_kind == "linear") force = [](double t) { return 3.5e-2 * t / kHours10; };
   else if (load_kind == "cyclic") force = [](double t) { return 1.6e-1 * std::sin(2 * std::numbers::pi * t / kHours10); };
   else throw InputError("tensile_creep: load must be constant, linear or cyclic");
-  const DofMap map = make_dof_map(lat, {{BcKind::kSymmetry, "left", {}, {}, {}, {}},
+  const DofMap map = make_dof_map(lat, {end_support(lat, pk, s, opt, "left", 0.0),
                                         {BcKind::kPrescribed, "nearest:0," + std::to_string(0.5 * b), {}, {}, 0.0, {}}});
   MechanicalLoad load;
-  load.f_unit = edge_forces(lat, {{"right", 1.0, 0.0, false}}, opt.load_by_diameter);
+  load.f_unit = edge_forces(lat, {{"right", 1.0, 0.0, false}}, opt);
   load.factor = force;
   // Elastic reference: the same lattice without creep, at unit load (linear: scale by F(t)).
   std::vector<double> u_el1;
@@ -238,7 +282,7 @@ CreepCaseResult tensile_creep(const std::string& load_kind, double n, const Cree
   const auto gauge_ids = gauge(lat, 3 * lat.mean_radius, true);
   const auto right = resolve_set(lat, "right");
   const auto left = resolve_set(lat, "left");
-  const std::vector<CentreSide> centre_sides = sides_of(lat, {"left", "right"});
+  const std::vector<CentreSide> centre_sides = sides_of(lat, centre_side_names(opt, {"left", "right"}, {"left"}));
   const double Lc = mean_x0(lat, right) - mean_x0(lat, left);
   // Probes DE1..DE6 (conventions.md, case 1): the particles nearest to these points.
   const double P[6][2] = {{0, 0.5}, {0.5, 0.5}, {1, 0.5}, {0.4, 0.2}, {0.6, 0.8}, {0.2, 0.7}};
@@ -312,6 +356,82 @@ CreepCaseResult tensile_creep(const std::string& load_kind, double n, const Cree
   return res;
 }
 
+CreepCaseResult bending_creep(double n, const CreepCaseOptions& opt) {
+  Stopwatch clock;
+  const double L = 1e-5, b = 6.67e-6, c = 0.5 * b;
+  const MaterialTable& bc = paper_bc();
+  const double sigma_c = 5.005e6;  // outer-fibre stress of the elastic state
+  // n = 1: the paper's B; n > 1: B such that the steady outer fibre creeps 2 % in 10 h
+  const double m_n = 2.0 + 1.0 / n;  // M = 2 t (kappa_dot / B)^(1/n) c^(2 + 1/n) / (2 + 1/n)
+  const double thickness = 1e-3, M = sigma_c * thickness * b * b / 6.0;
+  const double sigma_steady = M * m_n / (2.0 * thickness * c * c);  // outer fibre, steady state
+  const double B = n == 1.0 ? bc.norton_B(kT) : kStrain10h / (kHours10 * std::pow(sigma_steady, n));
+  const MaterialTable layer = constant_layer("BC", 1, bc.E(kT), bc.nu(kT), 0, B, n, 700);
+  const double kappa_dot = B * std::pow(M * m_n / (2.0 * thickness * std::pow(c, m_n)), n);
+  const Packing pk = rectangle_packing(L, b, opt.particles, opt.seed, -1, opt.edges);
+  Setup s = make_setup(pk, layer, thickness, opt.particle_volume);
+  Lattice& lat = s.lat;
+  const DofMap map = make_dof_map(lat, {end_support(lat, pk, s, opt, "left", 0.0),
+                                        {BcKind::kPrescribed, "nearest:0," + std::to_string(0.5 * b), {}, {}, 0.0, {}}});
+  // The moment M on the right end: x-forces linear in y about the side particles' mean, no resultant.
+  MechanicalLoad load;
+  load.f_unit.assign(lat.dofs(), 0.0);
+  {
+    const auto right = resolve_set(lat, "right");
+    double ybar = 0, s2 = 0;
+    for (auto p : right) ybar += lat.y0[std::size_t(p)];
+    ybar /= double(right.size());
+    for (auto p : right) s2 += std::pow(lat.y0[std::size_t(p)] - ybar, 2);
+    for (auto p : right) load.f_unit[3 * std::size_t(p)] = M * (lat.y0[std::size_t(p)] - ybar) / s2;
+  }
+  load.factor = [](double) { return 1.0; };
+  const std::vector<CentreSide> centre_sides = sides_of(lat, centre_side_names(opt, {"left", "right"}, {"left"}));
+  std::vector<std::int32_t> gauge_ids;  // the middle half of the bar, away from the ends
+  for (std::size_t p = 0; p < lat.particles(); ++p)
+    if (lat.x0[p] > lat.x_min + 0.25 * L && lat.x0[p] < lat.x_max - 0.25 * L) gauge_ids.push_back(std::int32_t(p));
+  CreepCaseResult res;
+  res.name = n == 1.0 ? "bending" : "bending_n" + std::to_string(int(n));
+  res.particles = lat.particles();
+  res.sigma_nominal = sigma_c;
+  TimeLoopOptions to;
+  to.output_times = output_times(kHours10, opt.outputs);
+  to.tolerance = opt.tolerance;
+  to.equilibrium = opt.equilibrium;
+  to.relaxation_tolerance = opt.relaxation_tolerance;
+  to.integrator = opt.integrator;
+  to.particle_volume = opt.particle_volume;
+  if (opt.cells_end_at_load_centres) to.particle_areas = particle_volumes(lat, opt.particle_volume, centre_sides);
+  to.on_output = [&](const TimeLoopFrame& f) {
+    // Creep curvature: the Omega-weighted least-squares slope of eps_xx^c against y over the gauge.
+    const auto* creep = dynamic_cast<const NortonCreep*>((*f.effects)[0].get());
+    double w = 0, wy = 0, we = 0, wyy = 0, wye = 0;
+    for (auto p : gauge_ids) {
+      const double o = f.stress->omega[std::size_t(p)], y = lat.y0[std::size_t(p)], e = creep->strain(std::size_t(p))[0];
+      w += o, wy += o * y, we += o * e, wyy += o * y * y, wye += o * y * e;
+    }
+    res.time.push_back(f.time);
+    res.sim_x.push_back((wye - wy * we / w) / (wyy - wy * wy / w));
+    record_stress(lat, *f.stress, gauge_ids, res);
+  };
+  auto fx = creep_effects(opt);
+  res.report = run_time_loop(lat, map, s.mats, s.micro, load, TemperatureHistory::constant(kT), fx, to);
+  // n = 1: kappa = kappa_dot t from the start. n > 1: the steady rate, after the elastic state's
+  // redistribution (a few relaxation times, well under the first output): compare the increments
+  // from the first output on.
+  for (double t : res.time) res.theory_x.push_back(kappa_dot * t);
+  if (n != 1.0) {
+    const double s0 = res.sim_x.front(), t0 = res.theory_x.front();
+    for (std::size_t k = 0; k < res.time.size(); ++k) res.sim_x[k] -= s0, res.theory_x[k] -= t0;
+    res.sim_x.erase(res.sim_x.begin()), res.theory_x.erase(res.theory_x.begin()), res.time.erase(res.time.begin());
+  }
+  res.error_measure = n == 1.0 ? "max over output times of |kappa_c - B M t / I| / (B M t / I)"
+                               : "max over output times after the first of the steady increment's relative error";
+  res.max_rel_error_x = max_error(res.sim_x, res.theory_x, false);
+  res.max_rel_error = res.max_rel_error_x;
+  res.wall_seconds = clock.seconds();
+  return res;
+}
+
 CreepCaseResult shear_creep(const CreepCaseOptions& opt) {
   Stopwatch clock;
   const double L = 1e-5;
@@ -327,7 +447,7 @@ CreepCaseResult shear_creep(const CreepCaseOptions& opt) {
   const DofMap map = make_dof_map(lat, {{BcKind::kFixed, "nearest:5e-6,5e-6", {}, {}, {}, {}}});
   MechanicalLoad load;
   load.f_unit = edge_forces(lat, {{"right", 0, F, false}, {"left", 0, -F, false},
-                                  {"top", F, 0, false}, {"bottom", -F, 0, false}}, opt.load_by_diameter);
+                                  {"top", F, 0, false}, {"bottom", -F, 0, false}}, opt);
   const std::vector<CentreSide> centre_sides = sides_of(lat, {"left", "right", "bottom", "top"});
   std::vector<double> centre_areas;  // Omega_i with the cells ending at the load centres
   if (opt.cells_end_at_load_centres) {
@@ -400,14 +520,14 @@ CreepCaseResult stress_relaxation(const CreepCaseOptions& opt) {
   Setup s = make_setup(pk, layer, 1e-3, opt.particle_volume);
   Lattice& lat = s.lat;
   const double eps0 = 5e6 / E;
-  const DofMap map = make_dof_map(lat, {{BcKind::kSymmetry, "left", {}, {}, {}, {}},
-                                        {BcKind::kPrescribed, "right", {}, eps0 * L, {}, {}},
+  const DofMap map = make_dof_map(lat, {end_support(lat, pk, s, opt, "left", 0.0),
+                                        end_support(lat, pk, s, opt, "right", eps0 * L),
                                         {BcKind::kPrescribed, "nearest:0," + std::to_string(0.5 * b), {}, {}, 0.0, {}}});
   MechanicalLoad load;
   load.f_unit.assign(lat.dofs(), 0.0);
   const auto gauge_ids = gauge(lat, 3 * lat.mean_radius, true);
   const double t_end = opt.relaxation_times / (E * B);  // 3 relaxation times: sigma down to 5 %
-  const std::vector<CentreSide> centre_sides = sides_of(lat, {"left", "right"});
+  const std::vector<CentreSide> centre_sides = sides_of(lat, centre_side_names(opt, {"left", "right"}, {"left", "right"}));
   CreepCaseResult res;
   res.name = "relaxation";
   res.particles = lat.particles();
@@ -415,7 +535,7 @@ CreepCaseResult stress_relaxation(const CreepCaseOptions& opt) {
   TimeLoopOptions to;
   to.output_times = output_times(t_end, opt.outputs);
   to.output_times.insert(to.output_times.begin(), 0.0);
-  to.tolerance = opt.tolerance;
+  to.tolerance = opt.relaxation_case_tolerance;
   to.equilibrium = opt.equilibrium;
   to.relaxation_tolerance = opt.relaxation_tolerance;
   to.integrator = opt.integrator;
@@ -443,8 +563,20 @@ CreepCaseResult stress_relaxation(const CreepCaseOptions& opt) {
   res.uniform_creep_relief_ratio = (s_el - s_crept) / s_el;
   res.specimen_modulus_ratio = s_el / (E * eps0) * res.uniform_creep_relief_ratio;
   res.uniform_creep_rel_error = std::exp(opt.relaxation_times * (1.0 - res.specimen_modulus_ratio)) - 1.0;
-  res.clamp_length_ratio = (mean_x0(lat, resolve_set(lat, "right")) - mean_x0(lat, resolve_set(lat, "left"))) / L;
-  auto fx = creep_effects(opt);
+  res.clamp_length_ratio = opt.mirror_ends ? (lat.x_max - lat.x_min) / L  // the mirror lines
+                                           : (mean_x0(lat, resolve_set(lat, "right")) - mean_x0(lat, resolve_set(lat, "left"))) / L;
+  if (opt.relaxation_modulus == "specimen") {
+    // E_mu rescaled so that the bar between the clamp centres has the modulus E (the lattice is
+    // linear in E_mu); the diagnostics above stay those of the interior calibration.
+    s.micro[kBondCoat].E_mu /= res.specimen_modulus_ratio;
+    for (BeamBond& bond : lat.bonds) bond.section.E /= res.specimen_modulus_ratio;
+  } else if (opt.relaxation_modulus != "interior") {
+    throw InputError("stress_relaxation: relaxation_modulus must be interior or specimen, got '" +
+                     opt.relaxation_modulus + "'");
+  }
+  CreepCaseOptions law = opt;
+  law.tolerance = opt.relaxation_case_tolerance;
+  auto fx = creep_effects(law);
   res.report = run_time_loop(lat, map, s.mats, s.micro, load, TemperatureHistory::constant(kT), fx, to);
   res.error_measure = "max over output times (to 3 relaxation times) of |sigma/sigma0 - exp(-E B t)| / exp(-E B t)";
   res.max_rel_error_x = max_error(res.sim_x, res.theory_x, false);

@@ -30,10 +30,25 @@ struct CreepCaseOptions {
   /// Edge loads shared by the edge particles in proportion to their diameters (a uniform traction:
   /// each particle's share of the edge); false: equal shares (external_forces).
   bool load_by_diameter = false;
+  /// Edge loads with their resultant at the side's midpoint (Load::centred); before load_by_diameter.
+  bool centred_loads = false;
+  /// Ends held in x by mirror images (end_support in creep_cases.cpp): the tensile bar's left end
+  /// (a fixed mirror line), the relaxation bar's two (the right line moved by eps0 L).
+  bool mirror_ends = false;
   std::string boundary_stress = "zhou";  ///< norton_creep boundary_stress (zhou | love_weber)
   std::string stress_smoothing = "none";  ///< norton_creep stress_smoothing (none | halo)
   double halo_radius = 4;                 ///< norton_creep halo_radius [mean radii]
+  std::string stress_calibration = "none";  ///< norton_creep stress_calibration (none | uniform_states)
   double relaxation_times = 3;            ///< stress_relaxation: the history's length in tau = 1 / (E B)
+  /// stress_relaxation's norton_creep tolerance. Its error is against the current, decaying
+  /// stress (5 % of sigma0 at 3 tau), while the step control holds the creep-strain error per step
+  /// to the tolerance of the strain scale: an absolute error that the measure magnifies 20-fold by
+  /// the end. With the halo cells at 4000 discs 1e-3 added 1.7 % (9.0 against 7.3 %), 1e-5 is
+  /// within 0.1 % of 1e-6 (docs/effects.md). The study's `tolerance` key sets both.
+  double relaxation_case_tolerance = 1e-5;
+  /// stress_relaxation's E_mu: "interior" (the calibration of every case, the interior modulus is E)
+  /// or "specimen" (rescaled so that the bar between the clamp centres has the modulus E).
+  std::string relaxation_modulus = "interior";
   /// Omega_i of Zhou's stress, for the creep law, the gauge means and the E_mu calibration.
   ParticleVolume particle_volume = kDefaultParticleVolume;
   /// Laguerre cells of the loaded and supported edge particles end at their centres (CentreSide).
@@ -84,9 +99,19 @@ struct CreepCaseResult {
   double wall_seconds = 0;
 };
 
+/// The patch-test configuration (docs/effects.md, "Patch test of the creep law"): the halo cells
+/// above, with the rate law's stress calibrated on the lattice's response to uniform stress states
+/// (norton_creep stress_calibration = "uniform_states"), end loads centred on their sides, the
+/// held ends as mirror lines, and the relaxation bar's E_mu set for the modulus E between them.
+CreepCaseOptions calibrated_options(int particles = 1000);
+
 /// Case 1, tensile creep of BC at 1100 degC for 10 h: load "constant", "linear" or "cyclic"
 /// (paper 2.2.1), Norton exponent n (1: the paper's BC; 3, 5: B chosen for 2 % at 10 h).
 CreepCaseResult tensile_creep(const std::string& load, double n, const CreepCaseOptions& opt);
+/// Pure bending of the case-1 bar by an end moment (outer-fibre elastic stress 5 MPa), a stress
+/// field that is not uniform: creep curvature of the middle half against the steady Norton beam,
+/// kappa_dot = B (M (2 + 1/n) / (2 t c^(2 + 1/n)))^n (n = 1: B M / I), c the half height.
+CreepCaseResult bending_creep(double n, const CreepCaseOptions& opt);
 /// Case 2, pure shear creep of BC at 1100 degC for 10 h: gamma_dot = 3 B tau (n = 1).
 CreepCaseResult shear_creep(const CreepCaseOptions& opt);
 /// Stress relaxation of a bar held at a fixed length (n = 1): sigma = sigma0 exp(-E B t).

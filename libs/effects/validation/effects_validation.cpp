@@ -1,7 +1,10 @@
 // effects_validation: runs the validation cases of issue 4 and writes their JSON.
 // Usage:
-//   effects_validation creep   OUT.json   # tensile_constant/linear/cyclic, shear, tensile_n3/n5, relaxation;
-//                                         # other_stress_volume: their errors with the other Omega_i
+//   effects_validation creep   OUT.json   # tensile_constant/linear/cyclic, shear, tensile_n3/n5, relaxation
+//                                         # (+ bending, bending_n3) with the patch-test configuration;
+//                                         # calibrated_4000, paper_model(_other_stress_volume),
+//                                         # halo_cells_1000/4000: the errors of the other configurations
+//   effects_validation study CASE [preset=default|halo_cells|calibrated] [key=value ...]
 //   effects_validation thermal OUT.json   # free_expansion_rel_error, clamped_stress_rel_error, bimetal_rel_error
 // Called by pipelines/validation/effects.mk until `simulate` runs the same scenes.
 #include <cstdio>
@@ -84,15 +87,24 @@ int study(int argc, char** argv) {
     const auto eq = a.find('=');
     if (eq == std::string::npos) throw tbc::InputError("study: expected key=value, got '" + a + "'");
     const std::string key = a.substr(0, eq), v = a.substr(eq + 1);
-    if (key == "particles") o.particles = std::stoi(v);
+    if (key == "preset") {  // first: the other keys change the preset
+      if (k != 3) throw tbc::InputError("study: preset=" + v + " must be the first key (it sets all the others)");
+      if (v == "calibrated") o = calibrated_options(o.particles);
+      else if (v == "halo_cells") o = halo_cells_options(o.particles);
+      else if (v != "default") throw tbc::InputError("study: preset must be default, halo_cells or calibrated, got '" + v + "'");
+    } else if (key == "particles") o.particles = std::stoi(v);
     else if (key == "seed") o.seed = std::stoull(v);
     else if (key == "edges") o.edges = v == "cut" ? tbc::PackingEdges::kPeriodicCut : tbc::PackingEdges::kWalls;
-    else if (key == "tolerance") o.tolerance = std::stod(v);
+    else if (key == "tolerance") o.tolerance = o.relaxation_case_tolerance = std::stod(v);
     else if (key == "outputs") o.outputs = std::stoi(v);
-    else if (key == "load") o.load_by_diameter = v == "diameter";
+    else if (key == "load" && (v == "diameter" || v == "equal" || v == "centred"))
+      o.load_by_diameter = v == "diameter", o.centred_loads = v == "centred";
     else if (key == "boundary_stress") o.boundary_stress = v;
     else if (key == "stress_smoothing") o.stress_smoothing = v;
     else if (key == "halo_radius") o.halo_radius = std::stod(v);
+    else if (key == "stress_calibration") o.stress_calibration = v;
+    else if (key == "relaxation_modulus") o.relaxation_modulus = v;
+    else if (key == "ends" && (v == "mirror" || v == "particles")) o.mirror_ends = v == "mirror";
     else if (key == "relaxation_times") o.relaxation_times = std::stod(v);
     else if (key == "route" && (v == "implicit" || v == "explicit"))
       o.equilibrium = v == "explicit" ? tbc::EquilibriumRoute::kDynamicRelaxation : tbc::EquilibriumRoute::kImplicit;
@@ -109,6 +121,8 @@ int study(int argc, char** argv) {
   else if (c == "n3") r = tensile_creep("constant", 3, o);
   else if (c == "n5") r = tensile_creep("constant", 5, o);
   else if (c == "shear") r = shear_creep(o);
+  else if (c == "bending") r = bending_creep(1, o);
+  else if (c == "bending_n3") r = bending_creep(3, o);
   else if (c == "relaxation") r = stress_relaxation(o);
   else throw tbc::InputError("study: unknown case '" + c + "'");
   if (!json_out.empty()) {
@@ -155,8 +169,39 @@ json creep_cases(const tbc::validation::CreepCaseOptions& o) {
   out["tensile_n3"] = to_json(tensile_creep("constant", 3, o));
   out["tensile_n5"] = to_json(tensile_creep("constant", 5, o));
   out["relaxation"] = to_json(stress_relaxation(o));
+  // Not issue 4's: a stress field that is not uniform (docs/effects.md, "Bending").
+  out["bending"] = to_json(bending_creep(1, o));
+  out["bending_n3"] = to_json(bending_creep(3, o));
   for (auto& [k, v] : out.items()) v["stress_volume"] = tbc::particle_volume_name(o.particle_volume);
   return out;
+}
+
+/// The options as JSON (the configuration a block of creep.json ran).
+json describe(const tbc::validation::CreepCaseOptions& o) {
+  return {{"particles", o.particles},
+          {"seed", o.seed},
+          {"stress_volume", o.cells_end_at_load_centres ? "laguerre_load_centres" : tbc::particle_volume_name(o.particle_volume)},
+          {"stress_smoothing", o.stress_smoothing},
+          {"halo_radius_mean_radii", o.halo_radius},
+          {"stress_calibration", o.stress_calibration},
+          {"end_loads", o.centred_loads ? "centred" : o.load_by_diameter ? "by diameter" : "equal shares"},
+          {"held_ends", o.mirror_ends ? "mirror lines" : "particles (ux prescribed)"},
+          {"relaxation_modulus", o.relaxation_modulus},
+          {"tolerance", o.tolerance},
+          {"relaxation_case_tolerance", o.relaxation_case_tolerance}};
+}
+
+/// The errors of a block of cases, without the histories.
+json error_summary(const json& cases) {
+  json summary;
+  for (auto& [k, v] : cases.items())
+    summary[k] = {{"max_rel_error", v["max_rel_error"]}, {"max_rel_error_x", v["max_rel_error_x"]},
+                  {"max_rel_error_y", v["max_rel_error_y"]},
+                  {"displacement_rel_error_x", v["displacement_rel_error_x"]},
+                  {"displacement_rel_error_y", v["displacement_rel_error_y"]},
+                  {"edge_displacement_rel_error", v["edge_displacement_rel_error"]},
+                  {"creep_steps", v["creep_steps"]}, {"wall_seconds", v["wall_seconds"]}};
+  return summary;
 }
 
 int body(int argc, char** argv) {
@@ -166,40 +211,32 @@ int body(int argc, char** argv) {
   json out;
   if (what == "creep") {
     using namespace tbc::validation;
-    CreepCaseOptions o;
-    out = creep_cases(o);
+    // Top level: the patch-test configuration at 1000 discs, the model issue 4's criteria are
+    // met with (docs/effects.md, "Patch test of the creep law"); its configuration in
+    // "configuration", the same at 4000 discs in "calibrated_4000".
+    const CreepCaseOptions cal = calibrated_options(1000);
+    out = creep_cases(cal);
+    out["configuration"] = describe(cal);
     for (auto& [k, v] : out.items())
-      tbc::log_info(k + ": max_rel_error " + std::to_string(v["max_rel_error"].get<double>()) + ", " +
-                    std::to_string(v["creep_steps"].get<std::size_t>()) + " steps");
-    // The other particle area of Zhou's stress (tbc/lattice/stress.hpp), its errors only.
+      if (v.contains("max_rel_error"))
+        tbc::log_info(k + ": max_rel_error " + std::to_string(v["max_rel_error"].get<double>()) + ", " +
+                      std::to_string(v["creep_steps"].get<std::size_t>()) + " steps");
+    const CreepCaseOptions cal4k = calibrated_options(4000);
+    out["calibrated_4000"] = {{"configuration", describe(cal4k)}, {"cases", error_summary(creep_cases(cal4k))}};
+    // The paper's model (the default: each particle creeps with its own Zhou stress), with both
+    // particle areas of Zhou's stress (tbc/lattice/stress.hpp).
+    CreepCaseOptions o;
+    const json paper = creep_cases(o);
+    out["paper_model"] = {{"configuration", describe(o)}, {"cases", error_summary(paper)}};
     o.particle_volume = o.particle_volume == tbc::ParticleVolume::kLaguerreCell ? tbc::ParticleVolume::kPackingFraction
                                                                                  : tbc::ParticleVolume::kLaguerreCell;
-    json other;
-    const json cases = creep_cases(o);  // a named value: items() of a temporary would dangle
-    for (auto& [k, v] : cases.items())
-      other[k] = {{"max_rel_error", v["max_rel_error"]}, {"max_rel_error_x", v["max_rel_error_x"]},
-                  {"max_rel_error_y", v["max_rel_error_y"]}, {"displacement_rel_error_x", v["displacement_rel_error_x"]},
-                  {"gauge_stress_xx", v["gauge_stress_xx"]}, {"gauge_stress_yy", v["gauge_stress_yy"]}};
-    out["other_stress_volume"] = {{"stress_volume", tbc::particle_volume_name(o.particle_volume)}, {"cases", other}};
-    // The creep-accuracy configuration (docs/effects.md, "Creep accuracy") at 1000 and 4000 discs.
-    json halo = {{"stress_smoothing", "halo"}, {"halo_radius_mean_radii", 4},
-                 {"stress_volume", "laguerre_load_centres"}};
+    out["paper_model_other_stress_volume"] = {{"configuration", describe(o)}, {"cases", error_summary(creep_cases(o))}};
+    // The halo cells without the calibration (docs/effects.md, "Creep accuracy").
     for (int particles : {1000, 4000}) {
-      const json cases = creep_cases(halo_cells_options(particles));
-      json summary;
-      for (auto& [k, v] : cases.items()) {
-        summary[k] = {{"max_rel_error", v["max_rel_error"]}, {"max_rel_error_x", v["max_rel_error_x"]},
-                      {"max_rel_error_y", v["max_rel_error_y"]},
-                      {"displacement_rel_error_x", v["displacement_rel_error_x"]},
-                      {"displacement_rel_error_y", v["displacement_rel_error_y"]},
-                      {"edge_displacement_rel_error", v["edge_displacement_rel_error"]},
-                      {"creep_steps", v["creep_steps"]}, {"wall_seconds", v["wall_seconds"]}};
-        tbc::log_info("halo cells, " + std::to_string(particles) + " discs, " + k + ": max_rel_error " +
-                      std::to_string(v["max_rel_error"].get<double>()));
-      }
-      halo["discs_" + std::to_string(particles)] = summary;
+      const CreepCaseOptions h = halo_cells_options(particles);
+      out["halo_cells_" + std::to_string(particles)] = {{"configuration", describe(h)},
+                                                         {"cases", error_summary(creep_cases(h))}};
     }
-    out["halo_cells"] = halo;
   } else if (what == "thermal") {
     const auto r = tbc::validation::thermal_cases();
     out["free_expansion_rel_error"] = r.free_expansion_rel_error;

@@ -120,10 +120,17 @@ DofMap make_dof_map(const Lattice& lat, const std::vector<BoundaryCondition>& bc
                            (bc.kind == BcKind::kMirror ? "fixed" : "moving") +
                            " mirror line for this set (add_mirror_bonds makes it)");
         const int c = line->axis;
+        bool held = bc.kind == BcKind::kMirror;
+        if (const std::optional<double> v = c == 0 ? bc.ux : bc.uy; v && bc.kind == BcKind::kMirrorCoupled) {
+          // a moving mirror line held at a prescribed normal displacement (a frictionless grip)
+          fixed[std::size_t(line->line_dof)] = 1;
+          m.prescribed[std::size_t(line->line_dof)] = *v;
+          held = true;
+        }
         std::int64_t prev = -1;
         for (auto p : ids) {  // held like a symmetry (kMirror) or a coupled set (kMirrorCoupled)
           const std::int64_t d = 3 * std::int64_t(p) + c;
-          if (bc.kind == BcKind::kMirror) m.rigid_rows.push_back({d, -1});
+          if (held) m.rigid_rows.push_back({d, -1});
           else if (prev >= 0) m.rigid_rows.push_back({d, prev});
           prev = d;
         }
@@ -214,6 +221,32 @@ void check_rigid_body_modes(const Lattice& lat, const DofMap& map) {
                      " (add a symmetry, fixed or prescribed condition that stops it)");
 }
 
+namespace {
+/// Each particle's share of a side load: equal, or (centred) w_p = (1 + a (s_p - sbar)) / N, s the
+/// position along the side from its midpoint, a such that sum w_p s_p = 0.
+std::vector<double> side_shares(const Lattice& lat, const std::string& set, const std::vector<std::int32_t>& ids,
+                                bool centred) {
+  const double N = double(ids.size());
+  std::vector<double> w(ids.size(), 1.0 / N);
+  if (!centred) return w;
+  const bool vertical = set == "left" || set == "right";
+  if (!vertical && set != "bottom" && set != "top")
+    throw InputError("centred load on \"" + set + "\": only on left, right, bottom, top");
+  const double mid = vertical ? 0.5 * (lat.y_min + lat.y_max) : 0.5 * (lat.x_min + lat.x_max);
+  std::vector<double> s(ids.size());
+  double s1 = 0, s2 = 0;
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const std::size_t p = std::size_t(ids[k]);
+    s[k] = (vertical ? lat.y0[p] : lat.x0[p]) - mid;
+    s1 += s[k], s2 += s[k] * s[k];
+  }
+  const double var = s2 - s1 * s1 / N;
+  const double a = var > 0 ? -s1 / var : 0.0;
+  for (std::size_t k = 0; k < ids.size(); ++k) w[k] = (1.0 + a * (s[k] - s1 / N)) / N;
+  return w;
+}
+}  // namespace
+
 std::vector<double> external_forces(const Lattice& lat, const std::vector<Load>& loads) {
   std::vector<double> f(lat.dofs(), 0.0);
   for (const Load& l : loads) {
@@ -227,9 +260,10 @@ std::vector<double> external_forces(const Lattice& lat, const std::vector<Load>&
       fx *= len * lat.thickness;
       fy *= len * lat.thickness;
     }
-    for (auto p : ids) {
-      f[3 * p] += fx / double(ids.size());
-      f[3 * p + 1] += fy / double(ids.size());
+    const std::vector<double> w = side_shares(lat, l.set, ids, l.centred);
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      f[3 * std::size_t(ids[k])] += w[k] * fx;
+      f[3 * std::size_t(ids[k]) + 1] += w[k] * fy;
     }
   }
   return f;

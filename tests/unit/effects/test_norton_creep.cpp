@@ -158,7 +158,8 @@ TEST(NortonCreep, HaloCellsExponentThreeWithinOnePercentAt4000Discs) {
 // n = 5 with the halo at 4000 discs: seed 3 x 0.95 % y 0.70 %, seed 4 x 2.4 % y 2.2 % (halo radius
 // 5 or 6: 0.6-2.0 %). The miss is the first hour: the smoothed field's remaining scatter (a few %)
 // raised to the fifth power makes the start 2.4 % fast (Jensen), and the curve then converges
-// (+0.8 % at 10 h). Kept at the 1 % and disabled, not widened.
+// (+0.8 % at 10 h). Met by the patch-test configuration (test_creep_patch_test.cpp). Kept at the
+// issue's 1 % and disabled, not widened.
 TEST(NortonCreep, DISABLED_HaloCellsExponentFiveWithinOnePercentAt4000Discs) {
   validation::CreepCaseOptions o = validation::halo_cells_options(4000);
   for (std::uint64_t seed : {3, 4}) {
@@ -171,11 +172,12 @@ TEST(NortonCreep, DISABLED_HaloCellsExponentFiveWithinOnePercentAt4000Discs) {
 }
 
 // Not met with the halo either: the relaxation curve is exact at first (4000 discs: sigma/sigma0
-// within 0.03 % at 0.5 tau) but slows later (+9 % at 3 tau). Most of it is the lattice's
-// elasticity, not the creep law (RelaxationUniformCreepReliefIsTheClampDistance below): the bar
-// between the clamped end centres is 2.2 % softer than E (docs/effects.md), and a creep strain
-// that stayed uniform would already be +6.8 % off at 3 tau; the rest (about 2 %) is the law's own
-// spread of relaxation times (docs/effects.md). Kept at the 1 % and disabled, not widened.
+// within 0.03 % at 0.5 tau) but slows later (+7.3 % at 3 tau, step tolerance 1e-5). Most of it is
+// the lattice's elasticity, not the creep law (RelaxationUniformCreepReliefIsTheClampDistance
+// below): the bar between the clamped end centres is 2.2 % softer than E (docs/effects.md), and a
+// creep strain that stayed uniform would already be +6.8 % off at 3 tau; the rest is the law's own
+// spread of relaxation times. Met by the patch-test configuration (test_creep_patch_test.cpp).
+// Kept at the 1 % and disabled, not widened.
 TEST(NortonCreep, DISABLED_HaloCellsStressRelaxationWithinOnePercent) {
   const auto r = validation::stress_relaxation(validation::halo_cells_options(4000));
   record(r);

@@ -149,6 +149,35 @@ TEST(MirrorConditions, MovingLineEqualsTheDoubledLattice) {
   EXPECT_LT(ds, 1e-7);
 }
 
+// A moving line held at a prescribed normal displacement (a frictionless grip, as the relaxation
+// bar of the creep validation is held): the free line's solution, with its displacement then
+// prescribed, is the same solution; the line DOF leaves the unknowns.
+TEST(MirrorConditions, PrescribedMovingLineHoldsItsValue) {
+  const tbc::Packing pk = cut_packing(600, 6);
+  std::vector<tbc::BoundaryCondition> bcs = {{BcKind::kSymmetry, "left", {}, {}, {}, {}},
+                                             {BcKind::kMirrorCoupled, "right", {}, {}, {}, {}},
+                                             {BcKind::kSymmetry, "bottom", {}, {}, {}, {}}};
+  tbc::Lattice lat = tbc::build_lattice(pk, kMaterial);
+  tbc::add_mirror_conditions(lat, pk, bcs, kMaterial);
+  ASSERT_EQ(lat.extra_dofs, 1u);
+  const std::size_t line = std::size_t(lat.mirrors[0].line_dof);
+  const Solution free_line = solve(lat, bcs, 1e7);
+  const double ux = free_line.u[line];
+  ASSERT_GT(std::abs(ux), 0.0);
+  const tbc::DofMap free_map = tbc::make_dof_map(lat, bcs);
+  bcs[1].ux = ux;
+  const tbc::DofMap held_map = tbc::make_dof_map(lat, bcs);
+  EXPECT_EQ(held_map.reduced, free_map.reduced - 1);
+  EXPECT_EQ(held_map.index[line], -1);
+  EXPECT_EQ(held_map.prescribed[line], ux);
+  const Solution held = solve(lat, bcs, 1e7);
+  EXPECT_EQ(held.u[line], ux);
+  double du = 0, umax = 0;
+  for (std::size_t d = 0; d < lat.dofs(); ++d)
+    du = std::max(du, std::abs(held.u[d] - free_line.u[d])), umax = std::max(umax, std::abs(free_line.u[d]));
+  EXPECT_LT(du / umax, 1e-9);
+}
+
 TEST(MirrorConditions, ExplicitRelaxationAgreesWithImplicit) {
   const tbc::Packing pk = cut_packing(300, 8);
   const std::vector<tbc::BoundaryCondition> bcs = {{BcKind::kMirror, "left", {}, {}, {}, {}},

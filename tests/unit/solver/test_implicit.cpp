@@ -93,6 +93,29 @@ TEST(Implicit, UniformTensionInteriorStressEqualsTraction) {
   EXPECT_GT(t.nu, 0.0);
 }
 
+// A centred side load (Load::centred): the shares sum to the total force and have no first moment
+// about the side's midpoint, so the resultant acts there; equal shares put it at the mean position
+// of the side's particles, which a random packing leaves off the midpoint.
+TEST(Implicit, CentredSideLoadActsAtTheMidpoint) {
+  const tbc::Packing pk = square_packing(800, 4);
+  const tbc::Lattice lat = tbc::build_lattice(pk, {{tbc::kBondCoat, {100e9, 0.5, 1.0}}});
+  const double ymid = 0.5 * (lat.y_min + lat.y_max), F = 2.0;
+  auto moment = [&](const std::vector<double>& f, double& total) {
+    double m = 0;
+    total = 0;
+    for (std::size_t p = 0; p < lat.particles(); ++p) total += f[3 * p], m += f[3 * p] * (lat.y0[p] - ymid);
+    return m;
+  };
+  double total = 0;
+  const double m_centred = moment(tbc::external_forces(lat, {{"right", F, 0.0, false, true}}), total);
+  EXPECT_NEAR(total, F, 1e-12 * F);
+  EXPECT_LT(std::abs(m_centred), 1e-12 * F * (lat.y_max - lat.y_min));
+  const double m_equal = moment(tbc::external_forces(lat, {{"right", F, 0.0, false}}), total);
+  EXPECT_NEAR(total, F, 1e-12 * F);
+  EXPECT_GT(std::abs(m_equal), 1e3 * std::abs(m_centred));  // the packing's offset, which centring removes
+  EXPECT_THROW(tbc::external_forces(lat, {{"nearest:0,0", F, 0.0, false, true}}), tbc::InputError);  // not a side
+}
+
 TEST(Implicit, RigidMotionGivesZeroStress) {
   const tbc::Packing pk = square_packing(500, 4);
   const tbc::Lattice lat = tbc::build_lattice(pk, {{tbc::kBondCoat, {100e9, 0.5, 1.0}}});

@@ -22,22 +22,27 @@ enum class BcKind {
   kCoupled,     ///< one common, free normal displacement for the whole set
   kPrescribed,  ///< the given components (ux, uy, theta) prescribed, times the load factor
   kMirror,      ///< exact symmetry: bonds to the mirror images of the discs across the edge line
-  kMirrorCoupled,  ///< mirror across an edge line that moves as one free normal displacement
+  kMirrorCoupled,  ///< mirror across an edge line that moves as one normal displacement: free, or
+                   ///< prescribed by ux (a line x = c) or uy (y = c), times the load factor
 };
 
 struct BoundaryCondition {
   BcKind kind = BcKind::kFixed;
   std::string set;
   std::optional<char> normal;                 ///< 'x' or 'y'; default from the set's name
-  std::optional<double> ux, uy, theta;        ///< kPrescribed only [m, m, rad]
+  std::optional<double> ux, uy, theta;        ///< kPrescribed; kMirrorCoupled: the line's ux or uy [m, m, rad]
 };
 
 /// A total force (fx, fy) [N] spread equally over the set's particles, or a traction (tx, ty) [Pa]
 /// times the edge length and thickness (left/right: domain height; bottom/top: width).
+/// centred: shares linear along the side (a box side only), summing to one with no first moment
+/// about the side's midpoint, so that the resultant acts there. Equal shares put it at the mean
+/// position of the side's particles, off the midpoint by the packing's scatter: a bending moment.
 struct Load {
   std::string set;
   double fx = 0, fy = 0;
   bool traction = false;
+  bool centred = false;
 };
 
 struct DofMap {

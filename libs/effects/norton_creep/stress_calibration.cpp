@@ -1,0 +1,169 @@
+// stress_calibration: the three uniform states, their measured responses, C_i = Mbar M_i^-1.
+#include "norton_creep/stress_calibration.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "tbc/core/errors.hpp"
+#include "tbc/solver/boundary.hpp"
+#include "tbc/solver/implicit.hpp"
+
+namespace tbc {
+
+namespace {
+
+const char* const kSides[4] = {"left", "right", "bottom", "top"};
+
+/// The lattice's mirror line on `side`, or null.
+const MirrorLine* mirror_on(const Lattice& lat, const std::string& side) {
+  for (const MirrorLine& m : lat.mirrors)
+    if (m.set == side) return &m;
+  return nullptr;
+}
+
+/// `lat` with its mirror bonds and lines removed (a box free on every side).
+Lattice without_mirrors(const Lattice& lat) {
+  Lattice out = lat;
+  std::erase_if(out.bonds, [](const BeamBond& b) { return b.mirror >= 0; });
+  out.mirrors.clear();
+  out.extra_dofs = 0;
+  return out;
+}
+
+/// Displacements of `lat` under the uniform stress (sxx, syy, sxy) [Pa]: the traction sigma . n
+/// on every side without a mirror line, centred (equal shares would put each side's resultant off
+/// its midpoint and bend the body); the mirror lines as the lattice has them (fixed or moving);
+/// rigid-body motion held by the particle nearest to the box centre (ux, uy, theta), or, with a
+/// mirror line, by the normal-free component at the particle nearest to the middle of that line.
+std::vector<double> uniform_state(const Lattice& lat, double sxx, double syy, double sxy) {
+  // Normal forces: the traction times the box's side (the body fills the box; its free sides are
+  // its surfaces). Shear forces act at the side particles' centres, a radius or so inside the box,
+  // so their moments balance for the rectangle between those centre lines (a mirror side: its
+  // line): the box's sides would leave a moment 2 r (L - b) sxy on the held particle.
+  double line[4];
+  for (int k = 0; k < 4; ++k) {
+    if (const MirrorLine* m = mirror_on(lat, kSides[k])) {
+      line[k] = m->coord;
+      continue;
+    }
+    double sum = 0;
+    const auto ids = resolve_set(lat, kSides[k]);
+    for (auto p : ids) sum += k < 2 ? lat.x0[std::size_t(p)] : lat.y0[std::size_t(p)];
+    line[k] = sum / double(ids.size());
+  }
+  const double dx = line[1] - line[0], dy = line[3] - line[2];
+  std::vector<BoundaryCondition> bcs;
+  std::vector<Load> loads;
+  const double H = lat.y_max - lat.y_min, W = lat.x_max - lat.x_min;
+  const double t[4][2] = {{-sxx * H, -sxy * dy}, {sxx * H, sxy * dy}, {-sxy * dx, -syy * W}, {sxy * dx, syy * W}};
+  const MirrorLine* first_mirror = nullptr;
+  for (int k = 0; k < 4; ++k) {
+    if (const MirrorLine* m = mirror_on(lat, kSides[k])) {
+      bcs.push_back({m->line_dof >= 0 ? BcKind::kMirrorCoupled : BcKind::kMirror, kSides[k], {}, {}, {}, {}});
+      if (!first_mirror) first_mirror = m;
+    } else {
+      loads.push_back({kSides[k], t[k][0] * lat.thickness, t[k][1] * lat.thickness, false, true});
+    }
+  }
+  std::ostringstream at;
+  at.precision(17);
+  const double xc = 0.5 * (lat.x_min + lat.x_max), yc = 0.5 * (lat.y_min + lat.y_max);
+  if (!first_mirror) {
+    at << "nearest:" << xc << "," << yc;
+    bcs.push_back({BcKind::kFixed, at.str(), {}, {}, {}, {}});
+  } else if (first_mirror->axis == 0) {  // a line x = c holds ux and theta; hold uy at its middle
+    at << "nearest:" << first_mirror->coord << "," << yc;
+    bcs.push_back({BcKind::kPrescribed, at.str(), {}, {}, 0.0, {}});
+  } else {
+    at << "nearest:" << xc << "," << first_mirror->coord;
+    bcs.push_back({BcKind::kPrescribed, at.str(), {}, 0.0, {}, {}});
+  }
+  std::vector<double> f = external_forces(lat, loads);
+  for (int k = 0; k < 4; ++k)  // a moving mirror line takes its side's normal force
+    if (const MirrorLine* m = mirror_on(lat, kSides[k]); m && m->line_dof >= 0)
+      f[std::size_t(m->line_dof)] += t[k][k < 2 ? 0 : 1] * lat.thickness;
+  ImplicitSolver solver(lat, make_dof_map(lat, bcs));
+  return solver.solve(f, 1.0);
+}
+
+}  // namespace
+
+void UniformStateCalibration::prepare(const Lattice& lat) {
+  for (std::size_t p = 1; p < lat.particles(); ++p)
+    if (lat.layer[p] != lat.layer[0])
+      throw InputError("norton_creep: stress_calibration = \"uniform_states\" needs a single-layer body (under "
+                       "uniform tractions a layered body's stress is not uniform, and the correction would remove "
+                       "its interface stresses)");
+  Lattice clean = lat;
+  for (BeamBond& b : clean.bonds) b.eigen_axial = 0, b.eigen_transverse = 0;
+  // A mirror line is a symmetry plane: the normal stresses (xx, yy) are symmetric across it and
+  // load it as the lattice has it; a uniform shear is not (sigma_xy changes sign across the line),
+  // so the shear state is solved on the box without its mirror bonds, loaded on all four sides.
+  lattice_[0] = lattice_[1] = clean;
+  lattice_[2] = clean.mirrors.empty() ? clean : without_mirrors(clean);
+  u_[0] = uniform_state(lattice_[0], 1, 0, 0);
+  u_[1] = uniform_state(lattice_[1], 0, 1, 0);
+  u_[2] = uniform_state(lattice_[2], 0, 0, 1);
+}
+
+void UniformStateCalibration::build(const std::vector<double>& omega, const HaloSmoothing& halo) {
+  const std::size_t n = lattice_[0].particles();
+  std::array<ParticleStress, 3> m;
+  for (std::size_t k = 0; k < 3; ++k) {
+    std::vector<double> f;
+    std::vector<BondForces> bf;
+    internal_forces(lattice_[k], u_[k], Kinematics::kLinear, f, &bf);
+    m[k] = zhou_stress(lattice_[k], u_[k], bf, omega);
+    if (!halo.empty()) {
+      std::vector<double> tmp;
+      for (std::vector<double>* c : {&m[k].xx, &m[k].yy, &m[k].xy}) {
+        halo.apply(*c, tmp);
+        c->swap(tmp);
+      }
+    }
+  }
+  // M_i: column k is state k's measured (xx, yy, xy); Mbar its Omega-weighted mean.
+  auto response = [&](std::size_t p) {
+    Eigen::Matrix3d M;
+    for (int k = 0; k < 3; ++k) M.col(k) << m[std::size_t(k)].xx[p], m[std::size_t(k)].yy[p], m[std::size_t(k)].xy[p];
+    return M;
+  };
+  // Targets: the normal states are the nominal stresses on the box (the body fills it). The shear
+  // state's load points are the side particles' centres, a wiggly line: its stress is the virial
+  // of its forces over the particles' areas, which is the Omega-weighted mean of any Zhou measure
+  // (the shear creep case defines its tau so).
+  double shear_mean = 0, total = 0;
+  for (std::size_t p = 0; p < n; ++p) shear_mean += omega[p] * m[2].xy[p], total += omega[p];
+  const Eigen::Matrix3d target = Eigen::Vector3d(1.0, 1.0, shear_mean / total).asDiagonal();
+  c_.assign(n, {});
+  largest_ = 0;
+  for (std::size_t p = 0; p < n; ++p) {
+    const Eigen::Matrix3d M = response(p);
+    const Eigen::FullPivLU<Eigen::Matrix3d> lu(M);
+    if (!lu.isInvertible() || std::abs(M.determinant()) < 1e-6)
+      throw NumericalError("norton_creep: stress_calibration: particle " + std::to_string(p) +
+                           " does not respond to the uniform stress states (singular response)");
+    const Eigen::Matrix3d C = target * lu.inverse();
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) {
+        c_[p][std::size_t(3 * r + c)] = C(r, c);
+        largest_ = std::max(largest_, std::abs(C(r, c) - (r == c ? 1.0 : 0.0)));
+      }
+  }
+  for (auto& l : lattice_) l = Lattice();
+  for (auto& u : u_) std::vector<double>().swap(u);
+}
+
+void UniformStateCalibration::apply(ParticleStress& s) const {
+  for (std::size_t p = 0; p < c_.size(); ++p) {
+    const auto& C = c_[p];
+    const double a = s.xx[p], b = s.yy[p], c = s.xy[p];
+    s.xx[p] = C[0] * a + C[1] * b + C[2] * c;
+    s.yy[p] = C[3] * a + C[4] * b + C[5] * c;
+    s.xy[p] = C[6] * a + C[7] * b + C[8] * c;
+  }
+}
+
+}  // namespace tbc
