@@ -1,4 +1,4 @@
-// stress_calibration: the three uniform states, their measured responses, C_i = Mbar M_i^-1.
+// stress_calibration: the three uniform states, their measured responses, C_i = N M_i^-1.
 #include "norton_creep/stress_calibration.hpp"
 
 #include <Eigen/Dense>
@@ -124,7 +124,7 @@ void UniformStateCalibration::build(const std::vector<double>& omega, const Halo
       }
     }
   }
-  // M_i: column k is state k's measured (xx, yy, xy); Mbar its Omega-weighted mean.
+  // M_i: column k is state k's measured (xx, yy, xy).
   auto response = [&](std::size_t p) {
     Eigen::Matrix3d M;
     for (int k = 0; k < 3; ++k) M.col(k) << m[std::size_t(k)].xx[p], m[std::size_t(k)].yy[p], m[std::size_t(k)].xy[p];
@@ -138,19 +138,17 @@ void UniformStateCalibration::build(const std::vector<double>& omega, const Halo
   for (std::size_t p = 0; p < n; ++p) shear_mean += omega[p] * m[2].xy[p], total += omega[p];
   const Eigen::Matrix3d target = Eigen::Vector3d(1.0, 1.0, shear_mean / total).asDiagonal();
   c_.assign(n, {});
-  largest_ = 0;
   for (std::size_t p = 0; p < n; ++p) {
     const Eigen::Matrix3d M = response(p);
     const Eigen::FullPivLU<Eigen::Matrix3d> lu(M);
-    if (!lu.isInvertible() || std::abs(M.determinant()) < 1e-6)
+    // An inverted response (det < 0) would turn the creep of that particle against its stress.
+    if (!lu.isInvertible() || !(M.determinant() > 1e-6))
       throw NumericalError("norton_creep: stress_calibration: particle " + std::to_string(p) +
-                           " does not respond to the uniform stress states (singular response)");
+                           " reads the uniform stress states singularly or inverted (det M = " +
+                           std::to_string(M.determinant()) + ", expected near 1)");
     const Eigen::Matrix3d C = target * lu.inverse();
     for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) {
-        c_[p][std::size_t(3 * r + c)] = C(r, c);
-        largest_ = std::max(largest_, std::abs(C(r, c) - (r == c ? 1.0 : 0.0)));
-      }
+      for (int c = 0; c < 3; ++c) c_[p][std::size_t(3 * r + c)] = C(r, c);
   }
   for (auto& l : lattice_) l = Lattice();
   for (auto& u : u_) std::vector<double>().swap(u);

@@ -5,14 +5,21 @@
 // (its bonds and cell), also after the halo mean. A law driven by it creeps as a body with a
 // scattered Norton factor: (1 + beta)^n on average is 1 + n (n - 1) / 2 <beta^2> > 1 (Jensen), and
 // the scatter that creep cannot even out (compatible rate patterns) stays for the whole history.
-// How: three elastic solves of the lattice under unit uniform stress states (xx, yy, xy: tractions
-// on the four box sides, one particle held). Their measured stresses (Zhou, then the halo mean
-// when on) form a 3 x 3 response M_i per particle; the law sees C_i s_i with C_i = Mbar M_i^-1,
-// Mbar the Omega-weighted body mean of M_i. So a uniform stress state reads as the same stress in
-// every particle, and the body mean of the measure is kept (C_i maps the mean response onto itself).
-// Then a uniform load creeps uniformly, which is stress-free, and stays so for all time.
+// How: three elastic solves of the lattice under unit uniform stress states (xx, yy, xy: centred
+// tractions on the box sides, rigid motion held by one particle). Their measured stresses (Zhou,
+// then the halo mean when on) form a 3 x 3 response M_i per particle; the law sees C_i s_i with
+// C_i = N M_i^-1. N: 1 for the normal states (their nominal stress on the box: the body fills it),
+// and for the shear state its Omega-mean reading (the virial of its forces over the particle
+// areas; its load points, the side particles' centres, lie inside the box). So a uniform stress
+// state reads as that state in every particle; then a uniform load creeps uniformly, which is
+// stress-free, and stays so for all time (the patch test of finite elements).
 // Mirror sides: the normal states keep the mirror (a symmetry plane of theirs); the shear state,
 // antisymmetric across it, is solved on the box without the mirror bonds.
+// Stability: C_i is not symmetric, so the halo's proof (a self-adjoint S dg S, real non-negative
+// eigenvalues) no longer covers the creep operator; the step control bounds the error per step,
+// and every validation packing tried (1000-16000 discs, n = 1, 3, 5) ran stable. An unbalanced
+// reference load did not: a held particle taking a reaction made a neighbour's det M_i < 0 and
+// the creep grew without bound (docs/effects.md).
 // Limits: computed once, on the lattice at t = 0 and the loop's particle areas of the first rate
 // call; sections that change later keep the t = 0 correction; single-layer bodies, plane stress.
 #pragma once
@@ -35,14 +42,11 @@ class UniformStateCalibration {
   bool built() const { return !c_.empty(); }
   /// s <- C_i s per particle (xx, yy, xy).
   void apply(ParticleStress& s) const;
-  /// Largest |C_i - I| entry (a report of how far the correction reaches).
-  double largest_correction() const { return largest_; }
 
  private:
   std::array<Lattice, 3> lattice_;  ///< per state (the shear state without mirror bonds)
   std::array<std::vector<double>, 3> u_;
   std::vector<std::array<double, 9>> c_;  ///< row-major C_i
-  double largest_ = 0;
 };
 
 }  // namespace tbc
