@@ -197,6 +197,21 @@ std::vector<double> output_times(double t_end, int n) {
   return t;
 }
 
+/// The time loop's options of a case: output times over t_end, the step tolerance, the
+/// equilibrium route and integrator, and the particle areas (`areas`: the cells ending at the load
+/// centres when asked, else empty: the loop's own).
+TimeLoopOptions loop_options(const CreepCaseOptions& opt, double t_end, double tolerance, std::vector<double> areas) {
+  TimeLoopOptions to;
+  to.output_times = output_times(t_end, opt.outputs);
+  to.tolerance = tolerance;
+  to.equilibrium = opt.equilibrium;
+  to.relaxation_tolerance = opt.relaxation_tolerance;
+  to.integrator = opt.integrator;
+  to.particle_volume = opt.particle_volume;
+  if (opt.cells_end_at_load_centres) to.particle_areas = std::move(areas);
+  return to;
+}
+
 /// Mean reference x [m] of the particles `ids` (a clamped or loaded end's line of centres).
 double mean_x0(const Lattice& lat, const std::vector<std::int32_t>& ids) {
   double x = 0;
@@ -301,14 +316,9 @@ CreepCaseResult tensile_creep(const std::string& load_kind, double n, const Cree
   res.sigma_nominal = (load_kind == "constant" ? F_c : load_kind == "linear" ? 3.5e-2 : 1.6e-1) / (thickness * b);
   res.name = "tensile_" + load_kind + (n == 1.0 ? "" : "_n" + std::to_string(int(n)));
   res.particles = lat.particles();
-  TimeLoopOptions to;
-  to.output_times = output_times(kHours10, opt.outputs);
-  to.tolerance = opt.tolerance;
-  to.equilibrium = opt.equilibrium;
-  to.relaxation_tolerance = opt.relaxation_tolerance;
-  to.integrator = opt.integrator;
-  to.particle_volume = opt.particle_volume;
-  if (opt.cells_end_at_load_centres) to.particle_areas = particle_volumes(lat, opt.particle_volume, centre_sides);
+  TimeLoopOptions to = loop_options(opt, kHours10, opt.tolerance,
+                                    opt.cells_end_at_load_centres ? particle_volumes(lat, opt.particle_volume, centre_sides)
+                                                                  : std::vector<double>{});
   to.on_output = [&](const TimeLoopFrame& f) {
     const double a = force(f.time);
     std::vector<double> uc(f.u->size());
@@ -393,14 +403,9 @@ CreepCaseResult bending_creep(double n, const CreepCaseOptions& opt) {
   res.name = n == 1.0 ? "bending" : "bending_n" + std::to_string(int(n));
   res.particles = lat.particles();
   res.sigma_nominal = sigma_c;
-  TimeLoopOptions to;
-  to.output_times = output_times(kHours10, opt.outputs);
-  to.tolerance = opt.tolerance;
-  to.equilibrium = opt.equilibrium;
-  to.relaxation_tolerance = opt.relaxation_tolerance;
-  to.integrator = opt.integrator;
-  to.particle_volume = opt.particle_volume;
-  if (opt.cells_end_at_load_centres) to.particle_areas = particle_volumes(lat, opt.particle_volume, centre_sides);
+  TimeLoopOptions to = loop_options(opt, kHours10, opt.tolerance,
+                                    opt.cells_end_at_load_centres ? particle_volumes(lat, opt.particle_volume, centre_sides)
+                                                                  : std::vector<double>{});
   to.on_output = [&](const TimeLoopFrame& f) {
     // Creep curvature: the Omega-weighted least-squares slope of eps_xx^c against y over the gauge.
     const auto* creep = dynamic_cast<const NortonCreep*>((*f.effects)[0].get());
@@ -475,14 +480,7 @@ CreepCaseResult shear_creep(const CreepCaseOptions& opt) {
   res.name = "shear";
   res.sigma_nominal = tau;
   res.particles = lat.particles();
-  TimeLoopOptions to;
-  to.output_times = output_times(kHours10, opt.outputs);
-  to.tolerance = opt.tolerance;
-  to.equilibrium = opt.equilibrium;
-  to.relaxation_tolerance = opt.relaxation_tolerance;
-  to.integrator = opt.integrator;
-  to.particle_volume = opt.particle_volume;
-  if (opt.cells_end_at_load_centres) to.particle_areas = centre_areas;  // computed above for the load scale
+  TimeLoopOptions to = loop_options(opt, kHours10, opt.tolerance, centre_areas);  // areas computed above for the load scale
   to.on_output = [&](const TimeLoopFrame& f) {
     std::vector<double> uc(f.u->size());
     for (std::size_t d = 0; d < uc.size(); ++d) uc[d] = (*f.u)[d] - u_el[d];
@@ -532,15 +530,10 @@ CreepCaseResult stress_relaxation(const CreepCaseOptions& opt) {
   res.name = "relaxation";
   res.particles = lat.particles();
   double sigma0 = 0;
-  TimeLoopOptions to;
-  to.output_times = output_times(t_end, opt.outputs);
+  TimeLoopOptions to = loop_options(opt, t_end, opt.relaxation_case_tolerance,
+                                    opt.cells_end_at_load_centres ? particle_volumes(lat, opt.particle_volume, centre_sides)
+                                                                  : std::vector<double>{});
   to.output_times.insert(to.output_times.begin(), 0.0);
-  to.tolerance = opt.relaxation_case_tolerance;
-  to.equilibrium = opt.equilibrium;
-  to.relaxation_tolerance = opt.relaxation_tolerance;
-  to.integrator = opt.integrator;
-  to.particle_volume = opt.particle_volume;
-  if (opt.cells_end_at_load_centres) to.particle_areas = particle_volumes(lat, opt.particle_volume, centre_sides);
   to.on_output = [&](const TimeLoopFrame& f) {
     const AverageStress a = average_stress(lat, *f.stress, gauge_ids);
     if (f.time == 0) {
