@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "tbc/core/errors.hpp"
 #include "tbc/solver/boundary.hpp"
@@ -32,12 +33,38 @@ Lattice without_mirrors(const Lattice& lat) {
   return out;
 }
 
-/// Displacements of `lat` under the uniform stress (sxx, syy, sxy) [Pa]: the traction sigma . n
-/// on every side without a mirror line, centred (equal shares would put each side's resultant off
-/// its midpoint and bend the body); the mirror lines as the lattice has them (fixed or moving);
-/// rigid-body motion held by the particle nearest to the box centre (ux, uy, theta), or, with a
-/// mirror line, by the normal-free component at the particle nearest to the middle of that line.
-std::vector<double> uniform_state(const Lattice& lat, double sxx, double syy, double sxy) {
+/// The reference states' supports, the same for all three: the mirror lines as the lattice has
+/// them (fixed or moving); rigid-body motion held by the particle nearest to the box centre (ux,
+/// uy, theta), or, with a mirror line, by the normal-free component at the particle nearest to the
+/// middle of that line.
+std::vector<BoundaryCondition> reference_supports(const Lattice& lat) {
+  std::vector<BoundaryCondition> bcs;
+  const MirrorLine* first_mirror = nullptr;
+  for (const char* side : kSides)
+    if (const MirrorLine* m = mirror_on(lat, side)) {
+      bcs.push_back({m->line_dof >= 0 ? BcKind::kMirrorCoupled : BcKind::kMirror, side, {}, {}, {}, {}});
+      if (!first_mirror) first_mirror = m;
+    }
+  std::ostringstream at;
+  at.precision(17);
+  const double xc = 0.5 * (lat.x_min + lat.x_max), yc = 0.5 * (lat.y_min + lat.y_max);
+  if (!first_mirror) {
+    at << "nearest:" << xc << "," << yc;
+    bcs.push_back({BcKind::kFixed, at.str(), {}, {}, {}, {}});
+  } else if (first_mirror->axis == 0) {  // a line x = c holds ux and theta; hold uy at its middle
+    at << "nearest:" << first_mirror->coord << "," << yc;
+    bcs.push_back({BcKind::kPrescribed, at.str(), {}, {}, 0.0, {}});
+  } else {
+    at << "nearest:" << xc << "," << first_mirror->coord;
+    bcs.push_back({BcKind::kPrescribed, at.str(), {}, 0.0, {}, {}});
+  }
+  return bcs;
+}
+
+/// The external forces of the uniform stress (sxx, syy, sxy) [Pa]: the traction sigma . n on every
+/// side without a mirror line, centred (equal shares would put each side's resultant off its
+/// midpoint and bend the body); a moving mirror line takes its side's normal force on its DOF.
+std::vector<double> uniform_loads(const Lattice& lat, double sxx, double syy, double sxy) {
   // Normal forces: the traction times the box's side (the body fills the box; its free sides are
   // its surfaces). Shear forces act at the side particles' centres, a radius or so inside the box,
   // so their moments balance for the rectangle between those centre lines (a mirror side: its
@@ -54,38 +81,16 @@ std::vector<double> uniform_state(const Lattice& lat, double sxx, double syy, do
     line[k] = sum / double(ids.size());
   }
   const double dx = line[1] - line[0], dy = line[3] - line[2];
-  std::vector<BoundaryCondition> bcs;
-  std::vector<Load> loads;
   const double H = lat.y_max - lat.y_min, W = lat.x_max - lat.x_min;
   const double t[4][2] = {{-sxx * H, -sxy * dy}, {sxx * H, sxy * dy}, {-sxy * dx, -syy * W}, {sxy * dx, syy * W}};
-  const MirrorLine* first_mirror = nullptr;
-  for (int k = 0; k < 4; ++k) {
-    if (const MirrorLine* m = mirror_on(lat, kSides[k])) {
-      bcs.push_back({m->line_dof >= 0 ? BcKind::kMirrorCoupled : BcKind::kMirror, kSides[k], {}, {}, {}, {}});
-      if (!first_mirror) first_mirror = m;
-    } else {
-      loads.push_back({kSides[k], t[k][0] * lat.thickness, t[k][1] * lat.thickness, false, true});
-    }
-  }
-  std::ostringstream at;
-  at.precision(17);
-  const double xc = 0.5 * (lat.x_min + lat.x_max), yc = 0.5 * (lat.y_min + lat.y_max);
-  if (!first_mirror) {
-    at << "nearest:" << xc << "," << yc;
-    bcs.push_back({BcKind::kFixed, at.str(), {}, {}, {}, {}});
-  } else if (first_mirror->axis == 0) {  // a line x = c holds ux and theta; hold uy at its middle
-    at << "nearest:" << first_mirror->coord << "," << yc;
-    bcs.push_back({BcKind::kPrescribed, at.str(), {}, {}, 0.0, {}});
-  } else {
-    at << "nearest:" << xc << "," << first_mirror->coord;
-    bcs.push_back({BcKind::kPrescribed, at.str(), {}, 0.0, {}, {}});
-  }
+  std::vector<Load> loads;
+  for (int k = 0; k < 4; ++k)
+    if (!mirror_on(lat, kSides[k])) loads.push_back({kSides[k], t[k][0] * lat.thickness, t[k][1] * lat.thickness, false, true});
   std::vector<double> f = external_forces(lat, loads);
-  for (int k = 0; k < 4; ++k)  // a moving mirror line takes its side's normal force
+  for (int k = 0; k < 4; ++k)
     if (const MirrorLine* m = mirror_on(lat, kSides[k]); m && m->line_dof >= 0)
       f[std::size_t(m->line_dof)] += t[k][k < 2 ? 0 : 1] * lat.thickness;
-  ImplicitSolver solver(lat, make_dof_map(lat, bcs));
-  return solver.solve(f, 1.0);
+  return f;
 }
 
 }  // namespace
@@ -101,21 +106,28 @@ void UniformStateCalibration::prepare(const Lattice& lat) {
   // A mirror line is a symmetry plane: the normal stresses (xx, yy) are symmetric across it and
   // load it as the lattice has it; a uniform shear is not (sigma_xy changes sign across the line),
   // so the shear state is solved on the box without its mirror bonds, loaded on all four sides.
-  lattice_[0] = lattice_[1] = clean;
-  lattice_[2] = clean.mirrors.empty() ? clean : without_mirrors(clean);
-  u_[0] = uniform_state(lattice_[0], 1, 0, 0);
-  u_[1] = uniform_state(lattice_[1], 0, 1, 0);
-  u_[2] = uniform_state(lattice_[2], 0, 0, 1);
+  normal_ = std::move(clean);
+  ImplicitSolver normal(normal_, make_dof_map(normal_, reference_supports(normal_)));  // one factorisation
+  u_[0] = normal.solve(uniform_loads(normal_, 1, 0, 0), 1.0);
+  u_[1] = normal.solve(uniform_loads(normal_, 0, 1, 0), 1.0);
+  if (normal_.mirrors.empty()) {
+    u_[2] = normal.solve(uniform_loads(normal_, 0, 0, 1), 1.0);
+  } else {
+    shear_ = without_mirrors(normal_);
+    ImplicitSolver shear(shear_, make_dof_map(shear_, reference_supports(shear_)));
+    u_[2] = shear.solve(uniform_loads(shear_, 0, 0, 1), 1.0);
+  }
 }
 
 void UniformStateCalibration::build(const std::vector<double>& omega, const HaloSmoothing& halo) {
-  const std::size_t n = lattice_[0].particles();
+  const std::size_t n = normal_.particles();
   std::array<ParticleStress, 3> m;
   for (std::size_t k = 0; k < 3; ++k) {
     std::vector<double> f;
     std::vector<BondForces> bf;
-    internal_forces(lattice_[k], u_[k], Kinematics::kLinear, f, &bf);
-    m[k] = zhou_stress(lattice_[k], u_[k], bf, omega);
+    const Lattice& lat = state_lattice(k);
+    internal_forces(lat, u_[k], Kinematics::kLinear, f, &bf);
+    m[k] = zhou_stress(lat, u_[k], bf, omega);
     if (!halo.empty()) {
       std::vector<double> tmp;
       for (std::vector<double>* c : {&m[k].xx, &m[k].yy, &m[k].xy}) {
@@ -150,7 +162,7 @@ void UniformStateCalibration::build(const std::vector<double>& omega, const Halo
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) c_[p][std::size_t(3 * r + c)] = C(r, c);
   }
-  for (auto& l : lattice_) l = Lattice();
+  normal_ = Lattice(), shear_ = Lattice();
   for (auto& u : u_) std::vector<double>().swap(u);
 }
 

@@ -34,7 +34,8 @@ namespace tbc {
 
 class UniformStateCalibration {
  public:
-  /// Solves the three reference states on `lat` (its sections as now, no eigen-elongations).
+  /// Solves the three reference states on `lat` (its sections as now, no eigen-elongations): one
+  /// factorisation, or two with mirror lines (the shear state's lattice has none).
   void prepare(const Lattice& lat);
   bool prepared() const { return !u_[0].empty(); }
   /// Builds C_i with the areas `omega` and the smoothing `halo` (empty: none); frees the states.
@@ -44,7 +45,9 @@ class UniformStateCalibration {
   void apply(ParticleStress& s) const;
 
  private:
-  std::array<Lattice, 3> lattice_;  ///< per state (the shear state without mirror bonds)
+  Lattice normal_;  ///< the lattice of the normal states (and of the shear state without mirror lines)
+  Lattice shear_;   ///< with mirror lines: the shear state's lattice, without its mirror bonds
+  const Lattice& state_lattice(std::size_t k) const { return k == 2 && !normal_.mirrors.empty() ? shear_ : normal_; }
   std::array<std::vector<double>, 3> u_;
   std::vector<std::array<double, 9>> c_;  ///< row-major C_i
 };

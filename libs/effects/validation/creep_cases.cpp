@@ -197,9 +197,16 @@ std::vector<double> output_times(double t_end, int n) {
   return t;
 }
 
+/// Omega_i with the cells of `sides` ending at the particles' centres when the case asks for it
+/// (opt.cells_end_at_load_centres), else empty (the time loop's own areas).
+std::vector<double> load_centre_areas(const Lattice& lat, const CreepCaseOptions& opt,
+                                      const std::vector<CentreSide>& sides) {
+  if (!opt.cells_end_at_load_centres) return {};
+  return particle_volumes(lat, opt.particle_volume, sides);
+}
+
 /// The time loop's options of a case: output times over t_end, the step tolerance, the
-/// equilibrium route and integrator, and the particle areas (`areas`: the cells ending at the load
-/// centres when asked, else empty: the loop's own).
+/// equilibrium route and integrator, and the particle areas (load_centre_areas).
 TimeLoopOptions loop_options(const CreepCaseOptions& opt, double t_end, double tolerance, std::vector<double> areas) {
   TimeLoopOptions to;
   to.output_times = output_times(t_end, opt.outputs);
@@ -208,7 +215,7 @@ TimeLoopOptions loop_options(const CreepCaseOptions& opt, double t_end, double t
   to.relaxation_tolerance = opt.relaxation_tolerance;
   to.integrator = opt.integrator;
   to.particle_volume = opt.particle_volume;
-  if (opt.cells_end_at_load_centres) to.particle_areas = std::move(areas);
+  to.particle_areas = std::move(areas);
   return to;
 }
 
@@ -316,9 +323,7 @@ CreepCaseResult tensile_creep(const std::string& load_kind, double n, const Cree
   res.sigma_nominal = (load_kind == "constant" ? F_c : load_kind == "linear" ? 3.5e-2 : 1.6e-1) / (thickness * b);
   res.name = "tensile_" + load_kind + (n == 1.0 ? "" : "_n" + std::to_string(int(n)));
   res.particles = lat.particles();
-  TimeLoopOptions to = loop_options(opt, kHours10, opt.tolerance,
-                                    opt.cells_end_at_load_centres ? particle_volumes(lat, opt.particle_volume, centre_sides)
-                                                                  : std::vector<double>{});
+  TimeLoopOptions to = loop_options(opt, kHours10, opt.tolerance, load_centre_areas(lat, opt, centre_sides));
   to.on_output = [&](const TimeLoopFrame& f) {
     const double a = force(f.time);
     std::vector<double> uc(f.u->size());
@@ -403,9 +408,7 @@ CreepCaseResult bending_creep(double n, const CreepCaseOptions& opt) {
   res.name = n == 1.0 ? "bending" : "bending_n" + std::to_string(int(n));
   res.particles = lat.particles();
   res.sigma_nominal = sigma_c;
-  TimeLoopOptions to = loop_options(opt, kHours10, opt.tolerance,
-                                    opt.cells_end_at_load_centres ? particle_volumes(lat, opt.particle_volume, centre_sides)
-                                                                  : std::vector<double>{});
+  TimeLoopOptions to = loop_options(opt, kHours10, opt.tolerance, load_centre_areas(lat, opt, centre_sides));
   to.on_output = [&](const TimeLoopFrame& f) {
     // Creep curvature: the Omega-weighted least-squares slope of eps_xx^c against y over the gauge.
     const auto* creep = dynamic_cast<const NortonCreep*>((*f.effects)[0].get());
@@ -454,13 +457,12 @@ CreepCaseResult shear_creep(const CreepCaseOptions& opt) {
   load.f_unit = edge_forces(lat, {{"right", 0, F, false}, {"left", 0, -F, false},
                                   {"top", F, 0, false}, {"bottom", -F, 0, false}}, opt);
   const std::vector<CentreSide> centre_sides = sides_of(lat, {"left", "right", "bottom", "top"});
-  std::vector<double> centre_areas;  // Omega_i with the cells ending at the load centres
-  if (opt.cells_end_at_load_centres) {
+  const std::vector<double> centre_areas = load_centre_areas(lat, opt, centre_sides);
+  if (!centre_areas.empty()) {
     // The cells end at the loaded particles' centres, so the body is the square between those
     // centre lines, a mean radius shorter on each side than the box: the same forces are a larger
     // traction on it. Scale them so that the body's mean shear stress (the virial of the applied
     // forces over the cells' area, exact at equilibrium) is tau.
-    centre_areas = particle_volumes(lat, opt.particle_volume, centre_sides);
     double moment = 0, total = 0;
     for (std::size_t p = 0; p < lat.particles(); ++p) {
       moment += 0.5 * (lat.x0[p] * load.f_unit[3 * p + 1] + lat.y0[p] * load.f_unit[3 * p]);
@@ -480,7 +482,7 @@ CreepCaseResult shear_creep(const CreepCaseOptions& opt) {
   res.name = "shear";
   res.sigma_nominal = tau;
   res.particles = lat.particles();
-  TimeLoopOptions to = loop_options(opt, kHours10, opt.tolerance, centre_areas);  // areas computed above for the load scale
+  TimeLoopOptions to = loop_options(opt, kHours10, opt.tolerance, centre_areas);
   to.on_output = [&](const TimeLoopFrame& f) {
     std::vector<double> uc(f.u->size());
     for (std::size_t d = 0; d < uc.size(); ++d) uc[d] = (*f.u)[d] - u_el[d];
@@ -530,9 +532,7 @@ CreepCaseResult stress_relaxation(const CreepCaseOptions& opt) {
   res.name = "relaxation";
   res.particles = lat.particles();
   double sigma0 = 0;
-  TimeLoopOptions to = loop_options(opt, t_end, opt.relaxation_case_tolerance,
-                                    opt.cells_end_at_load_centres ? particle_volumes(lat, opt.particle_volume, centre_sides)
-                                                                  : std::vector<double>{});
+  TimeLoopOptions to = loop_options(opt, t_end, opt.relaxation_case_tolerance, load_centre_areas(lat, opt, centre_sides));
   to.output_times.insert(to.output_times.begin(), 0.0);
   to.on_output = [&](const TimeLoopFrame& f) {
     const AverageStress a = average_stress(lat, *f.stress, gauge_ids);
