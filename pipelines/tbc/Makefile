@@ -17,7 +17,8 @@
 #   SOLVER    implicit | explicit (the effects run with the implicit solver only)
 #   SYMMETRY  bc type of the bottom and left edges: mirror (default, exact) | symmetry; RIGHT: the right edge's,
 #             mirror_coupled with SYMMETRY=mirror, else coupled
-#   DWELL     dwell [s] (36000 = the reference cycle); PROBE_RADIUS [m] (2.5e-7); STEP_TOLERANCE
+#   DWELL     dwell [s] (36000 = the reference cycle); PROBE_RADIUS [m] (2.5e-7); PROBE_FIT_RADIUS [m] (the
+#             fit that recovers the probe values; empty: three probe radii, at least eight disc radii); STEP_TOLERANCE
 #             (1e-2, the time loop's error per creep step); HEAT_FRAMES (10 per ramp), DWELL_FRAMES (20)
 #   CREEP_STRESS zhou (default, the paper's per-particle stress) | halo (the creep-accuracy
 #             configuration: halo-smoothed stress on Laguerre cells, docs/effects.md)
@@ -46,6 +47,7 @@ SYMMETRY   ?= mirror
 RIGHT      ?= $(if $(filter mirror,$(SYMMETRY)),mirror_coupled,coupled)
 DWELL      ?= 36000
 PROBE_RADIUS   ?= 2.5e-7
+PROBE_FIT_RADIUS ?=
 STEP_TOLERANCE ?= 1e-2
 CREEP_STRESS ?= zhou
 HEAT_FRAMES    ?= 10
@@ -94,7 +96,7 @@ $(CELL_DIR)/packing.h5: $(BIN)/pack
 
 # --- scene: rewritten on every make, replaced only when its text changes (a variable changed)
 SCENE_ENV = ROOT=$(ROOT) EFFECTS=$(EFFECTS) PLANE=$(PLANE) SOLVER=$(SOLVER) SYMMETRY=$(SYMMETRY) RIGHT=$(RIGHT) \
-            DWELL=$(DWELL) PROBE_RADIUS=$(PROBE_RADIUS) STEP_TOLERANCE=$(STEP_TOLERANCE) HEAT_FRAMES=$(HEAT_FRAMES) \
+            DWELL=$(DWELL) PROBE_RADIUS=$(PROBE_RADIUS) PROBE_FIT_RADIUS=$(PROBE_FIT_RADIUS) STEP_TOLERANCE=$(STEP_TOLERANCE) HEAT_FRAMES=$(HEAT_FRAMES) \
             DWELL_FRAMES=$(DWELL_FRAMES) PARTICLES=$(PARTICLES) SEED=$(SEED) EDGES=$(EDGES) CREEP_STRESS=$(CREEP_STRESS)
 $(CELL_DIR)/scene.toml: $(CELL_DIR)/packing.h5 FORCE
 	@$(SCENE_ENV) DIR=$(@D) GEOMETRY=reference-cell NAME=$(notdir $(@D)) bash make_scene.sh

@@ -9,6 +9,8 @@
 #   SOLVER      implicit | explicit;  SYMMETRY (bottom, left) and RIGHT: bc types
 #   DWELL       dwell [s] (36000 = the reference cycle preset; else a temperature table)
 #   PROBE_RADIUS averaging radius [m] of P1..P6;  STEP_TOLERANCE time-loop error per step
+#   PROBE_FIT_RADIUS radius [m] of the fit that recovers the probe values (empty: simulate's default,
+#               three probe radii and at least eight disc radii)
 #   HEAT_FRAMES frames per ramp;  DWELL_FRAMES uniform frames in the dwell (plus early log-spaced)
 #   CREEP_STRESS zhou (the paper's: each particle creeps with its own Zhou stress) | halo (the
 #               creep-accuracy configuration, docs/effects.md: norton_creep stress_smoothing = "halo"
@@ -110,6 +112,7 @@ sed -e "s|@PACKING@|packing.h5|" -e "s|@CALIBRATION@|$(rel "$ROOT/data/calibrati
   echo "# Probes: the mean over the particles of the layer within the radius (docs/formats.md)"
   while read -r name layer x y; do
     printf '[[probe]]\nname = "%s"\nx = %s\ny = %s\nlayer = "%s"\nradius = %s\n' "$name" "$x" "$y" "$layer" "$PROBE_RADIUS"
+    [[ -z ${PROBE_FIT_RADIUS:-} ]] || printf 'fit_radius = %s\n' "$PROBE_FIT_RADIUS"
   done <<< "$probes"
 } >> "$tmp"
 if ! cmp -s "$tmp" "$DIR/scene.toml"; then mv "$tmp" "$DIR/scene.toml"; fi
@@ -133,6 +136,7 @@ cat > "$DIR/run.json" <<EOF
   "dwell_seconds": $DWELL,
   "cycle_points": "A=$A, B=$B, C=$C, D=$D s",
   "probe_radius": $PROBE_RADIUS,
+  "probe_fit_radius": ${PROBE_FIT_RADIUS:-null},
   "step_tolerance": $STEP_TOLERANCE,
   "output_times": $(echo "$times" | awk -F, '{ print NF }')
 }

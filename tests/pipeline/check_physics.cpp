@@ -9,8 +9,8 @@
 //                                                (layer, 2 um of height) over x in [0, 4] against
 //                                                [8, 12] um, within the scatter between two packing
 //                                                seeds a and b (see symmetric())
-//   check_physics converged coarse.json fine.json  halving the particle size changes every probe value
-//                                                at A by less than the probe's scatter (the larger
+//   check_physics converged coarse.json fine.json  halving the particle size changes every probe's
+//                                                disc mean at A by less than its scatter (the larger
 //                                                of the two runs' standard deviations)
 // Prints each comparison; exit 1 if any fails, 2 for bad usage.
 #include <cmath>
@@ -138,11 +138,17 @@ int converged(const nlohmann::json& coarse, const nlohmann::json& fine) {
       ++bad;
       continue;
     }
+    // The disc means (where the report has the recovered values beside them): the quantity whose
+    // scatter this check compares with. The recovered values are printed beside.
+    const auto& am = a.contains("disc_mean") ? a["disc_mean"] : a;
+    const auto& bm = b.contains("disc_mean") ? b["disc_mean"] : b;
     for (const char* c : kComponents) {
-      const double d = std::abs(a[c].get<double>() - b[c].get<double>());
+      if (!am.contains(c)) continue;
+      const double d = std::abs(am[c].get<double>() - bm[c].get<double>());
       const double scatter = std::max(a["scatter"][c].get<double>(), b["scatter"][c].get<double>());
-      std::printf("  %s %s at A: %.4g vs %.4g MPa, change %.3g MPa, scatter %.3g MPa%s\n", name.c_str(), c,
-                  a[c].get<double>() / 1e6, b[c].get<double>() / 1e6, d / 1e6, scatter / 1e6, d < scatter ? "" : "  <-- beyond");
+      std::printf("  %s %s at A: %.4g vs %.4g MPa, change %.3g MPa, scatter %.3g MPa (recovered: %.4g vs %.4g)%s\n", name.c_str(), c,
+                  am[c].get<double>() / 1e6, bm[c].get<double>() / 1e6, d / 1e6, scatter / 1e6, a[c].get<double>() / 1e6,
+                  b[c].get<double>() / 1e6, d < scatter ? "" : "  <-- beyond");
       bad += d < scatter ? 0 : 1;
     }
   }

@@ -31,7 +31,8 @@ done
 run creep-seed2 EFFECTS=$creep SEED=2
 "$check" symmetric "$out/ctest-creep-stress/results.h5" "$out/ctest-creep-seed2/results.h5" "$out/ctest-creep-stress/report.json"
 # At 1500 discs the top-coat probe just above the valley's interface is not resolved (P6 sigma_yy
-# moved by 1.3 x its scatter against 6000 discs); 3000 against 12000 discs, probes over 0.6 um.
+# moved by 1.3 x its scatter against 6000 discs); 3000 against 12000 discs, the disc means over 0.6 um
+# (check_physics converged).
 run coarse DWELL=600 PARTICLES=3000 PROBE_RADIUS=6e-7
 run fine DWELL=600 PARTICLES=12000 PROBE_RADIUS=6e-7
 "$check" converged "$out/ctest-coarse/report.json" "$out/ctest-fine/report.json"

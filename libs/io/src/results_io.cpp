@@ -294,6 +294,8 @@ ProbeSeries ResultsFile::read_probe(const std::string& name) const {
   if (h.has_attribute(g, "y")) p.y = h.read_double(g, "y");
   if (h.has_attribute(g, "radius")) p.radius = h.read_double(g, "radius");
   if (h.has_attribute(g, "layer")) p.layer = h.read_int(g, "layer");
+  if (h.has_attribute(g, "fit_radius")) p.fit_radius = h.read_double(g, "fit_radius");
+  if (h.has_attribute(g, "fit")) p.fit = h.read_string(g, "fit");
   for (const auto& s : list_datasets(impl_->raw, g, H5T_FLOAT)) {
     p.series[s] = h.read<double>(g + "/" + s);
     if (p.series[s].size() != frames())
@@ -341,6 +343,10 @@ void write_probe_group(h5::File& h, const ProbeSeries& p) {
   if (p.radius > 0) {
     h.write_attribute(g, "radius", p.radius);
     h.write_attribute(g, "layer", p.layer);
+  }
+  if (p.fit_radius > 0) {
+    h.write_attribute(g, "fit_radius", p.fit_radius);
+    h.write_attribute(g, "fit", p.fit);
   }
 }
 

@@ -25,6 +25,39 @@ using nlohmann::json;
 const std::vector<std::pair<std::string, std::string>> kComponents = {
     {"sigma_xx", "sxx"}, {"sigma_yy", "syy"}, {"sigma_xy", "sxy"}, {"von_mises", "von_mises"}};
 
+/// Per cycle point, the largest |ours - FEM| of sigma_xx and sigma_yy over the probes, against the
+/// FEM's largest |sigma_xx|, |sigma_yy| over the probes at that point; at B and C (everything has
+/// relaxed) against A's, so that a relaxed state is not judged by its own tiny scale.
+json fem_worst(const json& fp, const std::vector<NamedTime>& points) {
+  json out = json::object();
+  auto scale_at = [&](const std::string& point) {
+    double m = 0;
+    for (const auto& [n, pj] : fp.items())
+      if (pj.contains(point))
+        for (const char* c : {"sigma_xx", "sigma_yy"})
+          if (pj[point]["fem"][c].is_number()) m = std::max(m, std::abs(pj[point]["fem"][c].get<double>()));
+    return m;
+  };
+  const double scale_A = scale_at("A");
+  for (const auto& p : points) {
+    const bool relaxed = (p.name == "B" || p.name == "C") && scale_A > 0;
+    const double scale = relaxed ? scale_A : scale_at(p.name);
+    double worst = -1;
+    std::string where;
+    for (const auto& [n, pj] : fp.items()) {
+      if (!pj.contains(p.name)) continue;
+      for (const char* c : {"sigma_xx", "sigma_yy"}) {
+        const json& d = pj[p.name]["diff"][c];
+        if (d.is_number() && std::abs(d.get<double>()) > worst) worst = std::abs(d.get<double>()), where = n + " " + c;
+      }
+    }
+    if (worst < 0) continue;
+    out[p.name] = {{"largest_diff", worst}, {"at", where}, {"fem_scale", scale}, {"scale_from", relaxed ? "A" : p.name},
+                   {"ratio", scale > 0 ? json(worst / scale) : json(nullptr)}};
+  }
+  return out;
+}
+
 std::string label_name(std::int64_t l) {
   if (l == kBondCoat) return "BC";
   if (l == kOxide) return "TGO";
@@ -117,25 +150,52 @@ json report_json(const ResultsFile& res, const ReportOptions& o) {
     json pj = {{"x", ps.x}, {"y", ps.y}, {"particle", ps.particle}, {"averaged", averaged}};
     pj["radius"] = averaged ? json(ps.radius) : json(nullptr);
     pj["layer"] = ps.layer ? json(label_name(ps.layer)) : json(nullptr);
+    pj["fit"] = ps.fit.empty() ? json(nullptr) : json(ps.fit);
+    pj["fit_radius"] = ps.fit_radius > 0 ? json(ps.fit_radius) : json(nullptr);
     if (!averaged) notes.push_back(n + ": the results file holds the nearest particle's series only (no count): count 1, scatter null");
     for (std::size_t i = 0; i < o.points.size(); ++i) {
       const std::size_t k = frame_of[i];
       const double count = averaged ? ps.series.at("count")[k] : 1.0;
       json v = {{"frame_time", ps.series.at("time")[k]}, {"count", std::int64_t(std::llround(count))}};
+      // a recovered value needs particles in its fit, a disc mean in its disc
+      const bool recovered = ps.series.count("fit_count") > 0;
+      const double support = recovered ? ps.series.at("fit_count")[k] : count;
       json sc = json::object();
       for (const auto& [key, s] : kComponents) {
-        const bool ok = count > 0 && ps.series.count(s);
+        const bool ok = support > 0 && ps.series.count(s);
         v[key] = ok ? json(ps.series.at(s)[k]) : json(nullptr);
         sc[key] = ok && ps.series.count("scatter_" + s) ? json(ps.series.at("scatter_" + s)[k]) : json(nullptr);
       }
       if (ps.series.count("szz")) {  // plane strain
-        v["sigma_zz"] = count > 0 ? json(ps.series.at("szz")[k]) : json(nullptr);
+        v["sigma_zz"] = support > 0 ? json(ps.series.at("szz")[k]) : json(nullptr);
         sc["sigma_zz"] = count > 0 && ps.series.count("scatter_szz") ? json(ps.series.at("scatter_szz")[k]) : json(nullptr);
       }
       v["scatter"] = sc;
-      if (count == 0) {
+      // The probe's values are recovered at its point (se_<c>: their standard errors); files
+      // that have them keep the disc mean beside (mean_<c>).
+      if (ps.series.count("se_sxx") && ps.series.count("fit_count")) {
+        json mean = json::object(), se = json::object();
+        for (const auto& [key, s] : std::vector<std::pair<std::string, std::string>>{
+                 {"sigma_xx", "sxx"}, {"sigma_yy", "syy"}, {"sigma_xy", "sxy"}, {"sigma_zz", "szz"}}) {
+          if (!ps.series.count("se_" + s)) continue;
+          se[key] = support > 0 ? json(ps.series.at("se_" + s)[k]) : json(nullptr);
+          mean[key] = count > 0 ? json(ps.series.at("mean_" + s)[k]) : json(nullptr);
+        }
+        if (count > 0) {  // von Mises of the mean stress, as the disc-mean files had it
+          const double a = mean["sigma_xx"], b = mean["sigma_yy"], t = mean["sigma_xy"];
+          const double z = mean.contains("sigma_zz") ? mean["sigma_zz"].get<double>() : 0.0;
+          mean["von_mises"] = std::sqrt(std::max(0.0, 0.5 * ((a - b) * (a - b) + (b - z) * (b - z) + (z - a) * (z - a)) + 3 * t * t));
+        } else {
+          mean["von_mises"] = nullptr;
+        }
+        v["standard_error"] = se;
+        v["disc_mean"] = mean;
+        v["fit_count"] = std::int64_t(std::llround(ps.series.at("fit_count")[k]));
+      }
+      if (support == 0) {
         const std::string why = n + " at " + o.points[i].name + ": no " + (ps.layer ? label_name(ps.layer) : std::string("layer")) +
-                                " particle within " + num(ps.radius * 1e6, 3) + " um of the point in this frame's labels" +
+                                " particle within " + num((recovered && ps.fit_radius > 0 ? ps.fit_radius : ps.radius) * 1e6, 3) +
+                                " um of the point in this frame's labels" +
                                 (ps.layer == kTopCoat ? " (TGO growth may have turned them into oxide)" : "") + ": values null";
         v["note"] = why;
         notes.push_back(why);
@@ -273,9 +333,10 @@ json report_json(const ResultsFile& res, const ReportOptions& o) {
   json out = {{"format", "tbc-report"}, {"version", 1}, {"title", o.title}, {"source", res.path().string()},
               {"post_version", version()}, {"units", "Pa, m, s, degC"}, {"run", o.run}, {"points", points},
               {"probes", probes}, {"layers", layers}, {"stages", stages}, {"paper", paper}, {"comparison", comparison},
-              {"method", "probes: mean over the particles of the probe's layer within its radius at the frame of the cycle point "
-                         "(von_mises of the mean stress; scatter = standard deviation over the particles); layers: extremes of "
-                         "the particles' sigma_xx in the frame's labels"}};
+              {"method", "probes: the stress recovered at the point by a least-squares fit over the particles of the probe's "
+                         "layer within fit_radius (standard_error: its correlated standard error; disc_mean: the mean over the "
+                         "particles within radius, scatter: their standard deviation; von_mises of the recovered stress) at the "
+                         "frame of the cycle point; layers: extremes of the particles' sigma_xx in the frame's labels"}};
   out["solver"] = res.attribute("solver");
   // The finite-element reference beside ours.
   if (o.fem_probes) {
@@ -312,6 +373,7 @@ json report_json(const ResultsFile& res, const ReportOptions& o) {
     }
     fj["probes"] = fp;
     fj["diff"] = "ours - FEM";
+    fj["worst"] = fem_worst(fp, o.points);
     const json eff = o.run.is_object() ? o.run.value("effects", json(nullptr)) : json(nullptr);
     const bool grows = eff.is_array() && std::find(eff.begin(), eff.end(), "tgo_growth") != eff.end();
     if (grows && !(fj["tgo_growth"].is_boolean() && fj["tgo_growth"].get<bool>()))
@@ -350,7 +412,10 @@ std::string report_markdown(const json& r) {
     md << "| " << p << " | " << num(v["time"].get<double>()) << " | " << v["frame"] << " | " << num(v["frame_time"].get<double>())
        << " | " << (v["temperature"].is_number() ? num(v["temperature"].get<double>(), 5) : "-") << " |\n";
   }
-  md << "\n## Probes (sigma_xx / sigma_yy / sigma_xy / von Mises, MPa; n particles, scatter of sigma_xx)\n\n";
+  md << "\n## Probes (sigma_xx / sigma_yy / sigma_xy / von Mises, MPa)\n\n"
+        "Values recovered at the point (a least-squares fit over the particles of the probe's layer, docs/accuracy.md) with "
+        "the standard errors of sigma_xx / sigma_yy and the particles fitted; older files: the disc mean, its count and the "
+        "scatter of sigma_xx.\n\n";
   md << "| probe | layer | (x, y) um |";
   for (const auto& p : pts) md << " " << p << " |";
   md << "\n|---|---|---|";
@@ -365,8 +430,12 @@ std::string report_markdown(const json& r) {
         continue;
       }
       md << " " << mpa(v["sigma_xx"]) << " / " << mpa(v["sigma_yy"]) << " / " << mpa(v["sigma_xy"]) << " / " << mpa(v["von_mises"])
-         << (v.contains("sigma_zz") ? " (szz " + mpa(v["sigma_zz"]) + ")" : std::string()) << " (n = " << v["count"] << ", +-"
-         << mpa(v["scatter"]["sigma_xx"]) << ") |";
+         << (v.contains("sigma_zz") ? " (szz " + mpa(v["sigma_zz"]) + ")" : std::string());
+      if (v.contains("standard_error"))
+        md << " (+-" << mpa(v["standard_error"]["sigma_xx"]) << " / " << mpa(v["standard_error"]["sigma_yy"]) << ", fit n = " << v["fit_count"]
+           << ") |";
+      else
+        md << " (n = " << v["count"] << ", +-" << mpa(v["scatter"]["sigma_xx"]) << ") |";
     }
     md << "\n";
   }
@@ -416,6 +485,14 @@ std::string report_markdown(const json& r) {
         for (const char* c : {"sigma_xx", "sigma_yy", "von_mises"}) md << " | " << mpa(ours[c]) << " | " << mpa(fv[c]) << " | " << mpa(dv[c]);
         md << " |\n";
       }
+    if (f.contains("worst") && !f["worst"].empty()) {
+      md << "\nLargest |diff| of sigma_xx and sigma_yy over the probes, against the FEM's largest |sigma_xx|, |sigma_yy| over "
+            "the probes at that point (B and C: at A):\n\n| point | largest diff | at | FEM scale | ratio |\n|---|---|---|---|---|\n";
+      for (const auto& [p, w] : f["worst"].items())
+        md << "| " << p << " | " << mpa(w["largest_diff"]) << " | " << w["at"].get<std::string>() << " | " << mpa(w["fem_scale"]) << " ("
+           << w["scale_from"].get<std::string>() << ") | "
+           << (w["ratio"].is_number() ? num(100 * w["ratio"].get<double>(), 3) + " %" : std::string("-")) << " |\n";
+    }
   }
   if (!r["notes"].empty()) {
     md << "\n## Notes\n\n";

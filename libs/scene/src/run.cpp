@@ -2,6 +2,7 @@
 // Progress goes to stderr through log_info (time, increment, residual, ETA).
 #include "tbc/scene/run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <cmath>
@@ -22,6 +23,7 @@
 #include "tbc/materials/material_file.hpp"
 #include "tbc/io/packing_io.hpp"
 #include "tbc/lattice/stress.hpp"
+#include "tbc/lattice/stress_recovery.hpp"
 #include "tbc/solver/calibration.hpp"
 #include "tbc/solver/explicit.hpp"
 #include "tbc/solver/implicit.hpp"
@@ -80,18 +82,20 @@ std::map<std::string, std::vector<double>> frame_fields(const std::vector<double
           {"syy", s.yy},         {"sxy", s.xy},         {"von_mises", std::move(vm)}};
 }
 
-/// Probe series, written after the last frame. Each probe averages the particles of its layer
-/// (scene key `layer`, default the layer of the particle nearest to the point) whose reference
-/// centres lie within its radius: the candidates within the radius are found once, and at each
-/// output those carrying the layer in the current labels (TGO growth relabels TC particles) are
-/// averaged. Series: the means of ux, uy, sxx, syy, sxy (and szz in plane strain); von_mises of
-/// the mean stress; count; scatter_<f> = standard deviation (over count) of those stresses and of
-/// the particles' von Mises.
+/// Probe series, written after the last frame. A probe's stress components are the values
+/// recovered at its point (tbc/lattice/stress_recovery.hpp: a quadratic least-squares fit over the
+/// particles of its layer within fit_radius (probe_fit_radius()), symmetry lines mirrored,
+/// particles bonded across an interface left out), with their standard errors se_<c>; von_mises is
+/// that of the recovered stress. Beside them the disc mean of the particles of the probe's layer
+/// within its radius (mean_<c>, count, and scatter_<c> their standard deviation over count), as
+/// earlier files hold it under <c>. The layer follows each output's labels (TGO growth relabels TC
+/// particles): the candidates are found once, the fit is rebuilt when the labels change.
 /// An empty set writes count 0 and zeros (docs/formats.md: a reader checks count; no NaN).
 class ProbeRecorder {
  public:
   ProbeRecorder(const Scene& scene, const Lattice& lat, std::vector<std::int32_t> ids, bool with_temperature)
-      : scene_(scene), ids_(std::move(ids)), series_(ids_.size()), with_temperature_(with_temperature) {
+      : scene_(scene), lat_(lat), lines_(symmetry_lines(lat)), ids_(std::move(ids)), series_(ids_.size()),
+        fits_(ids_.size()), fit_labels_(ids_.size()), with_temperature_(with_temperature) {
     for (std::size_t q = 0; q < ids_.size(); ++q) {
       const Probe& pr = scene.probes[q];
       layers_.push_back(pr.layer ? pr.layer : lat.layer[std::size_t(ids_[q])]);
@@ -124,19 +128,39 @@ class ProbeRecorder {
         return std::pair<double, double>{m, std::sqrt(s2 / n)};
       };
       for (const char* name : {"ux", "uy"}) out[name].push_back(mean_std(fields.at(name)).first);
-      double m[4] = {0, 0, 0, 0};
-      int i = 0;
       const bool zz = fields.count("szz") > 0;  // plane strain: sigma_zz too, and 3D von Mises
       for (const char* name : {"sxx", "syy", "sxy", "szz"}) {
-        if (i == 3 && !zz) break;
+        if (!fields.count(name)) continue;
         const auto [mean, sd] = mean_std(fields.at(name));
-        out[name].push_back(mean);
+        out[std::string("mean_") + name].push_back(mean);
         out[std::string("scatter_") + name].push_back(sd);
-        m[i++] = mean;
       }
-      out["von_mises"].push_back(set.empty() ? 0.0 : zz ? von_mises_3d(m[0], m[1], m[3], m[2]) : von_mises(m[0], m[1], m[2]));
       out["scatter_von_mises"].push_back(mean_std(fields.at("von_mises")).second);
+      const PointRecovery& fit = recovery(q, layer);
+      out["fit_count"].push_back(double(fit.particles()));
+      double c[4] = {0, 0, 0, 0};
+      int i = 0;
+      for (const char* name : {"sxx", "syy", "sxy", "szz"}) {
+        if (i == 3 && !zz) break;
+        const RecoveredValue v = fit.evaluate(fields.at(name), i == 2);  // sigma_xy: odd across a symmetry line
+        out[name].push_back(v.value);
+        out[std::string("se_") + name].push_back(v.standard_error);
+        c[i++] = v.value;
+      }
+      out["von_mises"].push_back(fit.particles() == 0 ? 0.0 : zz ? von_mises_3d(c[0], c[1], c[3], c[2]) : von_mises(c[0], c[1], c[2]));
     }
+  }
+  /// The recovery of probe q over the particles of its layer in `layer` (rebuilt when the labels change).
+  const PointRecovery& recovery(std::size_t q, const std::vector<std::uint8_t>& layer) {
+    const Probe& pr = scene_.probes[q];
+    const double R = probe_fit_radius(pr, lat_.mean_radius);
+    if (!fits_[q] || fit_labels_[q] != layer) {
+      if (interface_labels_ != layer) interface_ = interface_particles(lat_, layer), interface_labels_ = layer;
+      fits_[q] = std::make_unique<PointRecovery>(pr.x, pr.y, R, pr.fit, layers_[q], lat_.x0, lat_.y0, lat_.radius, layer,
+                                                 lines_, lat_.mean_radius, pr.fit_interface ? std::vector<char>{} : interface_);
+      fit_labels_[q] = layer;
+    }
+    return *fits_[q];
   }
   /// Checkpoint: the series so far, under "probe/<name>/<series>".
   void save(Archive& a) const {
@@ -158,6 +182,8 @@ class ProbeRecorder {
       const Probe& pr = scene_.probes[q];
       ProbeSeries ps{pr.name, std::int64_t(ids_[q]), pr.x, pr.y, std::move(series_[q])};
       ps.radius = pr.radius;
+      ps.fit_radius = probe_fit_radius(pr, lat_.mean_radius);
+      ps.fit = recovery_fit_name(fits_[q] ? fits_[q]->degree() : pr.fit);
       ps.layer = layers_[q];
       out.write_probe(ps);
     }
@@ -165,8 +191,14 @@ class ProbeRecorder {
 
  private:
   const Scene& scene_;
+  const Lattice& lat_;
+  std::vector<SymmetryLine> lines_;
   std::vector<std::int32_t> ids_;
   std::vector<std::map<std::string, std::vector<double>>> series_;
+  std::vector<std::unique_ptr<PointRecovery>> fits_;
+  std::vector<std::vector<std::uint8_t>> fit_labels_;
+  std::vector<char> interface_;                 ///< interface_particles() of interface_labels_
+  std::vector<std::uint8_t> interface_labels_;
   std::vector<std::uint8_t> layers_;
   std::vector<std::vector<std::size_t>> candidates_;
   bool with_temperature_ = false;

@@ -313,7 +313,7 @@ Scene read_scene(const std::filesystem::path& path) {
       const toml::table* t = e.as_table();
       if (!t) c.fail(e, "[[probe]]", "expected a table");
       const std::string p = "[[probe]] ";
-      c.check_keys(*t, p, {"name", "x", "y", "radius", "layer"});
+      c.check_keys(*t, p, {"name", "x", "y", "radius", "layer", "fit", "fit_radius", "fit_interface"});
       if (!t->contains("name") || !t->contains("x") || !t->contains("y")) c.fail(e, "[[probe]]", "needs name, x, y");
       Probe pr{c.string(*t, p, "name"), c.number(*t, p, "x", false), c.number(*t, p, "y", false)};
       if (pr.name.empty() || pr.name.find('/') != std::string::npos)
@@ -322,6 +322,16 @@ Scene read_scene(const std::filesystem::path& path) {
         if (q.name == pr.name) c.fail(*t->get("name"), p + "name", "\"" + pr.name + "\": a probe of this name is already defined");
       if (t->contains("radius")) pr.radius = c.number(*t, p, "radius", true);
       if (t->contains("layer")) pr.layer = probe_layer(c, *t->get("layer"), c.string(*t, p, "layer"));
+      if (t->contains("fit")) {
+        const std::string f = c.string(*t, p, "fit");
+        try {
+          pr.fit = recovery_fit_from_name(f);
+        } catch (const InputError&) {
+          c.fail(*t->get("fit"), p + "fit", "\"" + f + "\" is not one of mean, linear, quadratic");
+        }
+      }
+      if (t->contains("fit_radius")) pr.fit_radius = c.number(*t, p, "fit_radius", true);
+      if (t->contains("fit_interface")) pr.fit_interface = c.boolean(*t, p, "fit_interface");
       s.probes.push_back(pr);
     }
   }

@@ -11,7 +11,9 @@
 #include "tbc/core/log.hpp"
 #include "tbc/io/results_io.hpp"
 #include "tbc/lattice/stress.hpp"
+#include "tbc/lattice/stress_recovery.hpp"
 #include "tbc/scene/run.hpp"
+#include "tbc/scene/scene.hpp"
 
 namespace fs = std::filesystem;
 
@@ -78,11 +80,14 @@ TEST(SceneProbes, MeanCountAndScatterMatchAHandComputation) {
   tbc::run_scene(tbc::read_scene(dir / "scene.toml"), dir / "results.h5");
   const tbc::ResultsFile r(dir / "results.h5");
   const auto& p = r.particles();
+  double mean_radius = 0;
+  for (double rad : p.radius) mean_radius += rad / double(p.size());
   const auto m = r.read_probe("M");
   EXPECT_DOUBLE_EQ(m.radius, R);
   EXPECT_EQ(m.layer, p.layer[std::size_t(m.particle)]);  // the nearest particle's layer
   for (const char* s : {"time", "count", "ux", "uy", "sxx", "syy", "sxy", "von_mises", "scatter_sxx", "scatter_syy",
-                        "scatter_sxy", "scatter_von_mises"})
+                        "scatter_sxy", "scatter_von_mises", "mean_sxx", "mean_syy", "mean_sxy", "se_sxx", "se_syy", "se_sxy",
+                        "fit_count"})
     ASSERT_TRUE(m.series.count(s)) << s;
   for (std::size_t k = 0; k < r.frames(); ++k) {
     const auto f = r.read_frame(k, {"ux", "sxx", "syy", "sxy", "von_mises"});
@@ -106,15 +111,34 @@ TEST(SceneProbes, MeanCountAndScatterMatchAHandComputation) {
     const double scale = std::abs(mx);
     ASSERT_GT(scale, 0);
     EXPECT_EQ(m.series.at("count")[k], double(n));
-    EXPECT_NEAR(m.series.at("sxx")[k], mx, 1e-12 * scale);
-    EXPECT_NEAR(m.series.at("syy")[k], my, 1e-12 * scale);
-    EXPECT_NEAR(m.series.at("sxy")[k], mxy, 1e-12 * scale);
+    EXPECT_NEAR(m.series.at("mean_sxx")[k], mx, 1e-12 * scale);
+    EXPECT_NEAR(m.series.at("mean_syy")[k], my, 1e-12 * scale);
+    EXPECT_NEAR(m.series.at("mean_sxy")[k], mxy, 1e-12 * scale);
     EXPECT_NEAR(m.series.at("ux")[k], su / double(n), 1e-12 * std::abs(su / double(n)));
     EXPECT_NEAR(m.series.at("scatter_sxx")[k], std::sqrt(v / double(n)), 1e-9 * scale);
     EXPECT_NEAR(m.series.at("scatter_von_mises")[k], std::sqrt(vv / double(n)), 1e-9 * scale);
-    EXPECT_NEAR(m.series.at("von_mises")[k], tbc::von_mises(mx, my, mxy), 1e-12 * scale);  // of the mean stress
-    // Uniaxial tension of 1e6 Pa x load factor: the mean over many particles is near it.
-    EXPECT_NEAR(mx, 1e6 * r.frame_info(k).load_factor, 0.25e6 * r.frame_info(k).load_factor);
+    // The stress series are the recovered values: the default quadratic fit over the default
+    // radius, computed here by hand from the frame (no symmetry line: the case's edges are
+    // symmetry conditions, not mirror images; one layer: no interface particle).
+    tbc::Probe spec;
+    spec.radius = R;
+    const tbc::PointRecovery fit(x0, y0, tbc::probe_fit_radius(spec, mean_radius), tbc::kDefaultProbeFit, std::uint8_t(m.layer), p.x, p.y,
+                                 p.radius, layer, {}, mean_radius);
+    const auto fx = fit.evaluate(f.field("sxx"), false), fy = fit.evaluate(f.field("syy"), false),
+               fxy = fit.evaluate(f.field("sxy"), true);
+    EXPECT_EQ(m.series.at("fit_count")[k], double(fit.particles()));
+    EXPECT_NEAR(m.series.at("sxx")[k], fx.value, 1e-9 * scale);
+    EXPECT_NEAR(m.series.at("syy")[k], fy.value, 1e-9 * scale);
+    EXPECT_NEAR(m.series.at("sxy")[k], fxy.value, 1e-9 * scale);
+    EXPECT_NEAR(m.series.at("se_sxx")[k], fx.standard_error, 1e-9 * scale);
+    EXPECT_NEAR(m.series.at("von_mises")[k], tbc::von_mises(fx.value, fy.value, fxy.value), 1e-9 * scale);  // of the recovered stress
+    // Uniaxial tension of 1e6 Pa x load factor: the mean over many particles is near it, and the
+    // recovered value within four of its standard errors (a uniform field: no bias to fit).
+    const double s0 = 1e6 * r.frame_info(k).load_factor;
+    EXPECT_NEAR(mx, s0, 0.25 * s0);
+    EXPECT_GT(fx.standard_error, 0.0);
+    EXPECT_NEAR(fx.value, s0, 4 * fx.standard_error);
+    EXPECT_NEAR(fxy.value, 0.0, 4 * fxy.standard_error);
   }
   // No TC particle anywhere: count 0 and zeros (never NaN).
   const auto e = r.read_probe("EMPTY");

@@ -54,12 +54,16 @@ struct Frame {
   bool has(const std::string& name) const { return fields.count(name) > 0; }
 };
 
-/// A probe's time series (one value per frame). Averaged probes (radius > 0): each value series
-/// is the mean over the particles of the probe's layer (the frame's labels) whose reference
-/// centres lie within `radius` of (x, y); "count" holds how many at each frame and
-/// "scatter_<series>" their standard deviation (divided by count). Where count = 0 the means and
-/// scatters are written as 0 and mean nothing: a reader must check count. radius = 0: a file of
-/// the first simulate versions, the series of the single nearest particle.
+/// A probe's time series (one value per frame). Recovered probes (fit_radius > 0): the stress
+/// series sxx, syy, sxy (szz) are the values recovered at (x, y) by `fit` over the particles of the
+/// probe's layer within fit_radius (tbc/lattice/stress_recovery.hpp), "se_<c>" their standard
+/// errors, "fit_count" the particles fitted, von_mises that of the recovered stress; "mean_<c>"
+/// the disc mean below. Averaged probes (radius > 0): the mean over the particles of the probe's
+/// layer (the frame's labels) whose reference centres lie within `radius` of (x, y) (files
+/// without a fit hold it as the stress series themselves; ux, uy always); "count" holds how many
+/// at each frame and "scatter_<series>" their standard deviation (divided by count). Where count
+/// (fit_count) = 0 the values are written as 0 and mean nothing: a reader must check it. radius
+/// = 0: a file of the first simulate versions, the series of the single nearest particle.
 struct ProbeSeries {
   std::string name;
   std::int64_t particle = -1;  ///< nearest particle id
@@ -67,6 +71,10 @@ struct ProbeSeries {
   std::map<std::string, std::vector<double>> series;  ///< "time" [s], "ux", ..., "von_mises", "count", "scatter_sxx", ...
   double radius = 0;           ///< averaging radius [m]; 0: nearest particle only
   std::int64_t layer = 0;      ///< layer label averaged (1 BC, 2 TGO, 3 TC); 0: not recorded
+  /// The recovery of the stress series (mean | linear | quadratic) and its radius [m]; 0 and
+  /// empty: a file whose stress series are the disc means.
+  double fit_radius = 0;
+  std::string fit;
 };
 
 /// An open, validated results file. Cheap to construct (reads the particles and frame

@@ -3,6 +3,7 @@
 // mean ...?" naming the closest valid key. Paths in the file are relative to the scene file.
 // SI units throughout.
 #pragma once
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -11,6 +12,7 @@
 
 #include "tbc/lattice/lattice.hpp"
 #include "tbc/lattice/stress.hpp"
+#include "tbc/lattice/stress_recovery.hpp"
 #include "tbc/solver/boundary.hpp"
 
 namespace tbc {
@@ -41,16 +43,33 @@ struct TemperatureSpec {
 
 /// Default averaging radius of a probe [m] (0.25 um: about 20 discs of the 45,000-disc cell).
 inline constexpr double kDefaultProbeRadius = 2.5e-7;
+/// Default recovery of a probe's value (docs/accuracy.md, "Probe values"): a quadratic fit over
+/// kDefaultFitRadii probe radii (0.75 um by default), and at least kMinFitDiscRadii mean disc
+/// radii, so that a coarse packing still gives the fit about 50 particles (8^2 phi).
+inline constexpr RecoveryFit kDefaultProbeFit = RecoveryFit::kQuadratic;
+inline constexpr double kDefaultFitRadii = 3.0;
+inline constexpr double kMinFitDiscRadii = 8.0;
 
-/// A probe point. Its series in the results file are the means over the particles of its layer
-/// (in each frame's labels: TGO growth turns TC into TGO) whose reference centres lie within
-/// `radius` of (x, y), with their count and standard deviation ("scatter"); docs/formats.md.
+/// A probe point. Its stress series in the results file are the values recovered at (x, y) from
+/// the particles of its layer (in each frame's labels: TGO growth turns TC into TGO) with their
+/// standard errors; beside them the mean over the particles within `radius` of (x, y), with their
+/// count and standard deviation ("scatter"); docs/formats.md.
 struct Probe {
   std::string name;
   double x = 0, y = 0;                 ///< [m]
   double radius = kDefaultProbeRadius; ///< averaging radius [m], > 0
   std::uint8_t layer = 0;              ///< 1 BC, 2 TGO, 3 TC; 0: the layer of the particle nearest to (x, y)
+  /// The recovered value at the point (tbc/lattice/stress_recovery.hpp): the fit's polynomial and
+  /// radius [m]; fit_radius 0: probe_fit_radius()'s default.
+  RecoveryFit fit = kDefaultProbeFit;
+  double fit_radius = 0;
+  bool fit_interface = false;  ///< keep the particles bonded across an interface in the fit
 };
+
+/// The fit radius [m] of probe p on a packing of mean disc radius r_mean [m].
+inline double probe_fit_radius(const Probe& p, double r_mean) {
+  return p.fit_radius > 0 ? p.fit_radius : std::max(kDefaultFitRadii * p.radius, kMinFitDiscRadii * r_mean);
+}
 
 /// [checkpoint]: how often `simulate` writes its restart file (docs/formats.md, "Checkpoint
 /// file"); a checkpoint is due after an accepted increment once either count is reached.
