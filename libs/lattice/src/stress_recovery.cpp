@@ -119,8 +119,10 @@ PointRecovery::PointRecovery(double px, double py, double radius, RecoveryFit fi
     Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(A);
     qr.setThreshold(1e-8);
     if ((qr.rank() == Eigen::Index(terms_) && K >= 2 * terms_) || fit_ == RecoveryFit::kMean) {
-      // coefficients = pinv(A) diag(sw) data
-      const Eigen::MatrixXd P = qr.solve(Eigen::MatrixXd(sw.asDiagonal()));
+      // coefficients = (A^T A)^-1 A^T diag(sw) data: a terms x K matrix (never K x K; the
+      // basis is scaled by the radius and the rank checked, so the normal equations are sound)
+      const Eigen::MatrixXd At = A.transpose() * sw.asDiagonal();
+      const Eigen::MatrixXd P = (A.transpose() * A).ldlt().solve(At);
       projection_.resize(terms_ * K);
       for (std::size_t t = 0; t < terms_; ++t)
         for (std::size_t k = 0; k < K; ++k) projection_[t * K + k] = P(Eigen::Index(t), Eigen::Index(k));
