@@ -209,9 +209,12 @@ LinePlot probe_plot(const ResultsFile& res, const std::vector<std::string>& prob
       throw IoError(res.path().string() + ": probe '" + n + "' has no series '" + fld + "' (series: " + have + ")");
     }
     Series s{n, {}, {}};
-    // Averaged probes: frames where no particle of the probe's layer was within its radius
-    // (count 0) carry no value and are left out of the line.
-    const std::vector<double>* count = p.series.count("count") ? &p.series.at("count") : nullptr;
+    // Frames where no particle of the probe's layer was in its fit (fit_count 0; files without a
+    // fit: its disc, count 0) carry no value and are left out of the line. The disc-mean series
+    // (mean_<c>) go with the disc's count.
+    const bool disc = fld.rfind("mean_", 0) == 0 || fld == "ux" || fld == "uy" || fld.rfind("scatter_", 0) == 0;
+    const char* support = !disc && p.series.count("fit_count") ? "fit_count" : "count";
+    const std::vector<double>* count = p.series.count(support) ? &p.series.at(support) : nullptr;
     for (std::size_t k = 0; k < it->second.size(); ++k)
       if (!count || (*count)[k] > 0) s.x.push_back(p.series.at("time")[k]), s.y.push_back(it->second[k] * scale);
     pl.series.push_back(std::move(s));
