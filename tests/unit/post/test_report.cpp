@@ -3,6 +3,7 @@
 // labels), null with a note where a probe's set is empty, stage times, FEM differences.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "post_test_util.hpp"
@@ -141,6 +142,72 @@ TEST(Report, ProbesLayersStagesAndFem) {
     EXPECT_NE(md.find(s), std::string::npos) << s << "\n" << md;
   std::ifstream jin(jp);
   EXPECT_EQ(json::parse(jin)["probes"]["P1"]["A"]["count"], 3);
+}
+
+TEST(Report, FemWorstDifferencePerPointAgainstTheFemScale) {
+  // P1 reads sigma_xx = -2 (k + 1) MPa at frame k (A: -4, B: -6, D: -10 MPa). FEM: A -3 / 1 MPa, B
+  // -0.1 MPa (relaxed), D -12 / 20 MPa. The largest |diff| over sigma_xx, sigma_yy against the FEM's
+  // largest |value| at the point; B is judged against A's scale, not its own near-zero one.
+  const tbc::ResultsFile r(tiny_cycle());
+  tbc::post::ReportOptions o;
+  json fem = {{"format", "tbc-fem-probes"}, {"model", {{"element_size", 5e-7}, {"creep", true}, {"tgo_growth", false}}},
+              {"probes", {{"P1", {{"A", {{"sigma_xx", -3e6}, {"sigma_yy", 1e6}, {"sigma_xy", 0.0}, {"von_mises", 3e6}}},
+                                  {"B", {{"sigma_xx", -0.1e6}, {"sigma_yy", 0.0}, {"sigma_xy", 0.0}, {"von_mises", 0.1e6}}},
+                                  {"D", {{"sigma_xx", -12e6}, {"sigma_yy", 20e6}, {"sigma_xy", 0.0}, {"von_mises", 30e6}}}}}}}};
+  o.fem_probes = write_json("fem_worst.json", fem);
+  const json w = tbc::post::report_json(r, o)["fem"]["worst"];
+  EXPECT_DOUBLE_EQ(w["A"]["largest_diff"].get<double>(), 1e6);  // sxx -4 vs -3 and syy 0 vs 1: both 1
+  EXPECT_DOUBLE_EQ(w["A"]["fem_scale"].get<double>(), 3e6);
+  EXPECT_NEAR(w["A"]["ratio"].get<double>(), 1.0 / 3.0, 1e-12);
+  EXPECT_DOUBLE_EQ(w["B"]["largest_diff"].get<double>(), 5.9e6);
+  EXPECT_EQ(w["B"]["scale_from"], "A");
+  EXPECT_NEAR(w["B"]["ratio"].get<double>(), 5.9 / 3.0, 1e-12);
+  EXPECT_EQ(w["D"]["at"], "P1 sigma_yy");  // syy 0 vs 20
+  EXPECT_DOUBLE_EQ(w["D"]["fem_scale"].get<double>(), 20e6);
+  EXPECT_NEAR(w["D"]["ratio"].get<double>(), 1.0, 1e-12);
+  EXPECT_FALSE(w.contains("C"));  // no FEM value at C
+}
+
+TEST(Report, RecoveredProbeValuesWithStandardErrorsAndTheDiscMean) {
+  // A probe whose series are recovered values (fit_count, se_<c>) with the disc means beside
+  // (mean_<c>): the report's values are the recovered ones, with their standard errors; the disc
+  // mean and its von Mises beside; a frame without fitted particles is null even where the disc
+  // has particles.
+  const auto path = scratch("report_recovered.h5");
+  const tbc::ResultsParticles p = grid_particles(4, 3);
+  tbc::ResultsWriter w(path, p, 1.0, {{"solver", "implicit"}});
+  tbc::ProbeSeries q{"P2", 1, 1e-6, 0.5e-6, {}};
+  q.radius = 2.5e-7, q.layer = 1, q.fit_radius = 7.5e-7, q.fit = "quadratic";
+  for (std::size_t k = 0; k < kTimes.size(); ++k) {
+    std::map<std::string, std::vector<double>> f;
+    for (const char* name : {"ux", "uy", "theta", "sxx", "syy", "sxy", "von_mises"}) f[name].assign(p.size(), 0.0);
+    w.write_frame({kTimes[k], 0.0, 1100.0}, f);
+    q.series["time"].push_back(kTimes[k]);
+    q.series["count"].push_back(3);
+    q.series["fit_count"].push_back(k == 4 ? 0 : 40);
+    for (const char* name : {"ux", "uy"}) q.series[name].push_back(0.0);
+    q.series["sxx"].push_back(-5e6), q.series["syy"].push_back(3e6), q.series["sxy"].push_back(0.0);
+    q.series["se_sxx"].push_back(0.4e6), q.series["se_syy"].push_back(0.3e6), q.series["se_sxy"].push_back(0.1e6);
+    q.series["mean_sxx"].push_back(-6e6), q.series["mean_syy"].push_back(2e6), q.series["mean_sxy"].push_back(0.0);
+    for (const char* name : {"sxx", "syy", "sxy", "von_mises"}) q.series[std::string("scatter_") + name].push_back(1e6);
+    q.series["von_mises"].push_back(7e6);
+  }
+  w.write_probe(q);
+  w.commit();
+  const tbc::ResultsFile r(path);
+  tbc::post::ReportOptions o;
+  const json j = tbc::post::report_json(r, o);
+  const json& a = j["probes"]["P2"]["A"];
+  EXPECT_DOUBLE_EQ(a["sigma_xx"].get<double>(), -5e6);
+  EXPECT_DOUBLE_EQ(a["standard_error"]["sigma_xx"].get<double>(), 0.4e6);
+  EXPECT_DOUBLE_EQ(a["disc_mean"]["sigma_xx"].get<double>(), -6e6);
+  EXPECT_NEAR(a["disc_mean"]["von_mises"].get<double>(), std::sqrt(36.0 + 12.0 + 4.0) * 1e6, 1e-6);  // of (-6, 2, 0) MPa
+  EXPECT_EQ(a["fit_count"], 40);
+  EXPECT_EQ(j["probes"]["P2"]["fit"], "quadratic");
+  EXPECT_DOUBLE_EQ(j["probes"]["P2"]["fit_radius"].get<double>(), 7.5e-7);
+  const json& d = j["probes"]["P2"]["D"];
+  EXPECT_TRUE(d["sigma_xx"].is_null());
+  EXPECT_NE(d["note"].get<std::string>().find("within 0.75 um"), std::string::npos) << d["note"];
 }
 
 TEST(Report, PointOutsideTheRunIsAnError) {
