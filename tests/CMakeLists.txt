@@ -19,9 +19,9 @@ foreach(dir ${unit_dirs})
 endforeach()
 
 # Bad-input cases: each line of tests/cli/<tool>.cases is
-#   name | expected message substring | arguments (run from a scratch directory)
-# The case passes when the tool exits non-zero, prints the substring on stderr and leaves no
-# file in the scratch directory besides the inputs it was given.
+#   name | expected message substring | arguments [| setup shell command]   (run from a scratch directory)
+# The case passes when the tool exits non-zero, prints the substring on stderr, leaves nothing in
+# the scratch directory besides the inputs it was given and leaves those byte-identical.
 file(GLOB case_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cases)
 foreach(case_file ${case_files})
   get_filename_component(tool ${case_file} NAME_WE)
@@ -32,16 +32,17 @@ foreach(case_file ${case_files})
     if(line MATCHES "^#" OR line STREQUAL "")
       continue()
     endif()
-    if(NOT line MATCHES "^([^|]*)\\|([^|]*)\\|(.*)$")
+    if(NOT line MATCHES "^([^|]*)\\|([^|]*)\\|([^|]*)(\\|(.*))?$")
       message(FATAL_ERROR "${case_file}: bad case line: ${line}")
     endif()
     string(STRIP "${CMAKE_MATCH_1}" name)
     string(STRIP "${CMAKE_MATCH_2}" expected)
     string(STRIP "${CMAKE_MATCH_3}" args)
+    string(STRIP "${CMAKE_MATCH_5}" setup)
     # (run_case.sh turns <semicolon> back into ';': CTest would split the argument on it.)
     add_test(NAME cli.${tool}.${name}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_case.sh $<TARGET_FILE:${tool}>
-                     ${CMAKE_CURRENT_SOURCE_DIR}/cli/inputs "${expected}" "${args}")
+                     ${CMAKE_CURRENT_SOURCE_DIR}/cli/inputs "${expected}" "${args}" "${setup}")
     set_tests_properties(cli.${tool}.${name} PROPERTIES LABELS cli)
   endforeach()
 endforeach()

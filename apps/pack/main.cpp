@@ -22,6 +22,7 @@
 #include "tbc/core/atomic_file.hpp"
 #include "tbc/core/errors.hpp"
 #include "tbc/core/log.hpp"
+#include "tbc/core/output_guard.hpp"
 #include "tbc/core/summary.hpp"
 #include "tbc/core/version.hpp"
 #include "tbc/image/label_mask.hpp"
@@ -158,9 +159,19 @@ int pack_main(int argc, char** argv) {
   if (app.count("--particles") && a.particles <= 0) throw tbc::InputError("--particles " + std::to_string(a.particles) + ": expected a positive count");
   if (app.count("--mean-radius") && !(a.mean_radius > 0)) throw tbc::InputError("--mean-radius: expected a positive length in metres");
 
-  tbc::check_output_path(a.output, "-o");
-  if (!a.vtp.empty()) tbc::check_output_path(a.vtp, "--vtp");
-  if (!a.summary.empty()) tbc::check_output_path(a.summary, "--summary");
+  // Every input and output known before the packing starts: collisions and unwritable folders
+  // are refused at once, and the three outputs are published together at the end.
+  tbc::OutputPlan plan;
+  plan.input(a.mask, "the mask (--mask)");
+  if (!a.mask.empty() && !a.pixel_size)
+    plan.input(std::filesystem::path(a.mask).replace_extension(".json"), "the metadata beside the mask (pixel size of --mask)");
+  plan.input(a.mask_meta, "the mask metadata (--mask-meta)");
+  if (!a.mask_meta.empty() && std::filesystem::exists(a.mask_meta))
+    plan.input(tbc::label_mask_path_from_metadata(a.mask_meta), "the mask the metadata names (" + a.mask_meta + ": mask)");
+  plan.output(a.output, "-o");
+  plan.output(a.vtp, "--vtp");
+  plan.output(a.summary, "--summary");
+  plan.check();
   tbc::Stopwatch clock;
   auto domain = make_domain(a, app);
   tbc::PackOptions opt;
@@ -191,6 +202,7 @@ int pack_main(int argc, char** argv) {
     << ", max overlap " << p.quality.max_overlap_ratio << " (" << seconds << " s) -> " << a.output;
   tbc::log_info(m.str());
   if (!a.summary.empty()) tbc::write_summary(a.summary, summary_of(p, seconds, tgo));
+  plan.commit();
   return tbc::kExitOk;
 }
 

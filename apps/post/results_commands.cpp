@@ -33,6 +33,7 @@
 #include "tbc/core/atomic_file.hpp"
 #include "tbc/core/errors.hpp"
 #include "tbc/core/log.hpp"
+#include "tbc/core/output_guard.hpp"
 #include "tbc/core/summary.hpp"
 #include "tbc/io/packing_io.hpp"
 #include "tbc/io/results_io.hpp"
@@ -183,7 +184,25 @@ bool ResultsCommands::selected() const {
 int ResultsCommands::run() const {
   const Args& a = *a_;
   check_output_path(a.output, "-o");  // before any work
+  require_regular_file(a.results, "the results file (RESULTS)");
   const ResultsFile res(a.results);
+  // What the subcommand reads and writes, checked before anything is written; the outputs
+  // (several for vtk and report) are published together at the end.
+  OutputPlan plan;
+  plan.input(a.results, "the results file (RESULTS)");
+  if (a.vtk->parsed()) plan.input(a.packing, "the packing (--packing)");
+  if (a.report->parsed()) {
+    plan.input(a.fem, "the FEM probes (--fem)");
+    plan.input(a.run_file, "the run description (--run)");
+    for (const auto& st : a.stages)
+      if (const auto eq = st.find('='); eq != std::string::npos) plan.input(st.substr(eq + 1), "the stage summary (--stage " + st + ")");
+  }
+  plan.output(a.output, "-o");
+  const std::string md = a.markdown.empty() ? std::filesystem::path(a.output).replace_extension(".md").string() : a.markdown;
+  if (a.report->parsed()) plan.output(md, a.markdown.empty() ? "the Markdown report (derived from -o)" : "--markdown");
+  if (a.vtk->parsed())
+    for (auto k : frame_list(res, a.frames)) plan.output(post::frame_vtp_path(a.output, k), "a frame file of the series (derived from -o)");
+  plan.check();
   if (a.vtk->parsed()) {
     std::optional<Packing> pk;
     if (!a.packing.empty()) pk = read_packing(a.packing);
@@ -286,7 +305,6 @@ int ResultsCommands::run() const {
       o.run = nlohmann::json::parse(text.str(), nullptr, false);
       if (o.run.is_discarded() || !o.run.is_object()) throw InputError("--run " + a.run_file + ": not a JSON object");
     }
-    const std::string md = a.markdown.empty() ? std::filesystem::path(a.output).replace_extension(".md").string() : a.markdown;
     check_output_path(md, "--markdown");
     post::write_report(a.output, md, post::report_json(res, o));
     log_info("report -> " + a.output + ", " + md);
@@ -327,6 +345,7 @@ int ResultsCommands::run() const {
     os << "halo R = " << ho.radius << " m, CoV(sxx) raw " << cov["sxx"]["raw"] << ", smoothed " << cov["sxx"]["smoothed"] << " -> " << a.output;
     log_info(os.str());
   }
+  plan.commit();
   return kExitOk;
 }
 

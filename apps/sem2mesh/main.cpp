@@ -24,6 +24,7 @@
 #include "tbc/core/atomic_file.hpp"
 #include "tbc/core/errors.hpp"
 #include "tbc/core/log.hpp"
+#include "tbc/core/output_guard.hpp"
 #include "tbc/image/pixel_size.hpp"
 #include "tbc/image/sem_accuracy.hpp"
 #include "tbc/image/sem_report.hpp"
@@ -83,6 +84,16 @@ int sem2mesh_main(int argc, char** argv) {
   const std::filesystem::path out(a.output);
   if (out.extension() != ".png") throw tbc::InputError("-o " + a.output + ": the label mask must be a .png file");
   tbc::check_output_path(out, "-o");
+  // The mask and the three files derived from its name are checked against the image and each
+  // other before the image is read, and published together once the JSON is written.
+  const auto paths = tbc::sem_output_paths(out);
+  tbc::OutputPlan plan;
+  plan.input(a.image, "the image sem2mesh reads (IMAGE)");
+  plan.output(paths.mask, "-o");
+  plan.output(paths.json, "the metadata JSON (derived from -o)");
+  plan.output(paths.interfaces, "the interface profiles (derived from -o)");
+  plan.output(paths.overlay, "the overlay (derived from -o)");
+  plan.check();
 
   tbc::Stopwatch clock;
   const tbc::SemImage img = tbc::read_sem_image(a.image, crop, orient);
@@ -103,11 +114,11 @@ int sem2mesh_main(int argc, char** argv) {
   opt.classes = a.classes;
   const tbc::Segmentation seg = tbc::segment_sem(img.grey, opt, a.image);
   const tbc::SemMetrics m = tbc::measure_segmentation(seg, *a.pixel_size);
-  const auto paths = tbc::sem_output_paths(out);
   nlohmann::json meta = tbc::sem_metadata(img, seg, m, *a.pixel_size, paths);
   meta["pixel_size_source"] = pixel_source;
   meta["seconds"] = clock.seconds();
   tbc::write_sem_outputs(paths, img, seg, meta);
+  plan.commit();
 
   std::ostringstream msg;
   msg << img.grey.cols << "x" << img.grey.rows << " px, Otsu levels";

@@ -27,6 +27,7 @@
 #include "tbc/core/atomic_file.hpp"
 #include "tbc/core/errors.hpp"
 #include "tbc/core/log.hpp"
+#include "tbc/core/output_guard.hpp"
 #include "tbc/core/stop_signal.hpp"
 #include "tbc/io/checkpoint_io.hpp"
 #include "tbc/core/summary.hpp"
@@ -70,11 +71,19 @@ int calibrate(const Args& a) {
 }
 
 int run_and_report(const Args& a, const tbc::Scene& scene, const tbc::RunOptions& run) {
+  // The results and the summary are published together, after the run; a collision or an
+  // unwritable folder is refused before it starts.
+  tbc::OutputPlan plan;
+  tbc::plan_run_paths(plan, scene, run);
+  plan.output(a.summary, "--summary");
+  plan.check();
+  tbc::check_run_outputs(run);
   nlohmann::json summary = tbc::run_scene(scene, run);
   summary["scene"] = scene.file.string();
   summary["results"] = run.results.string();
   summary["peak_rss_mb"] = tbc::peak_rss_mb();
   if (!a.summary.empty()) tbc::write_summary(a.summary, summary);
+  plan.commit();
   tbc::log_info("wrote " + run.results.string());
   return tbc::kExitOk;
 }
@@ -82,6 +91,7 @@ int run_and_report(const Args& a, const tbc::Scene& scene, const tbc::RunOptions
 /// --resume: the scene and the results path come from the checkpoint; given again they must match.
 int resume(const Args& a) {
   if (a.calibrate || !a.elastic_check.empty()) throw tbc::InputError("--resume continues a scene run; it takes no --calibrate or --elastic-check");
+  tbc::require_regular_file(a.resume, "--resume");
   const tbc::Archive ck = tbc::read_checkpoint(a.resume);
   const std::string scene_file = a.scene.empty() ? ck.text("run/scene_file") : a.scene;
   const std::string results = ck.text("run/results");
@@ -90,6 +100,7 @@ int resume(const Args& a) {
   if (!std::filesystem::exists(scene_file))
     throw tbc::InputError(a.resume + ": the scene " + scene_file + " it was written with does not exist (give the scene: simulate --resume CKPT SCENE.toml)");
   if (!a.summary.empty()) tbc::check_output_path(a.summary, "--summary");
+  tbc::require_regular_file(scene_file, "the scene");
   const tbc::Scene scene = tbc::read_scene(scene_file);
   tbc::RunOptions run;
   run.results = results;
@@ -135,19 +146,31 @@ int simulate_main(int argc, char** argv) {
     if (!a.scene.empty()) throw tbc::InputError("--calibrate takes no scene file");
     if (a.packings < 1) throw tbc::InputError("--packings: expected at least 1");
     if (a.particles < 100) throw tbc::InputError("--particles " + std::to_string(a.particles) + ": expected at least 100");
-    return calibrate(a);
+    tbc::OutputPlan plan;
+    plan.output(a.output, "-o");
+    plan.check();
+    calibrate(a);
+    plan.commit();
+    return tbc::kExitOk;
   }
   if (!a.elastic_check.empty()) {
     if (a.calibration.empty()) throw tbc::InputError("--elastic-check needs --calibration FILE.json");
+    tbc::OutputPlan plan;
+    plan.input(a.elastic_check, "the packing (--elastic-check)");
+    plan.input(a.calibration, "the calibration (--calibration)");
+    plan.output(a.output, "-o");
+    plan.check();
     tbc::ElasticCheckOptions o;
     o.E = a.E;
     o.nu = a.nu;
     const nlohmann::json j = tbc::elastic_check(tbc::read_packing(a.elastic_check), tbc::read_calibration(a.calibration), o);
     tbc::write_summary(a.output, j);
+    plan.commit();
     tbc::log_info(j.dump(2));
     return tbc::kExitOk;
   }
   if (a.scene.empty()) throw tbc::InputError("give a scene file: simulate SCENE.toml -o results.h5");
+  tbc::require_regular_file(a.scene, "the scene");  // a FIFO would block before any check
   const tbc::Scene scene = tbc::read_scene(a.scene);
   tbc::RunOptions run;
   run.results = a.output;

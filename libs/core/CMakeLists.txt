@@ -3,6 +3,7 @@ configure_file(src/version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/version.cpp @ONLY)
 add_library(tbc_core
   src/errors.cpp
   src/atomic_file.cpp
+  src/output_guard.cpp
   src/summary.cpp
   src/log.cpp
   src/packing.cpp

@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "tbc/core/errors.hpp"
+#include "tbc/core/output_guard.hpp"
 
 namespace tbc {
 namespace fs = std::filesystem;
@@ -47,6 +48,11 @@ AtomicOutput::~AtomicOutput() {
 void AtomicOutput::commit() {
   if (!fs::exists(temp_)) throw IoError(target_.string() + ": nothing was written");
   fsync_path(temp_);
+  // An output of the run's plan is renamed with the others, at the plan's commit.
+  if (OutputPlan::defer(target_, temp_)) {
+    committed_ = true;
+    return;
+  }
   std::error_code ec;
   fs::rename(temp_, target_, ec);
   if (ec) throw IoError(target_.string() + ": cannot rename temporary file: " + ec.message());

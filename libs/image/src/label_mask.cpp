@@ -90,7 +90,7 @@ LabelMask read_label_mask(const fs::path& path, std::optional<double> pixel_size
   return m;
 }
 
-LabelMask read_label_mask_from_metadata(const fs::path& json_path) {
+fs::path label_mask_path_from_metadata(const fs::path& json_path) {
   std::ifstream f(json_path);
   if (!f) throw IoError(json_path.string() + ": cannot open metadata file");
   nlohmann::json j;
@@ -105,6 +105,11 @@ LabelMask read_label_mask_from_metadata(const fs::path& json_path) {
     if (!j["mask"].is_string()) throw InputError(json_path.string() + ": field 'mask' must be a file name");
     mask = json_path.parent_path() / j["mask"].get<std::string>();
   }
+  return mask;
+}
+
+LabelMask read_label_mask_from_metadata(const fs::path& json_path) {
+  const fs::path mask = label_mask_path_from_metadata(json_path);
   return read_label_mask(mask, pixel_size_from_json(json_path));
 }
 

@@ -60,6 +60,17 @@ void write_checkpoint(const fs::path& path, const Archive& archive, const fs::pa
   fsync_folder(path);
 }
 
+bool is_checkpoint_file(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return false;
+  try {
+    const h5::File h = h5::File::open_read(path);
+    return h.has_attribute("/", "format") && h.read_string("/", "format") == kCheckpointFormat;
+  } catch (const std::exception&) {
+    return false;  // not HDF5 (a scene, a JSON) or unreadable: not ours
+  }
+}
+
 Archive read_checkpoint(const fs::path& path) {
   const h5::File h = h5::File::open_read(path);
   const std::string p = path.string();

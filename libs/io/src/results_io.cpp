@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "tbc/core/atomic_file.hpp"
+#include "tbc/core/output_guard.hpp"
 #include "tbc/core/errors.hpp"
 #include "tbc/core/log.hpp"
 #include "tbc/io/h5.hpp"
@@ -360,7 +361,42 @@ long spool_index(const std::filesystem::path& file) {
   return std::stol(n.substr(6, 6));
 }
 
+/// The temporary file of a frame write that was killed: "frame_NNNNNN.h5.tmp.PID.N".
+bool is_frame_temporary(const std::filesystem::path& file) {
+  const std::string n = file.filename().string();
+  return n.size() > 20 && spool_index(n.substr(0, 15)) >= 0 && n.compare(15, 5, ".tmp.") == 0;
+}
+
+/// Removes the frame files of a spool folder, then the folder if that left it empty.
+void remove_spool(const std::filesystem::path& folder) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(folder, ec)) return;
+  for (const auto& e : std::filesystem::directory_iterator(folder, ec))
+    if (e.is_regular_file(ec) && (spool_index(e.path()) >= 0 || is_frame_temporary(e.path()))) std::filesystem::remove(e.path(), ec);
+  std::filesystem::remove(folder, ec);  // only when empty
+}
+
 }  // namespace
+
+void ResultsWriter::check_spool(const std::filesystem::path& target) {
+  namespace fs = std::filesystem;
+  const fs::path folder = spool_folder(target);
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(folder, ec))) return;
+  if (!fs::is_directory(fs::symlink_status(folder, ec)))
+    throw InputError(folder.string() + ": the frame spool folder of " + target.string() +
+                     " exists and is not a folder; simulate replaces only its own spool: move it away or give -o another path");
+  std::vector<fs::path> foreign;
+  for (const auto& e : fs::directory_iterator(folder))
+    if (!e.is_regular_file() || e.is_symlink() || (spool_index(e.path()) < 0 && !is_frame_temporary(e.path())))
+      foreign.push_back(e.path());
+  if (foreign.empty()) return;
+  std::sort(foreign.begin(), foreign.end());
+  throw InputError(folder.string() + ": the frame spool folder of " + target.string() + " holds " +
+                   foreign.front().filename().string() +
+                   ", which is not a frame file of simulate (frame_NNNNNN.h5); simulate removes only its own frames: "
+                   "move the file away or give -o another path");
+}
 
 struct ResultsWriter::Impl {
   std::filesystem::path target;
@@ -400,6 +436,7 @@ ResultsWriter::ResultsWriter(const std::filesystem::path& target, const ResultsP
   impl_->particles = p;
   impl_->spool = spool_folder(target);
   check_output_path(target, "results");
+  check_spool(target);  // before anything in it is removed
   if (!spool.resume && fs::exists(impl_->spool))
     log_info("removing the frames of an earlier run left in " + impl_->spool.string());
   fs::create_directories(impl_->spool);
@@ -492,9 +529,8 @@ void ResultsWriter::commit() {
   impl_->file->close();
   impl_->out->commit();
   impl_->committed = true;
-  if (!impl_->spool.empty()) {
-    std::error_code ec;
-    std::filesystem::remove_all(impl_->spool, ec);
+  if (!impl_->spool.empty()) {  // once the results are published (with the run's other outputs)
+    OutputPlan::after_commit([folder = impl_->spool] { remove_spool(folder); });
   }
 }
 

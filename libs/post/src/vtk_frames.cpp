@@ -178,24 +178,26 @@ void write_pvd(const std::filesystem::path& path, const std::vector<PvdEntry>& e
   write_text_atomic(path, os.str());
 }
 
+std::filesystem::path frame_vtp_path(const std::filesystem::path& pvd, std::size_t k) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "_%04zu.vtp", k);
+  return pvd.parent_path() / (pvd.stem().string() + buf);
+}
+
 std::vector<std::filesystem::path> write_time_series(const std::filesystem::path& pvd, const ResultsFile& res,
                                                      const VtkOptions& opt, const std::vector<std::size_t>& frames) {
   std::vector<std::size_t> ks = frames;
   if (ks.empty())
     for (std::size_t k = 0; k < res.frames(); ++k) ks.push_back(k);
   for (auto k : ks) res.frame_info(k);  // every frame checked before anything is written
-  const auto dir = pvd.parent_path();
-  const std::string stem = pvd.stem().string();
   std::vector<PvdEntry> entries;
   std::vector<std::filesystem::path> written;
   try {
     for (auto k : ks) {
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "_%04zu.vtp", k);
-      const std::string name = stem + buf;
-      write_frame_vtp(dir / name, res, k, opt);
-      written.push_back(dir / name);
-      entries.push_back({res.frame_info(k).time, name});
+      const std::filesystem::path f = frame_vtp_path(pvd, k);
+      write_frame_vtp(f, res, k, opt);
+      written.push_back(f);
+      entries.push_back({res.frame_info(k).time, f.filename().string()});
     }
     write_pvd(pvd, entries);
   } catch (...) {  // a bad frame late in the run: leave no partial series behind

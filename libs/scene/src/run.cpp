@@ -10,6 +10,7 @@
 
 #include "tbc/core/archive.hpp"
 #include "tbc/core/atomic_file.hpp"
+#include "tbc/core/output_guard.hpp"
 #include "tbc/core/errors.hpp"
 #include "tbc/core/stop_signal.hpp"
 #include "tbc/core/log.hpp"
@@ -193,6 +194,13 @@ std::int64_t packing_fingerprint(const Lattice& lat) {
   return std::int64_t(h >> 1);
 }
 
+/// Removes the files at the two checkpoint paths that are checkpoints; anything else stays.
+void remove_checkpoints(const std::filesystem::path& latest, const std::filesystem::path& previous) {
+  std::error_code ec;
+  for (const auto& f : {latest, previous})
+    if (is_checkpoint_file(f)) std::filesystem::remove(f, ec);
+}
+
 /// When and where checkpoints are written, and what identifies the run in them.
 class Checkpointer {
  public:
@@ -201,6 +209,7 @@ class Checkpointer {
         previous_(previous_checkpoint_path(latest_)), fingerprint_(packing_fingerprint(lat)), route_(std::move(route)),
         particles_(lat.particles()), bonds_(lat.bonds.size()) {
     check_output_path(latest_, "checkpoint");
+    check_checkpoint_paths(latest_);
     if (run.resume) {
       check_identity(*run.resume);
     } else if (std::filesystem::exists(latest_) || std::filesystem::exists(previous_)) {
@@ -239,11 +248,11 @@ class Checkpointer {
     os << ": simulate --resume " << latest_.string();
     return os.str();
   }
-  /// After a complete run the checkpoints are of no further use.
-  void remove_files() const {
-    std::error_code ec;
-    std::filesystem::remove(latest_, ec);
-    std::filesystem::remove(previous_, ec);
+  /// Removes this run's checkpoints (check_checkpoint_paths made sure that they are checkpoints).
+  void remove_files() const { remove_checkpoints(latest_, previous_); }
+  /// After a complete run the checkpoints are of no further use, once the results are published.
+  void remove_files_after_commit() const {
+    OutputPlan::after_commit([l = latest_, p = previous_] { remove_checkpoints(l, p); });
   }
   const std::filesystem::path& path() const { return latest_; }
 
@@ -353,7 +362,7 @@ nlohmann::json run_scene_with_effects(const Scene& scene, const RunOptions& run,
   for (const auto& note : report.notes) log_info(note);
   probes.write(out);
   out.commit();
-  ckpt.remove_files();
+  ckpt.remove_files_after_commit();
   nlohmann::json j = summary_json(report);
   j["particles"] = n;
   j["bonds"] = lat.bonds.size();
@@ -365,6 +374,38 @@ nlohmann::json run_scene_with_effects(const Scene& scene, const RunOptions& run,
 }
 
 }  // namespace
+
+void check_checkpoint_paths(const std::filesystem::path& checkpoint) {
+  for (const auto& f : {checkpoint, previous_checkpoint_path(checkpoint)}) {
+    std::error_code ec;
+    if (std::filesystem::exists(std::filesystem::symlink_status(f, ec)) && !is_checkpoint_file(f))
+      throw InputError("checkpoint " + f.string() + ": the file there is not a checkpoint of simulate (root attribute format = \"" +
+                       std::string(kCheckpointFormat) + "\"); simulate replaces and removes only its own checkpoints: "
+                       "move the file away or give --checkpoint another path");
+  }
+}
+
+void plan_run_paths(OutputPlan& plan, const Scene& scene, const RunOptions& run) {
+  const std::string f = scene.file.string();
+  plan.input(scene.file, "the scene");
+  plan.input(scene.packing, "the packing the scene reads (" + f + ": packing)");
+  plan.input(scene.calibration, "the calibration the scene reads (" + f + ": calibration)");
+  plan.input(scene.material_tables, "the material tables the scene reads (" + f + ": material_tables)");
+  const std::filesystem::path ckpt = run.checkpoint.empty() ? default_checkpoint_path(run.results) : run.checkpoint;
+  const std::filesystem::path prev = previous_checkpoint_path(ckpt);
+  // The checkpoint a run resumes from is read, then replaced by the run's own next one.
+  if (run.resume && !same_file(run.resume->source, ckpt) && !same_file(run.resume->source, prev))
+    plan.input(run.resume->source, "the checkpoint resumed from (--resume)");
+  plan.output(run.results, "-o");
+  plan.output_folder(ResultsWriter::spool_folder(run.results), "the frame spool folder (derived from -o)");
+  plan.side_output(ckpt, run.checkpoint.empty() ? "the checkpoint (derived from -o)" : "--checkpoint");
+  plan.side_output(prev, "the previous checkpoint (derived from the checkpoint path)");
+}
+
+void check_run_outputs(const RunOptions& run) {
+  check_checkpoint_paths(run.checkpoint.empty() ? default_checkpoint_path(run.results) : run.checkpoint);
+  ResultsWriter::check_spool(run.results);
+}
 
 std::filesystem::path default_checkpoint_path(const std::filesystem::path& results) {
   std::filesystem::path p = results;
@@ -518,7 +559,7 @@ nlohmann::json run_scene(const Scene& scene, const RunOptions& run) {
   }
   probes.write(out);
   out.commit();
-  ckpt.remove_files();
+  ckpt.remove_files_after_commit();
   nlohmann::json j;
   j["particles"] = n;
   j["bonds"] = lat.bonds.size();

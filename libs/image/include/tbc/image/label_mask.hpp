@@ -25,6 +25,10 @@ struct LabelMask {
 /// not an image, empty, not one 8-bit channel, labels other than 0..3, no material, no pixel size.
 LabelMask read_label_mask(const std::filesystem::path& path, std::optional<double> pixel_size = std::nullopt);
 
+/// The mask a sem2mesh metadata JSON names ("mask", beside the JSON; default: the JSON's name
+/// with .png). InputError/IoError naming the JSON when it cannot be read.
+std::filesystem::path label_mask_path_from_metadata(const std::filesystem::path& json_path);
+
 /// Reads the "pixel_size" and "mask" entries of a sem2mesh metadata JSON, then the mask.
 LabelMask read_label_mask_from_metadata(const std::filesystem::path& json_path);
 

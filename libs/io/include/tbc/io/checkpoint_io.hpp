@@ -19,6 +19,10 @@ inline constexpr std::int64_t kCheckpointFormatVersion = 1;
 void write_checkpoint(const std::filesystem::path& path, const Archive& archive,
                       const std::filesystem::path& previous = {});
 
+/// True when `path` is a regular HDF5 file with the root attribute format = "tbc-checkpoint":
+/// the only files simulate replaces or removes at a checkpoint path.
+bool is_checkpoint_file(const std::filesystem::path& path);
+
 /// Reads a checkpoint; IoError naming the file when it is missing, not HDF5, not a checkpoint
 /// (format attribute), of another format version, or truncated. The archive's `source` is `path`.
 Archive read_checkpoint(const std::filesystem::path& path);

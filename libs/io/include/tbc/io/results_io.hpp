@@ -153,6 +153,9 @@ class ResultsWriter {
   ~ResultsWriter();
   /// The spool folder of a target: "<target>.frames".
   static std::filesystem::path spool_folder(const std::filesystem::path& target);
+  /// Refuses (InputError naming the folder and the first foreign entry) a spool folder of
+  /// `target` that holds anything besides simulate's own frame files: only those are removed.
+  static void check_spool(const std::filesystem::path& target);
   ResultsWriter(const ResultsWriter&) = delete;
   ResultsWriter& operator=(const ResultsWriter&) = delete;
 

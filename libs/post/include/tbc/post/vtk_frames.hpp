@@ -40,6 +40,9 @@ struct PvdEntry {
 /// Writes a ParaView collection (.pvd) atomically.
 void write_pvd(const std::filesystem::path& path, const std::vector<PvdEntry>& entries);
 
+/// The .vtp of frame k beside `pvd`: <stem>_<k>.vtp, k zero-padded to 4 digits.
+std::filesystem::path frame_vtp_path(const std::filesystem::path& pvd, std::size_t k);
+
 /// Writes the frames listed (all when empty) as <stem>_<k>.vtp beside `pvd` (stem = the pvd's
 /// name without extension, k zero-padded to 4 digits) and then the .pvd. Reads one frame at a
 /// time. Returns the .vtp paths written.

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tbc/core/archive.hpp"
+#include "tbc/core/output_guard.hpp"
 #include "tbc/scene/scene.hpp"
 
 namespace tbc {
@@ -32,6 +33,16 @@ nlohmann::json run_scene(const Scene& scene, const std::filesystem::path& result
 
 /// "<results stem>.checkpoint.h5" beside the results file; the previous one: "*.checkpoint.prev.h5".
 std::filesystem::path default_checkpoint_path(const std::filesystem::path& results);
+
+/// Lists in `plan` what a scene run reads (the scene and the files it names) and writes (results,
+/// spool folder, checkpoints; docs/refusals.md).
+void plan_run_paths(OutputPlan& plan, const Scene& scene, const RunOptions& run);
+/// Refuses at once (InputError) a checkpoint path or spool folder of the run that holds files
+/// that are not simulate's own; run_scene checks the same again before it removes anything.
+void check_run_outputs(const RunOptions& run);
+/// Refuses (InputError naming the file) a file at `checkpoint` or its previous-checkpoint path
+/// that is not a checkpoint: the only files a run replaces or removes there.
+void check_checkpoint_paths(const std::filesystem::path& checkpoint);
 std::filesystem::path previous_checkpoint_path(const std::filesystem::path& checkpoint);
 
 /// The lattice of a scene (materials resolved through the calibration when E and nu are given);
