@@ -30,6 +30,7 @@
 #include "tbc/core/atomic_file.hpp"
 #include "tbc/core/errors.hpp"
 #include "tbc/core/log.hpp"
+#include "tbc/core/output_guard.hpp"
 #include "tbc/core/summary.hpp"
 #include "tbc/core/version.hpp"
 #include "tbc/fem/deck_writer.hpp"
@@ -72,6 +73,10 @@ int run_fem_deck(const DeckArgs& a) {
   if (!(a.cetol > 0) || !(a.ramp_increment > 0) || !(a.dwell_increment > 0))
     throw tbc::InputError("--cetol, --ramp-increment and --dwell-increment must be > 0");
   tbc::check_output_path(a.output, "-o");
+  tbc::OutputPlan plan;
+  plan.input(a.materials, "the materials (--materials)");
+  plan.output(a.output, "-o");
+  plan.check();
   const auto probes = tbc::fem::parse_probes(a.probes, "--probes");  // flags first, then files
   const tbc::MaterialSet materials = tbc::read_material_set(a.materials);
   const tbc::fem::CellGeometry g = tbc::fem::reference_cell_geometry();
@@ -92,6 +97,7 @@ int run_fem_deck(const DeckArgs& a) {
   opt.description = "reference cell (conventions.md case 3), element size " + std::to_string(a.element_size * 1e6) +
                     " um, written by post " + tbc::version();
   tbc::write_text_atomic(a.output, tbc::fem::write_calculix_deck(g, mesh, materials, opt));
+  plan.commit();
   tbc::log_info("deck: " + std::to_string(mesh.elements.size()) + " " + tbc::fem::element_type_name(kind, opt.plane_strain) +
                 " elements, " + std::to_string(mesh.nodes.size()) + " nodes, " + (opt.creep ? "creep" : "no creep") + " -> " + a.output);
   return tbc::kExitOk;
@@ -103,6 +109,13 @@ int run_fem_probes(const ProbeArgs& a) {
   std::string deck = a.deck;
   if (deck.empty()) deck = std::filesystem::path(a.dat).replace_extension(".inp").string();
   nlohmann::json model = nullptr;
+  tbc::OutputPlan plan;
+  plan.input(a.dat, "the CalculiX output (DAT)");
+  plan.input(deck, a.deck.empty() ? "the deck beside the .dat" : "the deck (--deck)");
+  plan.input(a.seconds_file, "the run time file (--seconds-file)");
+  plan.input(a.materials, "the materials (--materials)");
+  plan.output(a.output, "-o");
+  plan.check();
   if (std::filesystem::exists(deck)) model = tbc::fem::read_deck_model(read_text(deck));
   else if (!a.deck.empty()) throw tbc::InputError("--deck " + a.deck + ": file does not exist");
   tbc::fem::ThermalCycle cycle;
@@ -133,12 +146,17 @@ int run_fem_probes(const ProbeArgs& a) {
     out["flat_trilayer_estimate"] = tbc::fem::flat_trilayer_json(tbc::fem::reference_cell_geometry(), tbc::read_material_set(mat), cycle,
                                                                  model.is_object() && model.value("plane", "stress") == "strain");
   tbc::write_summary(a.output, out);
+  plan.commit();
   tbc::log_info(std::to_string(hist.size()) + " probes, " + std::to_string(hist.empty() ? 0 : hist[0].time.size()) + " output times -> " + a.output);
   return tbc::kExitOk;
 }
 
 int run_fem_convergence(const ConvergenceArgs& a) {
   tbc::check_output_path(a.output, "-o");
+  tbc::OutputPlan plan;
+  for (const auto& f : a.inputs) plan.input(f, "an input of the refinement (INPUTS)");
+  plan.output(a.output, "-o");
+  plan.check();
   std::vector<nlohmann::json> runs;
   for (const auto& f : a.inputs) {
     auto j = nlohmann::json::parse(read_text(f), nullptr, false);
@@ -148,6 +166,7 @@ int run_fem_convergence(const ConvergenceArgs& a) {
   auto out = tbc::fem::convergence_json(runs, a.by);
   out["inputs"] = a.inputs;
   tbc::write_summary(a.output, out);
+  plan.commit();
   tbc::log_info("mesh convergence of " + std::to_string(runs.size()) + " runs -> " + a.output);
   return tbc::kExitOk;
 }
@@ -162,6 +181,10 @@ int run_pareto(const ParetoArgs& a) {
   if (a.width < 300 || a.height < 250 || a.width > 8000 || a.height > 8000)
     throw tbc::InputError("--size " + std::to_string(a.width) + "x" + std::to_string(a.height) + ": expected 300..8000 x 250..8000 px");
   tbc::check_output_path(a.output, "-o");
+  tbc::OutputPlan plan;
+  plan.input(a.csv, "the runs table (CSV)");
+  plan.output(a.output, "-o");
+  plan.check();
   const auto data = tbc::post::read_pareto_csv(a.csv);
   for (const auto& l : data.left_out) tbc::log_info("left out (not plottable on log axes): " + l);
   tbc::post::ParetoPlot pl;
@@ -169,6 +192,7 @@ int run_pareto(const ParetoArgs& a) {
   pl.front_case = a.front_case;
   pl.width = a.width, pl.height = a.height;
   tbc::post::write_pareto_plot(a.output, data.points, pl);
+  plan.commit();
   tbc::log_info(std::to_string(data.points.size()) + " runs -> " + a.output);
   return tbc::kExitOk;
 }

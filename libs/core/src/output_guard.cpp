@@ -2,11 +2,13 @@
 #include "tbc/core/output_guard.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 
 #include "tbc/core/errors.hpp"
@@ -76,7 +78,7 @@ OutputPlan::~OutputPlan() {
 void OutputPlan::add(const fs::path& path, std::string role, Kind kind) {
   if (path.empty()) return;
   if (active_) throw std::logic_error("OutputPlan: " + role + " added after check()");
-  entries_.push_back({path, {}, std::move(role), kind});
+  entries_.push_back({path, {}, std::move(role), kind, false, {}});
 }
 
 void OutputPlan::input(const fs::path& path, std::string role) { add(path, std::move(role), Kind::kInput); }
@@ -85,7 +87,13 @@ void OutputPlan::side_output(const fs::path& path, std::string role) { add(path,
 void OutputPlan::output_folder(const fs::path& path, std::string role) { add(path, std::move(role), Kind::kFolder); }
 
 void OutputPlan::check() {
-  for (auto& e : entries_) e.resolved = resolved_path(e.path);
+  // Resolved and identified once: a vtk series lists one output per frame.
+  for (auto& e : entries_) {
+    e.resolved = resolved_path(e.path);
+    struct stat st{};
+    e.exists = ::stat(e.path.c_str(), &st) == 0;
+    if (e.exists) e.id = {static_cast<unsigned long long>(st.st_dev), static_cast<unsigned long long>(st.st_ino)};
+  }
   auto named = [](const Entry& e) { return e.role + " " + e.path.string(); };
   for (std::size_t j = 0; j < entries_.size(); ++j) {
     const Entry& out = entries_[j];
@@ -93,9 +101,7 @@ void OutputPlan::check() {
     for (std::size_t i = 0; i < entries_.size(); ++i) {
       const Entry& other = entries_[i];
       if (i == j || (other.kind != Kind::kInput && i > j)) continue;  // each pair of outputs once
-      const bool same = out.kind != Kind::kFolder && other.kind != Kind::kFolder
-                            ? same_file(out.path, other.path)
-                            : out.resolved == other.resolved;
+      const bool same = out.exists && other.exists ? out.id == other.id : out.resolved == other.resolved;
       if (same && other.kind == Kind::kInput)
         throw InputError(named(out) + ": is " + other.role +
                          (other.path.string() != out.path.string() ? " (" + other.path.string() + ")" : std::string()) +
@@ -112,6 +118,7 @@ void OutputPlan::check() {
                          ", a folder the run fills and removes; give the file another place");
     }
   }
+  std::set<fs::path> checked_dirs;
   for (const Entry& e : entries_) {
     std::error_code ec;
     if (e.kind == Kind::kInput) {
@@ -126,6 +133,7 @@ void OutputPlan::check() {
       throw InputError(named(e) + ": is " + kind_of(e.path) + "; expected the path of a file to write");
     }
     const fs::path dir = e.path.has_parent_path() ? e.path.parent_path() : fs::path(".");
+    if (!checked_dirs.insert(dir).second) continue;
     if (!fs::exists(dir, ec)) throw InputError(named(e) + ": output directory '" + dir.string() + "' does not exist");
     if (!fs::is_directory(dir, ec)) throw InputError(named(e) + ": '" + dir.string() + "' is not a folder");
     // Create and remove a file there: the only test that also holds for root and for /proc.

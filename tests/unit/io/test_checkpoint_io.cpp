@@ -120,4 +120,48 @@ TEST(CheckpointIo, SpoolKeepsFinishedFramesAndResumes) {
   fs::remove_all(folder);
 }
 
+TEST(CheckpointIo, SpoolWithAForeignFileIsRefusedAndKept) {
+  // A fresh start empties the spool only when it holds nothing but frame files (and their
+  // temporaries): a file of the user's in it is named and stays.
+  const tbc::ResultsParticles two{{0.0, 1e-6}, {0.0, 0.0}, {0.5e-6, 0.5e-6}, {1, 3}};
+  const fs::path target = scratch("foreign.h5"), folder = tbc::ResultsWriter::spool_folder(target);
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  std::ofstream(folder / "notes.txt") << "the user's";
+  std::ofstream(folder / "frame_000000.h5") << "a frame";
+  const std::string m = message_of([&] { tbc::ResultsWriter w(target, two, 1.0, {}, tbc::ResultsSpool{true}); });
+  EXPECT_NE(m.find("holds notes.txt, which is not a frame file of simulate"), std::string::npos) << m;
+  EXPECT_TRUE(fs::exists(folder / "notes.txt"));
+  EXPECT_TRUE(fs::exists(folder / "frame_000000.h5"));
+  fs::remove(folder / "notes.txt");
+  {  // only frames: replaced, and the folder goes with the commit
+    tbc::ResultsWriter w(target, two, 1.0, {}, tbc::ResultsSpool{true});
+    EXPECT_FALSE(fs::exists(folder / "frame_000000.h5"));
+    w.write_frame({0.0, 1.0, 25.0}, fields(1), {}, {});
+    w.commit();
+  }
+  EXPECT_FALSE(fs::exists(folder));
+  EXPECT_EQ(tbc::ResultsFile(target).frames(), 1u);
+  fs::remove(target);
+}
+
+TEST(CheckpointIo, OnlyCheckpointFilesAreCheckpoints) {
+  const fs::path ck = scratch("own.checkpoint.h5"), text = scratch("scene.toml"), other = scratch("other.h5");
+  tbc::Archive a;
+  a.put("x", 1.0);
+  tbc::write_checkpoint(ck, a);
+  std::ofstream(text) << "packing = \"p.h5\"\n";
+  const tbc::ResultsParticles one{{0.0}, {0.0}, {0.5e-6}, {1}};
+  {
+    tbc::ResultsWriter w(other, one, 1.0);
+    w.commit();
+  }
+  EXPECT_TRUE(tbc::is_checkpoint_file(ck));
+  EXPECT_FALSE(tbc::is_checkpoint_file(text));
+  EXPECT_FALSE(tbc::is_checkpoint_file(other));  // HDF5, but not a checkpoint
+  EXPECT_FALSE(tbc::is_checkpoint_file(scratch("missing.h5")));
+  EXPECT_FALSE(tbc::is_checkpoint_file(fs::path(ck).parent_path()));
+  fs::remove(ck), fs::remove(text), fs::remove(other);
+}
+
 }  // namespace

@@ -1,6 +1,8 @@
 // Writing output files so that a reader never sees a partial one.
 // Write to a temporary name beside the target, flush it to disk, then rename over the target:
 // a crash or an error leaves either the old complete file or none, never a half-written one.
+// While an OutputPlan (tbc/core/output_guard.hpp) is active, the rename of one of its outputs
+// waits for the plan's commit, so that the outputs of a run appear together or not at all.
 #pragma once
 #include <filesystem>
 #include <functional>
@@ -19,7 +21,8 @@ class AtomicOutput {
 
   /// Where the writer should write.
   const std::filesystem::path& temp_path() const { return temp_; }
-  /// fsync the temporary file and rename it to the target. Throws IoError on failure.
+  /// fsync the temporary file and rename it to the target (or hand it to the active
+  /// OutputPlan, which renames it at its commit). Throws IoError on failure.
   void commit();
 
  private:

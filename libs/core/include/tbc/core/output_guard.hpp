@@ -74,6 +74,8 @@ class OutputPlan {
     std::filesystem::path path, resolved;
     std::string role;
     Kind kind;
+    bool exists = false;  // then `id` (device, inode) tells hard links apart from other files
+    std::pair<unsigned long long, unsigned long long> id{};
   };
   void add(const std::filesystem::path& path, std::string role, Kind kind);
   std::vector<Entry> entries_;
