@@ -6,7 +6,9 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <exception>
 #include <mutex>
 #include <set>
 #include <stdexcept>
@@ -68,6 +70,14 @@ void require_regular_file(const fs::path& path, const std::string& role) {
 }
 
 OutputPlan::~OutputPlan() {
+  // A normal return that forgot commit() must not drop finished outputs without a word.
+  if (active_ && !committed_ && std::uncaught_exceptions() <= uncaught_at_check_) {
+    try {
+      commit();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+    }
+  }
   std::lock_guard lock(g_mutex);
   if (g_active == this) g_active = nullptr;
   if (committed_) return;
@@ -152,6 +162,7 @@ void OutputPlan::check() {
   if (g_active && g_active != this) throw std::logic_error("OutputPlan: a second plan made active");
   g_active = this;
   active_ = true;
+  uncaught_at_check_ = std::uncaught_exceptions();
 }
 
 void OutputPlan::commit() {

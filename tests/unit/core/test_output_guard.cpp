@@ -186,3 +186,13 @@ TEST_F(OutputGuard, AFailedRunLeavesNoneOfItsOutputs) {
   tbc::OutputPlan::after_commit([&] { ++cleaned; });  // no plan active: at once
   EXPECT_EQ(cleaned, 1);
 }
+
+TEST_F(OutputGuard, AReturnWithoutCommitStillPublishes) {
+  {
+    tbc::OutputPlan plan;
+    plan.output("a.h5", "-o");
+    plan.check();
+    tbc::write_text_atomic("a.h5", "A");
+  }  // no exception: the finished output is not dropped
+  EXPECT_EQ(read("a.h5"), "A");
+}

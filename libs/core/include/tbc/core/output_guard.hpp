@@ -37,7 +37,9 @@ void require_regular_file(const std::filesystem::path& path, const std::string& 
 class OutputPlan {
  public:
   OutputPlan() = default;
-  ~OutputPlan();  // not committed: the outputs' temporary files are removed
+  /// Unwinding from an exception before commit(): the outputs' temporary files are removed (a
+  /// normal return without commit() commits, so that finished outputs are never dropped silently).
+  ~OutputPlan();
   OutputPlan(const OutputPlan&) = delete;
   OutputPlan& operator=(const OutputPlan&) = delete;
 
@@ -82,6 +84,7 @@ class OutputPlan {
   std::vector<std::pair<std::filesystem::path, std::filesystem::path>> pending_;  // target, temporary
   std::vector<std::function<void()>> after_;
   bool active_ = false, committed_ = false;
+  int uncaught_at_check_ = 0;
 };
 
 }  // namespace tbc
