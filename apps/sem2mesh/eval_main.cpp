@@ -28,6 +28,7 @@
 #include "tbc/core/atomic_file.hpp"
 #include "tbc/core/errors.hpp"
 #include "tbc/core/log.hpp"
+#include "tbc/core/output_guard.hpp"
 #include "tbc/image/sem_accuracy.hpp"
 
 namespace {
@@ -161,6 +162,15 @@ int eval_main(int argc, char** argv) {
   const auto candidates = grid_candidates(base, grid, names);
   if (!overlays.empty()) tbc::check_output_path(fs::path(overlays) / "x.png", "--overlays");
   const auto images = load_annotated(data);
+  // The tables and overlays must not land on an image or annotation of --data, nor on each other.
+  tbc::OutputPlan plan;
+  for (const auto& e : fs::directory_iterator(data))
+    if (e.is_regular_file()) plan.input(e.path(), "a file of --data");
+  plan.output(csv, "--csv");
+  plan.output(loocv, "--loocv");
+  if (!overlays.empty())
+    for (const auto& a : images) plan.output(fs::path(overlays) / ("sem_oxide_" + a.stem + ".png"), "an overlay in --overlays");
+  plan.check();
 
   std::vector<std::vector<tbc::OxideScore>> scores(candidates.size());
   std::ostringstream table;
@@ -176,7 +186,10 @@ int eval_main(int argc, char** argv) {
       if (c == 0) std::printf("%s", buf);
     }
   if (!csv.empty()) tbc::write_text_atomic(csv, table.str());
-  if (loocv.empty()) return tbc::kExitOk;
+  if (loocv.empty()) {
+    plan.commit();
+    return tbc::kExitOk;
+  }
 
   nlohmann::json j;
   j["method"] = "leave-one-out over the annotated images: for each image held out, the grid candidate with the "
@@ -204,6 +217,7 @@ int eval_main(int argc, char** argv) {
                 100 * r.train_worst_thickness_error, s.iou, 100 * s.thickness_error);
   }
   tbc::write_text_atomic(loocv, j.dump(2) + "\n");
+  plan.commit();
   return tbc::kExitOk;
 }
 

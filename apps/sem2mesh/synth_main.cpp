@@ -17,6 +17,7 @@
 #include "tbc/core/atomic_file.hpp"
 #include "tbc/core/errors.hpp"
 #include "tbc/core/log.hpp"
+#include "tbc/core/output_guard.hpp"
 #include "tbc/image/synthetic_sem.hpp"
 
 namespace {
@@ -52,9 +53,14 @@ int synth_main(int argc, char** argv) {
   tbc::set_log_prefix("sem_synth");
   tbc::check_output_path(output, "-o");
   if (!truth.empty()) tbc::check_output_path(truth, "--truth");
+  tbc::OutputPlan plan;  // the image and its truth mask: two paths, published together
+  plan.output(output, "-o");
+  plan.output(truth, "--truth");
+  plan.check();
   const auto s = tbc::make_synthetic_sem(o);
   write_png(output, s.image);
   if (!truth.empty()) write_png(truth, s.truth);
+  plan.commit();
   tbc::log_info(std::to_string(o.width) + "x" + std::to_string(o.height) + " px, TC porosity " +
                 std::to_string(s.tc_porosity) + " -> " + output);
   return tbc::kExitOk;
