@@ -367,6 +367,17 @@ bool is_frame_temporary(const std::filesystem::path& file) {
   return n.size() > 20 && spool_index(n.substr(0, 15)) >= 0 && n.compare(15, 5, ".tmp.") == 0;
 }
 
+/// A frame file that simulate wrote: HDF5 with the root attribute spool_frame (a file of the
+/// user's that only looks like one by its name stays).
+bool is_spool_frame_file(const std::filesystem::path& file) {
+  try {
+    const h5::File h = h5::File::open_read(file);
+    return h.has_attribute("/", "spool_frame");
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 /// Removes the frame files of a spool folder, then the folder if that left it empty.
 void remove_spool(const std::filesystem::path& folder) {
   std::error_code ec;
@@ -388,7 +399,7 @@ void ResultsWriter::check_spool(const std::filesystem::path& target) {
                      " exists and is not a folder; simulate replaces only its own spool: move it away or give -o another path");
   std::vector<fs::path> foreign;
   for (const auto& e : fs::directory_iterator(folder))
-    if (!e.is_regular_file() || e.is_symlink() || (spool_index(e.path()) < 0 && !is_frame_temporary(e.path())))
+    if (!e.is_regular_file() || e.is_symlink() || !(is_frame_temporary(e.path()) || (spool_index(e.path()) >= 0 && is_spool_frame_file(e.path()))))
       foreign.push_back(e.path());
   if (foreign.empty()) return;
   std::sort(foreign.begin(), foreign.end());

@@ -126,14 +126,22 @@ TEST(CheckpointIo, SpoolWithAForeignFileIsRefusedAndKept) {
   const tbc::ResultsParticles two{{0.0, 1e-6}, {0.0, 0.0}, {0.5e-6, 0.5e-6}, {1, 3}};
   const fs::path target = scratch("foreign.h5"), folder = tbc::ResultsWriter::spool_folder(target);
   fs::remove_all(folder);
-  fs::create_directories(folder);
+  {  // a frame, then the writer dies without commit
+    tbc::ResultsWriter w(target, two, 1.0, {}, tbc::ResultsSpool{true});
+    w.write_frame({0.0, 1.0, 25.0}, fields(1), {}, {});
+  }
+  ASSERT_TRUE(fs::exists(folder / "frame_000000.h5"));
   std::ofstream(folder / "notes.txt") << "the user's";
-  std::ofstream(folder / "frame_000000.h5") << "a frame";
-  const std::string m = message_of([&] { tbc::ResultsWriter w(target, two, 1.0, {}, tbc::ResultsSpool{true}); });
+  std::string m = message_of([&] { tbc::ResultsWriter w(target, two, 1.0, {}, tbc::ResultsSpool{true}); });
   EXPECT_NE(m.find("holds notes.txt, which is not a frame file of simulate"), std::string::npos) << m;
   EXPECT_TRUE(fs::exists(folder / "notes.txt"));
   EXPECT_TRUE(fs::exists(folder / "frame_000000.h5"));
   fs::remove(folder / "notes.txt");
+  std::ofstream(folder / "frame_000001.h5") << "named like a frame, but not one";
+  m = message_of([&] { tbc::ResultsWriter w(target, two, 1.0, {}, tbc::ResultsSpool{true}); });
+  EXPECT_NE(m.find("holds frame_000001.h5, which is not a frame file of simulate"), std::string::npos) << m;
+  EXPECT_TRUE(fs::exists(folder / "frame_000001.h5"));
+  fs::remove(folder / "frame_000001.h5");
   {  // only frames: replaced, and the folder goes with the commit
     tbc::ResultsWriter w(target, two, 1.0, {}, tbc::ResultsSpool{true});
     EXPECT_FALSE(fs::exists(folder / "frame_000000.h5"));
