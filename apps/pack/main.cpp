@@ -166,6 +166,7 @@ int pack_main(int argc, char** argv) {
   if (!a.mask.empty() && !a.pixel_size)
     plan.input(std::filesystem::path(a.mask).replace_extension(".json"), "the metadata beside the mask (pixel size of --mask)");
   plan.input(a.mask_meta, "the mask metadata (--mask-meta)");
+  tbc::require_regular_file(a.mask_meta, "the mask metadata (--mask-meta)");  // read for the mask's name
   if (!a.mask_meta.empty() && std::filesystem::exists(a.mask_meta))
     plan.input(tbc::label_mask_path_from_metadata(a.mask_meta), "the mask the metadata names (" + a.mask_meta + ": mask)");
   plan.output(a.output, "-o");
