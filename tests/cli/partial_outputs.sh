@@ -51,4 +51,22 @@ scenario post_vtk_pvd_write "s.pvd s_0000.vtp" TBC_FAIL_OPEN=s.pvd.tmp "s.pvd" -
 # rerun to replace, as after any failed run).
 scenario simulate_summary_write "r.h5 s.json" TBC_FAIL_OPEN=s.json.tmp "s.json" -- \
   bash -c '"$0" "$@"; rc=$?; rm -rf r.h5.frames; exit $rc' "$bin/simulate" sim_good.toml -o r.h5 --summary s.json
+# A run that fails at its end keeps its checkpoint (it is removed only once the results are
+# published), so that --resume finishes the run; then the checkpoint and the spool go.
+(
+  dir=$(mktemp -d)
+  trap 'rm -rf "$dir"' EXIT
+  cp -r "$inputs"/. "$dir"/
+  cd "$dir" || exit 1
+  { cat sim_good.toml; printf '[output]\ntimes = [0.5, 1.0]\n[checkpoint]\nevery_steps = 1\n'; } > ck.toml
+  env LD_PRELOAD="$shim" TBC_FAIL_OPEN=s.json.tmp "$bin/simulate" ck.toml -o r.h5 --summary s.json -q 2>err.log
+  [ $? -ne 0 ] || { echo "FAIL checkpoint_kept: exit 0"; exit 1; }
+  [ ! -e r.h5 ] && [ ! -e s.json ] || { echo "FAIL checkpoint_kept: an output was left"; exit 1; }
+  [ -f r.checkpoint.h5 ] || { echo "FAIL checkpoint_kept: the checkpoint was removed by a failed run"; exit 1; }
+  "$bin/simulate" --resume r.checkpoint.h5 --summary s.json -q || { echo "FAIL checkpoint_kept: the resume failed"; exit 1; }
+  [ -f r.h5 ] && [ -f s.json ] || { echo "FAIL checkpoint_kept: the resume wrote no results"; exit 1; }
+  [ ! -e r.checkpoint.h5 ] && [ ! -e r.checkpoint.prev.h5 ] && [ ! -e r.h5.frames ] ||
+    { echo "FAIL checkpoint_kept: checkpoint or spool left after the finished run"; exit 1; }
+  echo "--- checkpoint_kept: $(cat err.log | tail -1)"
+) || fails=$((fails + 1))
 [ "$fails" -eq 0 ] && echo "partial outputs: ok" || { echo "$fails scenario(s) failed"; exit 1; }
