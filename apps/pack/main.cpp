@@ -9,13 +9,16 @@
 // Usage:
 //   pack (--width W --height H [--label L] | --reference-cell | --interface Y0:A:WL[:PH]... --layers L,L,..
 //         --width W --height H | --mask labels.png [--pixel-size P] | --mask-meta labels.json)
-//        (--particles N | --mean-radius R) [--seed S] -o packing.h5 [--vtp view.vtp] [--summary s.json]
+//        (--particles N | --mean-radius R) [--seed S] [--grading RATIO[,WIDTH]] -o packing.h5 [--vtp view.vtp]
+//        [--summary s.json]
 //
 // Sample runs:
 //   pack --width 1e-5 --height 6.67e-6 --particles 1000 --seed 1 -o tensile.h5
 //   pack --reference-cell --particles 45000 --seed 1 -o cell.h5 --vtp cell.vtp --summary cell.json
 //   pack --mask labels.png --pixel-size 5e-8 --particles 20000 -o sem.h5
+//   pack --reference-cell --particles 45000 --grading 3,1e-6 -o graded.h5 --summary graded.json
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <optional>
 #include <sstream>
 
@@ -42,7 +45,7 @@ struct Args {
   double mean_radius = 0;
   std::uint64_t seed = 1;
   double packing_fraction = 0.85, coordination = 4.6, radius_spread = 0.3;
-  std::string edges = "cut";
+  std::string edges = "cut", grading;
   std::string output, vtp, summary;
   bool quiet = false, progress = false;
 };
@@ -78,6 +81,20 @@ std::unique_ptr<tbc::Domain> make_domain(const Args& a, const CLI::App& app) {
   }
   if (a.label < 1 || a.label > tbc::kMaxLabel) throw tbc::InputError("--label " + std::to_string(a.label) + ": expected 1 (BC), 2 (TGO) or 3 (TC)");
   return tbc::make_rectangle_domain(a.width, a.height, std::uint8_t(a.label));
+}
+
+nlohmann::json grading_summary(const tbc::Grading& g, const tbc::GradingReport& r) {
+  nlohmann::json zones = nlohmann::json::object();
+  for (const auto& z : r.zones)
+    zones[z.name] = {{"distance_min", z.d_min},
+                     {"distance_max", std::isfinite(z.d_max) ? nlohmann::json(z.d_max) : nlohmann::json(nullptr)},
+                     {"particles", z.particles},
+                     {"mean_radius", z.mean_radius},
+                     {"target_mean_radius", z.target_mean_radius},
+                     {"packing_fraction", z.packing_fraction},
+                     {"coordination", z.coordination}};
+  return {{"ratio", g.ratio}, {"width", g.width}, {"far_radius", r.far_radius}, {"interface_radius", r.far_radius / g.ratio},
+          {"zones", zones}};
 }
 
 nlohmann::json summary_of(const tbc::Packing& p, double seconds, double tgo_thickness) {
@@ -141,6 +158,9 @@ int pack_main(int argc, char** argv) {
   app.add_option("--edges", a.edges, "cut: periodic packing cut by the edges (bulk density); walls: flush edges")
       ->check(CLI::IsMember({"cut", "walls"}))
       ->capture_default_str();
+  app.add_option("--grading", a.grading,
+                 "RATIO[,WIDTH]: discs RATIO times finer at the interfaces than far from them, blending over WIDTH m "
+                 "(default 1e-6) of distance; same count (--particles); analytic interfaces only (--reference-cell, --interface)");
   app.add_option("-o,--output", a.output, "packing file (HDF5)")->required();
   app.add_option("--vtp", a.vtp, "ParaView view of particles and bonds (.vtp)");
   app.add_option("--summary", a.summary, "summary JSON for scripts");
@@ -158,6 +178,16 @@ int pack_main(int argc, char** argv) {
   if (app.count("--particles") && a.particles <= 0) throw tbc::InputError("--particles " + std::to_string(a.particles) + ": expected a positive count");
   if (app.count("--mean-radius") && !(a.mean_radius > 0)) throw tbc::InputError("--mean-radius: expected a positive length in metres");
 
+  tbc::Grading grading;
+  if (app.count("--grading")) {
+    grading = tbc::parse_grading(a.grading, "--grading");
+    if (app.count("--mean-radius")) throw tbc::InputError("--grading needs --particles N (the count is kept; the far-field radius follows), not --mean-radius");
+    if (!a.mask.empty() || !a.mask_meta.empty())
+      throw tbc::InputError("--grading: graded packings of a label mask are not supported yet; expected --reference-cell or --interface/--layers");
+    if (!a.reference_cell && a.interfaces.empty())
+      throw tbc::InputError("--grading: a rectangle has no interface to grade towards; expected --reference-cell or --interface/--layers");
+  }
+
   tbc::check_output_path(a.output, "-o");
   if (!a.vtp.empty()) tbc::check_output_path(a.vtp, "--vtp");
   if (!a.summary.empty()) tbc::check_output_path(a.summary, "--summary");
@@ -172,8 +202,10 @@ int pack_main(int argc, char** argv) {
   opt.rcp.progress = a.progress;
   opt.rcp.edges = a.edges == "walls" ? tbc::PackingEdges::kWalls : tbc::PackingEdges::kPeriodicCut;
   opt.bonds.target_coordination = a.coordination;
+  opt.grading = grading;
   tbc::log_info("packing " + domain->info().description);
-  tbc::Packing p = tbc::make_packing(*domain, opt);
+  tbc::GradingReport graded;
+  tbc::Packing p = tbc::make_packing(*domain, opt, &graded);
   const double tgo = tbc::mean_layer_thickness(*domain, tbc::kOxide);
   const double diameter = 2 * p.generator.mean_radius;
   if (tgo > 0 && tgo < 3 * diameter) {
@@ -190,7 +222,19 @@ int pack_main(int argc, char** argv) {
     << ", coordination " << p.quality.coordination << ", anisotropy " << p.quality.fabric_anisotropy
     << ", max overlap " << p.quality.max_overlap_ratio << " (" << seconds << " s) -> " << a.output;
   tbc::log_info(m.str());
-  if (!a.summary.empty()) tbc::write_summary(a.summary, summary_of(p, seconds, tgo));
+  if (grading.enabled()) {
+    std::ostringstream z;
+    z << "graded " << grading.ratio << " over " << grading.width << " m: far-field radius " << graded.far_radius;
+    for (const auto& q : graded.zones)
+      z << "; " << q.name << " " << q.particles << " discs, radius " << q.mean_radius << " (target " << q.target_mean_radius
+        << "), fraction " << q.packing_fraction << ", coordination " << q.coordination;
+    tbc::log_info(z.str());
+  }
+  if (!a.summary.empty()) {
+    nlohmann::json j = summary_of(p, seconds, tgo);
+    if (grading.enabled()) j["grading"] = grading_summary(grading, graded);
+    tbc::write_summary(a.summary, j);
+  }
   return tbc::kExitOk;
 }
 

@@ -9,6 +9,8 @@
 # `make` (all) runs sem and reference-cell.
 #
 # Variables:
+#   GRADING   reference-cell only: pack --grading RATIO[,WIDTH] (discs RATIO times finer at the interfaces,
+#             blending to the far-field size over WIDTH m); empty (default): the uniform packing
 #   PARTICLES (45000), SEED (1), EDGES (cut | walls: pack --edges), OUT (output folder name;
 #   defaults sem and reference-cell), BIN (the tools), IMAGE and PIXEL_SIZE (sem entry)
 #   EFFECTS   comma list (docs/effects.md), default all four; EFFECTS=thermal_expansion is the
@@ -37,6 +39,7 @@ BIN        ?= ../../build/bin
 PARTICLES  ?= 45000
 SEED       ?= 1
 EDGES      ?= cut
+GRADING    ?=
 IMAGE      ?= ../../data/sem/synthetic_tbc.png
 PIXEL_SIZE ?= 5e-8
 OUT        ?=
@@ -91,7 +94,7 @@ $(SEM_DIR)/packing.h5: $(SEM_DIR)/labels.png $(BIN)/pack
 
 $(CELL_DIR)/packing.h5: $(BIN)/pack
 	@mkdir -p $(@D)
-	@$(call run,$(BIN)/pack --reference-cell --particles $(PARTICLES) --seed $(SEED) --edges $(EDGES) -o $@ \
+	@$(call run,$(BIN)/pack --reference-cell --particles $(PARTICLES) --seed $(SEED) --edges $(EDGES) $(if $(GRADING),--grading $(GRADING),) -o $@ \
 	  --vtp $(@D)/packing.vtp --summary $(@D)/pack.json,$(@D)/log.pack)
 
 # --- scene: rewritten on every make, replaced only when its text changes (a variable changed)

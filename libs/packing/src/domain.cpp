@@ -1,6 +1,7 @@
 // Rectangle, layered and mask domains.
 #include "tbc/packing/domain.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -10,6 +11,10 @@
 namespace tbc {
 
 double Domain::label_purity(double, double, double, std::uint8_t) const { return 1.0; }
+
+double Domain::interface_distance(double, double, double) const {
+  throw InputError(info().kind + " domain: the distance to its interfaces is not known (analytic interface curves only)");
+}
 
 namespace {
 
@@ -63,6 +68,12 @@ class LayeredDomain final : public Domain {
         same += label_at(x + dx, y + dy) == label;
       }
     return inside ? double(same) / inside : 1.0;
+  }
+  bool has_interface_distance() const override { return !curves_.empty(); }
+  double interface_distance(double x, double y, double reach) const override {
+    double d = reach;
+    for (const auto& c : curves_) d = std::min(d, c.distance(x, y, d));
+    return d;
   }
   DomainInfo info() const override {
     std::ostringstream d;
@@ -134,6 +145,36 @@ double mean_layer_thickness(const Domain& domain, std::uint8_t label) {
 
 double InterfaceCurve::y_at(double x) const {
   return y0 + amplitude * std::cos(2 * std::numbers::pi * x / wavelength + phase);
+}
+
+double InterfaceCurve::distance(double x, double y, double reach) const {
+  // The nearest curve point lies within the vertical distance v of x and, if nearer than `reach`,
+  // within reach of it: sample that window, then refine the best sample by Newton steps on
+  // d/dx' [(x' - x)^2 + (f(x') - y)^2] = 0, kept inside the sample's bracket.
+  const double k = 2 * std::numbers::pi / wavelength;
+  const double v = std::abs(y_at(x) - y), half = std::min(v, reach);
+  if (half <= 0) return 0;
+  auto d2 = [&](double t) {
+    const double dy = y_at(t) - y;
+    return (t - x) * (t - x) + dy * dy;
+  };
+  const int samples = int(std::clamp(std::ceil(2 * half / std::min(wavelength / 256, half / 16)), 8.0, 1024.0));
+  const double h = 2 * half / samples;
+  double best = x, best_d2 = v * v;
+  for (int i = 0; i <= samples; ++i) {
+    const double t = x - half + i * h, q = d2(t);
+    if (q < best_d2) best = t, best_d2 = q;
+  }
+  double t = best;
+  for (int it = 0; it < 8; ++it) {
+    const double ph = k * t + phase, f = y_at(t) - y, fp = -amplitude * k * std::sin(ph), fpp = -amplitude * k * k * std::cos(ph);
+    const double g = (t - x) + f * fp, gp = 1 + fp * fp + f * fpp;
+    if (!(gp > 0)) break;
+    const double next = std::clamp(t - g / gp, best - h, best + h);
+    if (std::abs(next - t) < 1e-15 * wavelength) break;
+    t = next;
+  }
+  return std::sqrt(std::min(best_d2, d2(t)));
 }
 
 std::string InterfaceCurve::describe() const {

@@ -28,11 +28,11 @@ void filter_discs(std::vector<double>& x, std::vector<double>& y, std::vector<do
   r.resize(m);
 }
 
-/// Discs whose surface reaches within `band` of an edge of the box (the boundary sets' rule).
-std::vector<char> edge_flags(const DiscSet& d, const Domain& domain, double band) {
+/// Discs whose surface reaches within `band[k]` of an edge of the box (the boundary sets' rule).
+std::vector<char> edge_flags(const DiscSet& d, const Domain& domain, const std::vector<double>& band) {
   std::vector<char> flags(d.x.size());
   for (std::size_t k = 0; k < flags.size(); ++k) {
-    const double reach = d.r[k] + band;
+    const double reach = d.r[k] + band[k];
     flags[k] = d.x[k] <= reach || domain.width() - d.x[k] <= reach || d.y[k] <= reach || domain.height() - d.y[k] <= reach;
   }
   return flags;
@@ -50,12 +50,12 @@ std::vector<char> near_interface_flags(const Packing& p, const Domain& domain, d
   return flags;
 }
 
-/// A disc belongs to an edge's set when it reaches within `band` of the edge line.
-void tag_boundaries(Packing& p, double band) {
+/// A disc belongs to an edge's set when it reaches within `band[k]` of the edge line.
+void tag_boundaries(Packing& p, const std::vector<double>& band) {
   const auto& d = p.domain;
   for (const auto& name : kBoundarySetNames) p.boundary[name].clear();
   for (std::size_t k = 0; k < p.particles(); ++k) {
-    const double reach = (p.radius[k] + band) * (1 + 1e-9);
+    const double reach = (p.radius[k] + band[k]) * (1 + 1e-9);
     const auto id = std::int32_t(k);
     if (p.x[k] - d.x_min <= reach) p.boundary["left"].push_back(id);
     if (d.x_max - p.x[k] <= reach) p.boundary["right"].push_back(id);
@@ -63,15 +63,104 @@ void tag_boundaries(Packing& p, double band) {
     if (d.y_max - p.y[k] <= reach) p.boundary["top"].push_back(id);
   }
 }
+/// Figures per zone of distance from the nearest interface: near (the flat fine size, d < width / 10),
+/// blend, far (d >= width, the far-field size).
+std::vector<ZoneQuality> zone_quality(const Packing& p, const BondNetwork& net, const Domain& domain, const Grading& grading,
+                                      double far_radius) {
+  const double w = grading.width;
+  std::vector<ZoneQuality> zones = {{"near", 0, 0.1 * w}, {"blend", 0.1 * w, w}, {"far", w, INFINITY}};
+  auto zone_of = [&](double d) { return d < 0.1 * w ? 0 : d < w ? 1 : 2; };
+  const std::size_t n = p.particles();
+  std::vector<char> on_boundary(n, 0);
+  for (const auto& [name, ids] : p.boundary)
+    for (auto id : ids) on_boundary[id] = 1;
+  std::vector<int> degree(n, 0);
+  for (std::size_t b = 0; b < p.bonds(); ++b) ++degree[p.bond_i[b]], ++degree[p.bond_j[b]];
+  std::vector<double> bonds(3, 0), counted(3, 0), covered(3, 0), area(3, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double d = domain.interface_distance(p.x[k], p.y[k], w);
+    auto& z = zones[zone_of(d)];
+    ++z.particles;
+    z.mean_radius += p.radius[k];
+    z.target_mean_radius += far_radius * grading.size_at(d);
+    if (!on_boundary[k]) bonds[zone_of(d)] += degree[k], ++counted[zone_of(d)];
+  }
+  constexpr double kHoleGap = 2.0;  // as compute_quality: a face that could hold a disc spans a pore
+  for (std::size_t f = 0; f < net.triangles.size(); ++f) {
+    const auto& t = net.triangles[f];
+    if (net.triangle_max_gap[f] > kHoleGap || on_boundary[t[0]] || on_boundary[t[1]] || on_boundary[t[2]]) continue;
+    double sectors = 0;
+    for (int c = 0; c < 3; ++c) {
+      const auto a = t[c], b = t[(c + 1) % 3], e = t[(c + 2) % 3];
+      const double ux = p.x[b] - p.x[a], uy = p.y[b] - p.y[a], vx = p.x[e] - p.x[a], vy = p.y[e] - p.y[a];
+      sectors += 0.5 * p.radius[a] * p.radius[a] * std::atan2(std::abs(ux * vy - uy * vx), ux * vx + uy * vy);
+    }
+    const auto a = t[0], b = t[1], e = t[2];
+    const double face = 0.5 * std::abs((p.x[b] - p.x[a]) * (p.y[e] - p.y[a]) - (p.y[b] - p.y[a]) * (p.x[e] - p.x[a]));
+    const int z = zone_of(domain.interface_distance((p.x[a] + p.x[b] + p.x[e]) / 3, (p.y[a] + p.y[b] + p.y[e]) / 3, w));
+    covered[z] += sectors;
+    area[z] += face;
+  }
+  for (int z = 0; z < 3; ++z) {
+    auto& q = zones[z];
+    if (q.particles) q.mean_radius /= double(q.particles), q.target_mean_radius /= double(q.particles);
+    q.coordination = counted[z] > 0 ? bonds[z] / counted[z] : 0.0;
+    q.packing_fraction = area[z] > 0 ? covered[z] / area[z] : 0.0;
+  }
+  return zones;
+}
 }  // namespace
 
-Packing make_packing(const Domain& domain, const PackOptions& options) {
+double Grading::size_at(double d) const {
+  const double t = std::clamp(d / width, 0.0, 1.0);
+  return 1 / ratio + (1 - 1 / ratio) * t * t * (3 - 2 * t);
+}
+
+Grading parse_grading(const std::string& text, const std::string& flag) {
+  const std::string expected = "expected RATIO[,WIDTH]: RATIO in [1, 10] (far-field radius / interface radius), WIDTH > 0 m";
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      std::size_t used = 0;
+      v.push_back(std::stod(item, &used));
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw InputError(flag + " '" + text + "': '" + item + "' is not a number; " + expected);
+    }
+  }
+  if (v.empty() || v.size() > 2) throw InputError(flag + " '" + text + "': " + expected);
+  Grading g;
+  g.ratio = v[0];
+  if (v.size() == 2) g.width = v[1];
+  if (!(g.ratio >= 1 && g.ratio <= 10)) throw InputError(flag + " '" + text + "': ratio out of range; " + expected);
+  if (!(g.width > 0) || !std::isfinite(g.width)) throw InputError(flag + " '" + text + "': width must be positive; " + expected);
+  return g;
+}
+
+Packing make_packing(const Domain& domain, const PackOptions& options, GradingReport* grading_report) {
   const double box_area = domain.width() * domain.height();
   const double material_share = domain.material_area() / box_area;
   if (!(material_share > 0)) throw InputError("domain holds no material");
+  const Grading& grading = options.grading;
+  const bool graded = grading.enabled();
+  if (graded && !domain.has_interface_distance())
+    throw InputError("a graded packing needs interfaces known analytically (the reference cell or interface curves); a " +
+                     domain.info().kind + " domain is not supported");
   RcpOptions rcp = options.rcp;
   if (rcp.particles > 0) rcp.particles = std::max<std::int64_t>(1, std::llround(rcp.particles / material_share));
+  auto size_field = [&](double x, double y) { return grading.size_at(domain.interface_distance(x, y, grading.width)); };
+  if (graded) rcp.size_field = size_field;
   DiscSet discs = random_close_packing(domain.width(), domain.height(), rcp);
+  // The local mean radius of each disc, which sets its edge band: on a graded packing a band of
+  // the far-field size would take several rows of the fine discs into an edge's set.
+  auto local_means = [&](const DiscSet& d) {
+    std::vector<double> m(d.x.size(), discs.far_radius);
+    if (graded)
+      for (std::size_t k = 0; k < m.size(); ++k) m[k] *= size_field(d.x[k], d.y[k]);
+    return m;
+  };
 
   std::vector<char> keep(discs.x.size());
   for (std::size_t k = 0; k < keep.size(); ++k) keep[k] = domain.label_at(discs.x[k], discs.y[k]) != kPore;
@@ -85,21 +174,27 @@ Packing make_packing(const Domain& domain, const PackOptions& options) {
   // for its bulk coordination, so that the bulk it balances is the bulk that is reported.
   constexpr double kEdgeBand = 0.5, kWallTouch = 0.01;
   const bool cut = options.rcp.edges == PackingEdges::kPeriodicCut;
-  const double band = (cut ? kEdgeBand : kWallTouch) * discs.mean_radius;
-  BondNetwork net = build_bond_network(discs.x, discs.y, discs.r, options.bonds, edge_flags(discs, domain, band));
+  const double band_share = cut ? kEdgeBand : kWallTouch;
+  auto bands = [&](const DiscSet& d) {
+    auto b = local_means(d);
+    for (auto& v : b) v *= band_share;
+    return b;
+  };
+  BondNetwork net = build_bond_network(discs.x, discs.y, discs.r, options.bonds, edge_flags(discs, domain, bands(discs)));
   int comps = 0;
   auto comp = bond_components(discs.x.size(), net.i, net.j, &comps);
   if (comps > 1) {  // fragments cut off by pores (or loose discs) cannot carry load: drop them
     for (std::size_t k = 0; k < keep.size() && k < comp.size(); ++k) keep[k] = comp[k] == 0;
     keep.resize(comp.size());
     filter_discs(discs.x, discs.y, discs.r, keep);
-    net = build_bond_network(discs.x, discs.y, discs.r, options.bonds, edge_flags(discs, domain, band));
+    net = build_bond_network(discs.x, discs.y, discs.r, options.bonds, edge_flags(discs, domain, bands(discs)));
     std::ostringstream m;
     m << "dropped " << (comp.size() - discs.x.size()) << " discs in " << (comps - 1)
       << " fragment(s) not bonded to the main body";
     log_info(m.str());
   }
 
+  const std::vector<double> band = bands(discs);
   Packing p;
   p.domain = domain.info();
   p.x = std::move(discs.x);
@@ -128,9 +223,14 @@ Packing make_packing(const Domain& domain, const PackOptions& options) {
   g.gap_tolerance = net.gap_tolerance;
   g.version = version();
   net.i.clear();
-  const double interface_band = 2 * discs.mean_radius;  // about two discs on each side of an interface
+  // About two discs on each side of an interface (graded: of the fine discs there).
+  const double interface_band = 2 * (graded ? discs.far_radius / grading.ratio : discs.mean_radius);
   compute_quality(p, net, discs.max_overlap_ratio, discs.mean_overlap_ratio, near_interface_flags(p, domain, interface_band));
   p.quality.removed_particles = std::int64_t(generated - n);
+  if (graded && grading_report) {
+    grading_report->far_radius = discs.far_radius;
+    grading_report->zones = zone_quality(p, net, domain, grading, discs.far_radius);
+  }
   return p;
 }
 

@@ -85,6 +85,12 @@ class Relaxer {
     r_max_ *= factor;
   }
 
+  /// Replaces the radii (positions kept).
+  void set_radii(std::vector<double> r) {
+    r_ = std::move(r);
+    r_max_ = *std::max_element(r_.begin(), r_.end());
+  }
+
   /// Largest and mean overlap / min(r_i, r_j) over overlapping disc pairs.
   std::pair<double, double> overlap_stats() {
     build_neighbours();
@@ -243,6 +249,8 @@ DiscSet random_close_packing(double width, double height, const RcpOptions& o) {
   if (n > 0 && r_m > 0) throw InputError("give either a particle count or a mean radius, not both");
   if (n <= 0 && !(r_m > 0)) throw InputError("give a particle count (> 0) or a mean radius (> 0 m)");
   if (n <= 0) n = std::max<std::int64_t>(1, std::llround(o.packing_fraction * area / (std::numbers::pi * r_m * r_m * mean_r2)));
+  const bool graded = bool(o.size_field);
+  if (graded && o.particles <= 0) throw InputError("a graded packing needs a particle count (the far-field radius follows from it)");
   std::mt19937_64 rng(o.seed);
   std::vector<double> r(n), x(n), y(n);
   double sum_r2 = 0;
@@ -252,21 +260,70 @@ DiscSet random_close_packing(double width, double height, const RcpOptions& o) {
   }
   // Scale so that the discs cover the target fraction of the box exactly (units of r_m below).
   r_m = std::sqrt(o.packing_fraction * area / (std::numbers::pi * sum_r2));
-  const double W = width / r_m, H = height / r_m, r_max = 1 + s;
-  if (4 * r_max > W || 4 * r_max > H) {  // the periodic box must hold two of the largest discs each way
+  const bool walls = o.edges == PackingEdges::kWalls;
+  std::vector<double> factor;  // graded: each disc's polydisperse factor 1 + s u, kept through the resets
+  double g_min = 1;
+  if (graded) {
+    // Centres drawn with a number density proportional to 1 / g^2 (rejection against the smallest g
+    // on a fine grid), so that the discs start near the density of the jammed graded state and
+    // FIRE need not carry small discs over long distances to the interfaces.
+    constexpr int kGrid = 256;
+    for (int a = 0; a < kGrid; ++a)
+      for (int b = 0; b < kGrid; ++b) g_min = std::min(g_min, o.size_field((a + 0.5) * width / kGrid, (b + 0.5) * height / kGrid));
+    if (!(g_min > 0 && g_min <= 1)) throw InputError("size field of a graded packing must lie in (0, 1]");
+    double sum_g2r2 = 0;
+    for (std::int64_t i = 0; i < n; ++i) {
+      double g = 1;
+      for (;;) {  // positions in metres here: the unit r_m follows from the radii at the positions
+        x[i] = width * uniform01(rng);
+        y[i] = height * uniform01(rng);
+        g = std::clamp(o.size_field(x[i], y[i]), g_min, 1.0);
+        if (uniform01(rng) * g * g <= g_min * g_min) break;
+      }
+      sum_g2r2 += g * g * r[i] * r[i];
+    }
+    r_m = std::sqrt(o.packing_fraction * area / (std::numbers::pi * sum_g2r2));
+    const double w_units = width / r_m, h_units = height / r_m;
+    for (std::int64_t i = 0; i < n; ++i) {
+      x[i] = walls ? std::clamp(x[i] / r_m, r[i], w_units - r[i]) : x[i] / r_m;
+      y[i] = walls ? std::clamp(y[i] / r_m, r[i], h_units - r[i]) : y[i] / r_m;
+    }
+  } else {
+    const double W = width / r_m, H = height / r_m;
+    for (std::int64_t i = 0; i < n; ++i) {
+      x[i] = walls ? r[i] + (W - 2 * r[i]) * uniform01(rng) : W * uniform01(rng);
+      y[i] = walls ? r[i] + (H - 2 * r[i]) * uniform01(rng) : H * uniform01(rng);
+    }
+  }
+  const double r_max = 1 + s;
+  if (4 * r_max * r_m > width || 4 * r_max * r_m > height) {  // the periodic box must hold two of the largest discs each way
     std::ostringstream msg;
     msg << "domain " << width << " x " << height << " m is too small: it must span at least two of the largest discs"
         << " (diameter " << 2 * r_max * r_m << " m) each way; use more or smaller particles";
     throw InputError(msg.str());
   }
-  const bool walls = o.edges == PackingEdges::kWalls;
-  for (std::int64_t i = 0; i < n; ++i) {
-    x[i] = walls ? r[i] + (W - 2 * r[i]) * uniform01(rng) : W * uniform01(rng);
-    y[i] = walls ? r[i] + (H - 2 * r[i]) * uniform01(rng) : H * uniform01(rng);
+  const double W_box = width / r_m, H_box = height / r_m;
+  sort_spatially(x, y, r, 4.0, W_box);
+  // Radii at the size field of the discs' positions, scaled so that they cover `fraction` of the box.
+  auto graded_radii = [&](const std::vector<double>& px, const std::vector<double>& py, double fraction, double* scale_out) {
+    std::vector<double> out(n);
+    double sum = 0;
+    for (std::int64_t i = 0; i < n; ++i) {
+      out[i] = std::clamp(o.size_field(px[i] * r_m, py[i] * r_m), g_min, 1.0) * factor[i];
+      sum += out[i] * out[i];
+    }
+    const double c = std::sqrt(fraction * W_box * H_box / (std::numbers::pi * sum));
+    for (auto& v : out) v *= c;
+    *scale_out = c;
+    return out;
+  };
+  if (graded) {
+    factor = r;
+    double c = 1;
+    r = graded_radii(x, y, o.packing_fraction, &c);
   }
-  sort_spatially(x, y, r, 4.0, W);
 
-  Relaxer relax(std::move(x), std::move(y), std::move(r), W, H, o.edges == PackingEdges::kPeriodicCut);
+  Relaxer relax(std::move(x), std::move(y), std::move(r), W_box, H_box, o.edges == PackingEdges::kPeriodicCut);
   DiscSet out;
   // Net force / (k r_m) below which the discs count as jammed (overlaps ~1e-3: balanced to ~10 %).
   // Balance beyond that buys nothing: bonds are made stress-free at their initial length.
@@ -283,21 +340,36 @@ DiscSet random_close_packing(double width, double height, const RcpOptions& o) {
   // its length would grow with the system size.
   const std::int64_t quench_iterations = 2000;
   out.iterations = relax.minimise(10 * ftol, o.max_overlap_ratio, quench_iterations);
+  double scale = 1.0;  // radii / (size field x polydisperse factor), in units of r_m
+  if (graded) {
+    // The quench moves discs by a fraction of a diameter, off the sizes they were drawn for: re-set
+    // each radius to the size field at its disc's position (same total area) and relax again, until
+    // the sizes follow the field (three resets bring the mean mismatch below a per cent).
+    constexpr int kResets = 3;
+    constexpr std::int64_t kResetIterations = 1000;
+    for (int k = 0; k < kResets; ++k) {
+      relax.wrap_all();
+      relax.set_radii(graded_radii(relax.x_, relax.y_, o.packing_fraction, &scale));
+      out.iterations += relax.minimise(10 * ftol, o.max_overlap_ratio, kResetIterations);
+      ++out.size_resets;
+    }
+  }
   auto [mx, mean] = relax.overlap_stats();
-  double scale = 1.0;
   const double step = 0.001;
   const std::int64_t round_iterations = 3000;
+  double shrunk = 1.0;  // radius factor of the shrink rounds
   while (mx > o.max_overlap_ratio && out.shrink_rounds < 30) {
-    const double fraction = o.packing_fraction * scale * scale;
+    const double fraction = o.packing_fraction * shrunk * shrunk;
     const double factor = std::sqrt((fraction - step) / fraction);
     relax.shrink(factor);
     scale *= factor;
+    shrunk *= factor;
     out.iterations += relax.minimise(ftol, o.max_overlap_ratio, round_iterations);
     std::tie(mx, mean) = relax.overlap_stats();
     ++out.shrink_rounds;
     if (o.progress) {
       std::ostringstream m;
-      m << "relaxation round " << out.shrink_rounds << ": fraction " << o.packing_fraction * scale * scale
+      m << "relaxation round " << out.shrink_rounds << ": fraction " << o.packing_fraction * shrunk * shrunk
         << ", max overlap " << mx << ", iterations " << out.iterations;
       log_info(m.str());
     }
@@ -310,6 +382,7 @@ DiscSet random_close_packing(double width, double height, const RcpOptions& o) {
   }
   relax.wrap_all();
   out.mean_radius = r_m * scale;
+  out.far_radius = r_m * scale;
   out.x = std::move(relax.x_);
   out.y = std::move(relax.y_);
   out.r = std::move(relax.r_);
@@ -321,6 +394,11 @@ DiscSet random_close_packing(double width, double height, const RcpOptions& o) {
     disc_area += std::numbers::pi * out.r[i] * out.r[i];
   }
   out.packing_fraction = disc_area / area;
+  if (graded) {
+    double sum_r = 0;
+    for (double v : out.r) sum_r += v;
+    out.mean_radius = sum_r / double(n);
+  }
   out.max_overlap_ratio = mx;
   out.mean_overlap_ratio = mean;
   return out;

@@ -23,6 +23,11 @@ class Domain {
   virtual double material_area() const = 0;
   /// Share of the disc (x, y, r) carrying `label` (1 for uniform regions).
   virtual double label_purity(double x, double y, double r, std::uint8_t label) const;
+  /// Whether interface_distance is known (analytic interface curves).
+  virtual bool has_interface_distance() const { return false; }
+  /// Distance [m] from (x, y) to the nearest interface where it is below `reach`; otherwise some
+  /// value >= reach. Only where has_interface_distance(); InputError otherwise.
+  virtual double interface_distance(double x, double y, double reach) const;
   /// Domain record for the packing file (kind, description, bounds, area).
   virtual DomainInfo info() const = 0;
 };
@@ -38,6 +43,8 @@ std::unique_ptr<Domain> make_rectangle_domain(double width, double height, std::
 struct InterfaceCurve {
   double y0 = 0, amplitude = 0, wavelength = 1, phase = 0;
   double y_at(double x) const;
+  /// Distance [m] from (x, y) to the curve where it is below `reach`; otherwise some value >= reach.
+  double distance(double x, double y, double reach) const;
   std::string describe() const;
 };
 

@@ -9,6 +9,7 @@
 // from above). Deterministic for a seed: one thread, a fixed order of operations.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace tbc {
@@ -29,18 +30,24 @@ struct RcpOptions {
   std::uint64_t seed = 1;
   bool progress = false;            ///< report relaxation progress on stderr
   PackingEdges edges = PackingEdges::kPeriodicCut;
-
+  /// Graded packings: the local mean radius over the far-field mean radius at a point (x, y) [m]
+  /// of the box, in (0, 1]; each disc's radius is this times its polydisperse factor (1 + s u), so
+  /// the spread stays s around the local mean. Empty: uniform. Needs `particles` (the count is
+  /// what is kept; the far-field radius follows from the target fraction).
+  std::function<double(double, double)> size_field;
 };
 
 /// Discs of a packing (metres) and how the relaxation went.
 struct DiscSet {
   std::vector<double> x, y, r;
-  double mean_radius = 0;        ///< r_m after any shrinking [m]
+  double mean_radius = 0;        ///< r_m after any shrinking [m]; graded: the mean over all discs
+  double far_radius = 0;         ///< mean radius where the size field is 1 [m] (uniform: mean_radius)
   double packing_fraction = 0;   ///< sum pi r^2 / box area
   double max_overlap_ratio = 0;  ///< over disc pairs (minimum image)
   double mean_overlap_ratio = 0; ///< over overlapping pairs
   std::int64_t iterations = 0;   ///< FIRE iterations in all
   int shrink_rounds = 0;
+  int size_resets = 0;           ///< graded: radii re-set to the size field at the discs' positions
 };
 
 /// Packs disc centres into [0, width) x [0, height) (discs on an edge reach past it). Throws InputError for impossible inputs (box too
