@@ -361,8 +361,14 @@ DiscSet random_close_packing(double width, double height, const RcpOptions& o) {
   while (mx > o.max_overlap_ratio && out.shrink_rounds < 30) {
     const double fraction = o.packing_fraction * shrunk * shrunk;
     const double factor = std::sqrt((fraction - step) / fraction);
-    relax.shrink(factor);
-    scale *= factor;
+    if (graded) {  // the shrink round re-sets the sizes too: the discs moved since the last reset
+      relax.wrap_all();
+      relax.set_radii(graded_radii(relax.x_, relax.y_, fraction - step, &scale));
+      ++out.size_resets;
+    } else {
+      relax.shrink(factor);
+      scale *= factor;
+    }
     shrunk *= factor;
     out.iterations += relax.minimise(ftol, o.max_overlap_ratio, round_iterations);
     std::tie(mx, mean) = relax.overlap_stats();

@@ -228,3 +228,78 @@ TEST(Domain, MeanLayerThicknessOfTheReferenceCell) {
   EXPECT_NEAR(tbc::mean_layer_thickness(*cell, tbc::kBondCoat), 16e-6, 0.02e-6);  // mean of 16 + 5 cos
   EXPECT_EQ(tbc::mean_layer_thickness(*tbc::make_rectangle_domain(1e-5, 1e-5), tbc::kOxide), 0.0);
 }
+
+namespace {
+// Shortest distance from (x, y) to a curve by dense sampling (the reference for the Newton search).
+double brute_distance(const tbc::InterfaceCurve& c, double x, double y) {
+  double best = INFINITY;
+  for (int i = 0; i <= 200000; ++i) {
+    const double t = x - c.wavelength + 2 * c.wavelength * i / 200000.0;
+    best = std::min(best, std::hypot(t - x, c.y_at(t) - y));
+  }
+  return best;
+}
+}  // namespace
+
+TEST(Grading, InterfaceDistanceMatchesDenseSampling) {
+  const tbc::InterfaceCurve c{16e-6, 5e-6, 12e-6, 0};
+  for (double x : {0.0, 1.3e-6, 3e-6, 5.7e-6, 9e-6})
+    for (double dy : {-1.2e-6, -0.3e-6, 0.05e-6, 0.4e-6, 0.9e-6}) {
+      const double y = c.y_at(x) + dy, d = brute_distance(c, x, y);
+      EXPECT_NEAR(c.distance(x, y, 2e-6), d, 1e-10) << "x " << x << " dy " << dy;
+    }
+  EXPECT_GE(c.distance(6e-6, 30e-6, 1e-6), 1e-6);  // beyond the reach: at least the reach
+}
+
+TEST(Grading, ParsesAndRefuses) {
+  const auto g = tbc::parse_grading("3,5e-7", "--grading");
+  EXPECT_EQ(g.ratio, 3);
+  EXPECT_EQ(g.width, 5e-7);
+  EXPECT_EQ(tbc::parse_grading("2", "--grading").width, 1e-6);
+  EXPECT_NEAR(g.size_at(0), 1.0 / 3, 1e-15);
+  EXPECT_NEAR(g.size_at(5e-7), 1.0, 1e-15);
+  EXPECT_NEAR(g.size_at(1e-5), 1.0, 1e-15);
+  for (const char* bad : {"0.5", "11", "abc", "2,0", "2,-1e-6", "2,1e-6,3", ""})
+    EXPECT_THROW(tbc::parse_grading(bad, "--grading"), tbc::InputError) << bad;
+  tbc::PackOptions o;
+  o.rcp.particles = 500;
+  o.grading = g;
+  EXPECT_THROW(tbc::make_packing(*tbc::make_rectangle_domain(1e-5, 1e-5), o), tbc::InputError);  // no interface
+}
+
+// A graded reference cell keeps the count, puts discs of r_far / ratio next to the interfaces and
+// of r_far far from them, and meets the uniform packing's quality bounds (fraction, coordination,
+// largest overlap, one bonded component).
+TEST(Grading, ReferenceCellNearAndFarRadii) {
+  constexpr std::int64_t n = 8000;
+  tbc::PackOptions o;
+  o.rcp.particles = n;
+  o.rcp.seed = 3;
+  const Packing uniform = tbc::make_packing(*tbc::make_reference_cell_domain(), o);
+  o.grading = tbc::parse_grading("3,1e-6", "--grading");
+  tbc::GradingReport report;
+  const Packing p = tbc::make_packing(*tbc::make_reference_cell_domain(), o, &report);
+  EXPECT_EQ(p.particles(), std::size_t(n));
+  expect_quality(p);
+  EXPECT_LE(p.quality.max_overlap_ratio, std::max(uniform.quality.max_overlap_ratio, o.rcp.max_overlap_ratio));
+  ASSERT_EQ(report.zones.size(), 3u);
+  const auto& near = report.zones[0];
+  const auto& far = report.zones[2];
+  ASSERT_GT(near.particles, 500);
+  ASSERT_GT(far.particles, 1000);
+  // Radii: the near zone (d < width / 10) within 5 % of r_far / 3 (its size field is at most 3 %
+  // above that, the polydisperse mean of several hundred discs within 1 %), the far zone within 2 %.
+  EXPECT_NEAR(near.mean_radius, report.far_radius / 3, 0.05 * report.far_radius / 3);
+  EXPECT_NEAR(far.mean_radius, report.far_radius, 0.02 * report.far_radius);
+  EXPECT_NEAR(near.mean_radius, near.target_mean_radius, 0.02 * near.target_mean_radius);
+  // The far field is coarser than the uniform packing of the same count, the interfaces finer.
+  EXPECT_GT(report.far_radius, uniform.generator.mean_radius);
+  EXPECT_LT(near.mean_radius, 0.5 * uniform.generator.mean_radius);
+  // Zone figures: fraction within 0.02 of the target everywhere; coordination within 0.15 of it
+  // away from the interfaces, while the fine strip next to them falls short by about 0.2 (measured
+  // 4.38 here, 4.54 on the uniform packing's strip of the same width): bounded, not hidden.
+  for (const auto& z : report.zones) EXPECT_NEAR(z.packing_fraction, 0.85, 0.02) << z.name;
+  EXPECT_GT(near.coordination, 4.3);
+  EXPECT_NEAR(report.zones[1].coordination, 4.6, 0.15);
+  EXPECT_NEAR(far.coordination, 4.6, 0.15);
+}

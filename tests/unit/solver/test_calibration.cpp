@@ -66,3 +66,32 @@ TEST(Calibration, TensionAndPureShearOfCalibratedPacking) {
 }
 
 }  // namespace
+
+namespace {
+
+// The beam section scales with the end radii (h = r_mu (r_i + r_j)), so a uniform packing's
+// calibration should hold locally on a graded one: a single-material block graded towards a wavy
+// line (discs half the far-field size on it, blending over 2 um) reads E, nu and G within the
+// tolerances the uniform packing of the same count meets.
+TEST(Calibration, GradedPackingMeetsTheUniformTolerances) {
+  const tbc::Calibration cal = tbc::read_calibration(kFile);
+  tbc::PackOptions opt;
+  opt.rcp.particles = 4000;
+  opt.rcp.seed = 21;  // not a calibration seed
+  opt.grading = tbc::parse_grading("2,2e-6", "grading");
+  const auto domain = tbc::make_layered_domain(1e-5, 1e-5, {{5e-6, 1.5e-6, 1e-5, 0}}, {tbc::kBondCoat, tbc::kBondCoat});
+  const tbc::Packing pk = tbc::make_packing(*domain, opt);
+  ASSERT_EQ(pk.particles(), 4000u);
+  tbc::ElasticCheckOptions o;
+  o.E = 183e9;
+  o.nu = 0.25;
+  o.run_explicit = false;
+  const nlohmann::json j = tbc::elastic_check(pk, cal, o);
+  std::printf("elastic check, graded 2 over 2 um, seed 21: %s\n", j.dump().c_str());
+  EXPECT_LT(j["E_rel_error"].get<double>(), 0.02);
+  EXPECT_LT(j["nu_abs_error"].get<double>(), 0.02);
+  EXPECT_LT(j["shear_modulus_rel_error"].get<double>(), 0.02);
+  EXPECT_LT(j["tension_strip_stress_rel_error"].get<double>(), 0.01);
+}
+
+}  // namespace
