@@ -9,6 +9,9 @@
 #include "tbc/packing/pack.hpp"
 #include "tbc/solver/calibration.hpp"
 #include "tbc/solver/verification.hpp"
+#include "tbc/lattice/stress.hpp"
+#include "tbc/solver/implicit.hpp"
+#include <sstream>
 
 namespace {
 
@@ -92,6 +95,57 @@ TEST(Calibration, GradedPackingMeetsTheUniformTolerances) {
   EXPECT_LT(j["nu_abs_error"].get<double>(), 0.02);
   EXPECT_LT(j["shear_modulus_rel_error"].get<double>(), 0.02);
   EXPECT_LT(j["tension_strip_stress_rel_error"].get<double>(), 0.01);
+}
+
+}  // namespace
+
+namespace {
+
+// Locally, too: under tension along a grading line (the zones in parallel) each band's stress over
+// its own fitted strain, the band's modulus, is the target's. Measured 1.053, 1.021, 1.033, 0.961
+// (fine strip to far field; ratio 3 over 1.5 um, seed 22); the uniform packing's bands scatter
+// by 1.6-3.8 % in the same test, so the bound is 8 %: no zone is markedly softer or stiffer.
+TEST(Calibration, GradedZonesCarryTheUniformStress) {
+  const tbc::Calibration cal = tbc::read_calibration(kFile);
+  tbc::PackOptions opt;
+  opt.rcp.particles = 6000;
+  opt.rcp.seed = 22;
+  opt.grading = tbc::parse_grading("3,1.5e-6", "grading");
+  const auto domain = tbc::make_layered_domain(1e-5, 1e-5, {{5e-6, 0, 1e-5, 0}}, {tbc::kBondCoat, tbc::kBondCoat});
+  const tbc::Packing pk = tbc::make_packing(*domain, opt);
+  const double E = 183e9, nu = 0.25;
+  const tbc::Lattice lat = tbc::build_lattice(pk, {{tbc::kBondCoat, tbc::micro_from_macro(cal, E, nu, 1.0)}});
+  const double ymid = 5e-6;
+  std::ostringstream pin;
+  pin.precision(17);
+  pin << "nearest:" << lat.x_min << "," << ymid;
+  const std::vector<tbc::BoundaryCondition> bcs = {{tbc::BcKind::kSymmetry, "left", 'x', {}, {}, {}},
+                                                   {tbc::BcKind::kPrescribed, pin.str(), {}, {}, 0.0, {}}};
+  tbc::ImplicitSolver solver(lat, tbc::make_dof_map(lat, bcs));
+  const auto u = solver.solve(tbc::external_forces(lat, {tbc::Load{"right", 1e6, 0.0, true}}));
+  std::vector<double> fint;
+  std::vector<tbc::BondForces> bf;
+  tbc::internal_forces(lat, u, tbc::Kinematics::kLinear, fint, &bf);
+  const tbc::ParticleStress s = tbc::zhou_stress(lat, u, bf);
+  const double margin = 1e-6;
+  auto band = [&](double d0, double d1) {
+    std::vector<std::int32_t> ids;
+    for (std::size_t p = 0; p < lat.particles(); ++p) {
+      const double d = std::abs(lat.y0[p] - ymid);
+      if (d >= d0 && d < d1 && lat.x0[p] > lat.x_min + margin && lat.x0[p] < lat.x_max - margin) ids.push_back(std::int32_t(p));
+    }
+    return ids;
+  };
+  const auto all = band(0, 4e-6);
+  const double eps = tbc::average_strain(lat, u, all).xx;
+  for (auto [d0, d1] : {std::pair{0.0, 0.15e-6}, {0.15e-6, 0.75e-6}, {0.75e-6, 1.5e-6}, {1.5e-6, 4e-6}}) {
+    const auto ids = band(d0, d1);
+    const double sxx = tbc::average_stress(lat, s, ids).xx, exx = tbc::average_strain(lat, u, ids).xx;
+    std::printf("graded zone %.2f-%.2f um: %zu discs, sxx / (E eps_all) %.4f, eps / eps_all %.4f\n", d0 * 1e6, d1 * 1e6,
+                ids.size(), sxx / (E * eps), exx / eps);
+    EXPECT_GT(ids.size(), 100u);
+    EXPECT_NEAR(sxx / (E * exx), 1.0, 0.08) << "band " << d0 << "-" << d1 << " m";
+  }
 }
 
 }  // namespace
