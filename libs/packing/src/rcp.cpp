@@ -261,7 +261,7 @@ DiscSet random_close_packing(double width, double height, const RcpOptions& o) {
   // Scale so that the discs cover the target fraction of the box exactly (units of r_m below).
   r_m = std::sqrt(o.packing_fraction * area / (std::numbers::pi * sum_r2));
   const bool walls = o.edges == PackingEdges::kWalls;
-  std::vector<double> factor;  // graded: each disc's polydisperse factor 1 + s u, kept through the resets
+  std::vector<double> spread;  // graded: each disc's polydisperse factor 1 + s u, kept through the resets
   double g_min = 1;
   if (graded) {
     // Centres drawn with a number density proportional to 1 / g^2 (rejection against the smallest g
@@ -309,7 +309,7 @@ DiscSet random_close_packing(double width, double height, const RcpOptions& o) {
     std::vector<double> out(n);
     double sum = 0;
     for (std::int64_t i = 0; i < n; ++i) {
-      out[i] = std::clamp(o.size_field(px[i] * r_m, py[i] * r_m), g_min, 1.0) * factor[i];
+      out[i] = std::clamp(o.size_field(px[i] * r_m, py[i] * r_m), g_min, 1.0) * spread[i];
       sum += out[i] * out[i];
     }
     const double c = std::sqrt(fraction * W_box * H_box / (std::numbers::pi * sum));
@@ -318,7 +318,7 @@ DiscSet random_close_packing(double width, double height, const RcpOptions& o) {
     return out;
   };
   if (graded) {
-    factor = r;
+    spread = r;
     double c = 1;
     r = graded_radii(x, y, o.packing_fraction, &c);
   }
@@ -343,8 +343,9 @@ DiscSet random_close_packing(double width, double height, const RcpOptions& o) {
   double scale = 1.0;  // radii / (size field x polydisperse factor), in units of r_m
   if (graded) {
     // The quench moves discs by a fraction of a diameter, off the sizes they were drawn for: re-set
-    // each radius to the size field at its disc's position (same total area) and relax again, until
-    // the sizes follow the field (three resets bring the mean mismatch below a per cent).
+    // each radius to the size field at its disc's position (same total area) and relax again; the
+    // shrink rounds below re-set them once more each (measured: the fine strip's mean radius then
+    // ends within 1 % of its target, against 10 % above it with these three re-sets alone).
     constexpr int kResets = 3;
     constexpr std::int64_t kResetIterations = 1000;
     for (int k = 0; k < kResets; ++k) {
