@@ -189,7 +189,6 @@ int pack_main(int argc, char** argv) {
       throw tbc::InputError("--grading: a rectangle has no interface to grade towards; expected --reference-cell or --interface/--layers");
   }
 
-
   // Every input and output known before the packing starts: collisions and unwritable folders
   // are refused at once, and the three outputs are published together at the end.
   tbc::OutputPlan plan;
