@@ -21,6 +21,8 @@
 #             (1e-2, the time loop's error per creep step); HEAT_FRAMES (10 per ramp), DWELL_FRAMES (20)
 #   CREEP_STRESS zhou (default, the paper's per-particle stress) | halo (the creep-accuracy
 #             configuration: halo-smoothed stress on Laguerre cells, docs/effects.md)
+#   CREEP_CALIBRATION none (default) | uniform_states (norton_creep stress_calibration: each
+#             particle's reading corrected on uniform states of its own layer, docs/effects.md)
 #   FEM_PROBES the FEM probe JSON of fem-compare (default ../fem/out/creep[-strain]/fem_probes.json)
 #   make reference-cell PARTICLES=3000 OUT=small
 #   make reference-cell EFFECTS=thermal_expansion,temperature_dependent_elasticity,norton_creep OUT=nogrowth
@@ -48,6 +50,7 @@ DWELL      ?= 36000
 PROBE_RADIUS   ?= 2.5e-7
 STEP_TOLERANCE ?= 1e-2
 CREEP_STRESS ?= zhou
+CREEP_CALIBRATION ?= none
 HEAT_FRAMES    ?= 10
 DWELL_FRAMES   ?= 20
 FEM_PROBES ?= ../fem/out/creep$(if $(filter strain,$(PLANE)),-strain,)/fem_probes.json
@@ -95,7 +98,8 @@ $(CELL_DIR)/packing.h5: $(BIN)/pack
 # --- scene: rewritten on every make, replaced only when its text changes (a variable changed)
 SCENE_ENV = ROOT=$(ROOT) EFFECTS=$(EFFECTS) PLANE=$(PLANE) SOLVER=$(SOLVER) SYMMETRY=$(SYMMETRY) RIGHT=$(RIGHT) \
             DWELL=$(DWELL) PROBE_RADIUS=$(PROBE_RADIUS) STEP_TOLERANCE=$(STEP_TOLERANCE) HEAT_FRAMES=$(HEAT_FRAMES) \
-            DWELL_FRAMES=$(DWELL_FRAMES) PARTICLES=$(PARTICLES) SEED=$(SEED) EDGES=$(EDGES) CREEP_STRESS=$(CREEP_STRESS)
+            DWELL_FRAMES=$(DWELL_FRAMES) PARTICLES=$(PARTICLES) SEED=$(SEED) EDGES=$(EDGES) CREEP_STRESS=$(CREEP_STRESS) \
+            CREEP_CALIBRATION=$(CREEP_CALIBRATION)
 $(CELL_DIR)/scene.toml: $(CELL_DIR)/packing.h5 FORCE
 	@$(SCENE_ENV) DIR=$(@D) GEOMETRY=reference-cell NAME=$(notdir $(@D)) bash make_scene.sh
 $(SEM_DIR)/scene.toml: $(SEM_DIR)/packing.h5 FORCE

@@ -80,7 +80,7 @@ std::vector<ParamSpec> NortonCreep::schema() {
   s[7].choices = {"none", "uniform_states"};
   s[7].default_string = "none";
   s[7].doc = "uniform_states: each particle's stress measure corrected by its response to uniform stress states "
-             "(stress_calibration.hpp)";
+             "of a homogeneous copy of the lattice in its own layer's beams (stress_calibration.hpp)";
   return s;
 }
 
@@ -98,11 +98,12 @@ void NortonCreep::init(EffectContext& ctx) {
   if (halo_radius_ > 0) halo_ = HaloSmoothing(*ctx.lattice, halo_radius_);
   if (ctx.plane_strain) ctx.creep_ezz.assign(ctx.lattice->particles(), 0.0);
   if (calibrate_) {
-    if (ctx.plane_strain || boundary_forces_)
-      throw InputError(params_.source + ": [effects.norton_creep] stress_calibration = \"uniform_states\" is for "
-                       "plane stress with boundary_stress = \"zhou\"");
+    // love_weber's boundary term is a reading of its own, which the reference states do not have.
+    if (boundary_forces_)
+      throw InputError(params_.source + ": [effects.norton_creep] stress_calibration = \"uniform_states\" needs "
+                       "boundary_stress = \"zhou\"");
     calibration_ = UniformStateCalibration();
-    calibration_.prepare(*ctx.lattice);
+    calibration_.prepare(*ctx.lattice, ctx.micro);
   }
   for (std::size_t p = 0; p < ctx.lattice->particles(); ++p) {
     const MaterialTable& m = ctx.material_of(p);
@@ -175,8 +176,16 @@ ParticleStress NortonCreep::law_stress(const EffectContext& ctx, std::vector<dou
     }
   }
   if (calibrate_) {
-    if (!calibration_.built()) calibration_.build(st.omega, halo_);
+    calibration_.update(*ctx.lattice, st.omega, halo_);  // builds, or rebuilds after a layer change
+    std::vector<double> trace;
+    if (ctx.plane_strain)
+      for (std::size_t p = 0; p < st.xx.size(); ++p) trace.push_back(st.xx[p] + st.yy[p]);
     calibration_.apply(st);
+    // Plane strain: sigma_zz = nu (sxx + syy) - E (eps_th + eps_zz^c) of the corrected in-plane
+    // stress. The halo never crosses a layer, so nu is the particle's and the smoothed eps part stays.
+    if (ctx.plane_strain)
+      for (std::size_t p = 0; p < st.xx.size(); ++p)
+        szz[p] += ctx.material_of(p).nu(ctx.temperature) * (st.xx[p] + st.yy[p] - trace[p]);
   }
   return st;
 }

@@ -14,7 +14,7 @@
 //   stress_smoothing = "none"  # or "halo": rate = S g(S sigma) over halo_radius (halo_smoothing.hpp)
 //   halo_radius = 4            # mean particle radii
 //   stress_calibration = "none"  # or "uniform_states": readings corrected on uniform states
-//                                # (stress_calibration.hpp; single layer, plane stress)
+//                                # (stress_calibration.hpp; per layer, on homogeneous copies)
 #pragma once
 #include <array>
 #include <memory>
@@ -67,7 +67,8 @@ class NortonCreep : public Effect {
   bool boundary_forces_ = false;  ///< boundary_stress = "love_weber": the external forces' term
   /// The stress the rate law sees: Zhou's, plus the boundary term at loaded/supported particles.
   ParticleStress creep_stress(const EffectContext& ctx) const;
-  /// The stress of the rate law (creep_stress, halo-smoothed when asked) and its sigma_zz.
+  /// The stress of the rate law (creep_stress, halo-smoothed when asked, then calibrated when
+  /// asked) and its sigma_zz (plane strain: of the in-plane stress as calibrated).
   ParticleStress law_stress(const EffectContext& ctx, std::vector<double>& szz) const;
   double halo_radius_ = 0;  ///< 0: no smoothing; else the halo radius in mean particle radii
   bool calibrate_ = false;  ///< stress_calibration = "uniform_states"

@@ -1,13 +1,16 @@
-// stress_calibration: the three uniform states, their measured responses, C_i = N M_i^-1.
+// stress_calibration: the three uniform states on each layer's homogeneous copy, their measured
+// responses, C_i = N M_i^-1.
 #include "norton_creep/stress_calibration.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <utility>
 
 #include "tbc/core/errors.hpp"
+#include "tbc/core/packing.hpp"
 #include "tbc/solver/boundary.hpp"
 #include "tbc/solver/implicit.hpp"
 
@@ -95,75 +98,146 @@ std::vector<double> uniform_loads(const Lattice& lat, double sxx, double syy, do
 
 }  // namespace
 
-void UniformStateCalibration::prepare(const Lattice& lat) {
-  for (std::size_t p = 1; p < lat.particles(); ++p)
-    if (lat.layer[p] != lat.layer[0])
-      throw InputError("norton_creep: stress_calibration = \"uniform_states\" needs a single-layer body (under "
-                       "uniform tractions a layered body's stress is not uniform, and the correction would remove "
-                       "its interface stresses)");
-  Lattice clean = lat;
-  for (BeamBond& b : clean.bonds) b.eigen_axial = 0, b.eigen_transverse = 0;
+Lattice UniformStateCalibration::homogeneous(std::uint8_t l) const {
+  if (single_ && l == single_layer_) return base_;
+  auto it = micro_.find(l);
+  if (it == micro_.end())
+    throw InputError(std::string("norton_creep: stress_calibration: no beam parameters (E_mu, r_mu) for layer ") +
+                     layer_name(l));
+  // The copy's E_mu is the layer's own; any other would give the same M_i (forces of a traction
+  // state do not depend on a common stiffness scale).
+  Lattice out = base_;
+  for (BeamBond& b : out.bonds) {
+    BeamSection s = beam_section(it->second.E_mu, it->second.r_mu, out.radius[std::size_t(b.i)],
+                                 out.radius[std::size_t(b.j)], out.thickness);
+    s.A *= b.section_share;  // a disc bonded to its own mirror image carries half a beam
+    s.I *= b.section_share;
+    b.section = s;
+  }
+  return out;
+}
+
+void UniformStateCalibration::solve(Copy& c, const Lattice& lat) const {
   // A mirror line is a symmetry plane: the normal stresses (xx, yy) are symmetric across it and
   // load it as the lattice has it; a uniform shear is not (sigma_xy changes sign across the line),
   // so the shear state is solved on the box without its mirror bonds, loaded on all four sides.
-  normal_ = std::move(clean);
-  ImplicitSolver normal(normal_, make_dof_map(normal_, reference_supports(normal_)));  // one factorisation
-  u_[0] = normal.solve(uniform_loads(normal_, 1, 0, 0), 1.0);
-  u_[1] = normal.solve(uniform_loads(normal_, 0, 1, 0), 1.0);
-  if (normal_.mirrors.empty()) {
-    u_[2] = normal.solve(uniform_loads(normal_, 0, 0, 1), 1.0);
+  ImplicitSolver normal(lat, make_dof_map(lat, reference_supports(lat)));  // one factorisation
+  c.u[0] = normal.solve(uniform_loads(lat, 1, 0, 0), 1.0);
+  c.u[1] = normal.solve(uniform_loads(lat, 0, 1, 0), 1.0);
+  if (lat.mirrors.empty()) {
+    c.u[2] = normal.solve(uniform_loads(lat, 0, 0, 1), 1.0);
   } else {
-    shear_ = without_mirrors(normal_);
-    ImplicitSolver shear(shear_, make_dof_map(shear_, reference_supports(shear_)));
-    u_[2] = shear.solve(uniform_loads(shear_, 0, 0, 1), 1.0);
+    const Lattice shear = without_mirrors(lat);
+    ImplicitSolver s(shear, make_dof_map(shear, reference_supports(shear)));
+    c.u[2] = s.solve(uniform_loads(shear, 0, 0, 1), 1.0);
   }
 }
 
-void UniformStateCalibration::build(const std::vector<double>& omega, const HaloSmoothing& halo) {
-  const std::size_t n = normal_.particles();
-  std::array<ParticleStress, 3> m;
+void UniformStateCalibration::read(Copy& c, const Lattice& lat) const {
+  const Lattice shear = lat.mirrors.empty() ? Lattice() : without_mirrors(lat);
   for (std::size_t k = 0; k < 3; ++k) {
+    const Lattice& l = k == 2 && !lat.mirrors.empty() ? shear : lat;
     std::vector<double> f;
     std::vector<BondForces> bf;
-    const Lattice& lat = state_lattice(k);
-    internal_forces(lat, u_[k], Kinematics::kLinear, f, &bf);
-    m[k] = zhou_stress(lat, u_[k], bf, omega);
-    if (!halo.empty()) {
-      std::vector<double> tmp;
-      for (std::vector<double>* c : {&m[k].xx, &m[k].yy, &m[k].xy}) {
-        halo.apply(*c, tmp);
-        c->swap(tmp);
+    internal_forces(l, c.u[k], Kinematics::kLinear, f, &bf);
+    c.raw[k] = zhou_stress(l, c.u[k], bf, omega_);
+    std::vector<double>().swap(c.u[k]);
+  }
+}
+
+bool UniformStateCalibration::same_beam(const Copy& c, std::uint8_t l) const {
+  if (c.layer == l) return true;
+  auto it = micro_.find(l);
+  return it != micro_.end() && it->second.r_mu == c.r_mu;  // M_i depends on r_mu, not on E_mu
+}
+
+void UniformStateCalibration::prepare(const Lattice& lat, const std::map<std::uint8_t, MicroMaterial>& micro) {
+  base_ = lat;
+  for (BeamBond& b : base_.bonds) b.eigen_axial = 0, b.eigen_transverse = 0;
+  micro_ = micro;
+  copies_.clear(), c_.clear(), layers_.clear(), omega_.clear();
+  std::vector<std::uint8_t> present;
+  for (std::uint8_t l : lat.layer)
+    if (std::find(present.begin(), present.end(), l) == present.end()) present.push_back(l);
+  single_ = present.size() == 1;
+  single_layer_ = single_ ? present[0] : 0;
+  for (std::uint8_t l : present) {
+    if (!single_ && !micro_.count(l))
+      throw InputError(std::string("norton_creep: stress_calibration = \"uniform_states\": no beam parameters "
+                                   "(E_mu, r_mu) for layer ") + layer_name(l) + " (each layer's homogeneous copy needs them)");
+    if (std::any_of(copies_.begin(), copies_.end(), [&](const Copy& c) { return same_beam(c, l); })) continue;
+    Copy c;
+    c.layer = l;
+    c.r_mu = micro_.count(l) ? micro_.at(l).r_mu : std::numeric_limits<double>::quiet_NaN();
+    solve(c, homogeneous(l));
+    copies_.push_back(std::move(c));
+  }
+}
+
+std::size_t UniformStateCalibration::copy_of(std::uint8_t l) {
+  for (std::size_t k = 0; k < copies_.size(); ++k)
+    if (same_beam(copies_[k], l)) return k;
+  // A layer new to the body (tgo_growth): its copy now, read with the kept areas.
+  Copy c;
+  c.layer = l;
+  const Lattice h = homogeneous(l);
+  c.r_mu = micro_.at(l).r_mu;  // homogeneous() has checked it is there
+  solve(c, h);
+  read(c, h);
+  copies_.push_back(std::move(c));
+  return copies_.size() - 1;
+}
+
+void UniformStateCalibration::update(const Lattice& lat, const std::vector<double>& omega, const HaloSmoothing& halo) {
+  if (built() && lat.layer == layers_) return;
+  const std::size_t n = base_.particles();
+  if (omega_.empty()) {  // the first call: the copies of prepare() read with the loop's areas
+    omega_ = omega;
+    for (Copy& c : copies_) read(c, homogeneous(c.layer));
+  }
+  // Which copy each particle takes (its current layer's r_mu).
+  std::vector<std::size_t> which(n);
+  for (std::size_t p = 0; p < n; ++p) which[p] = copy_of(lat.layer[p]);
+  c_.assign(n, {});
+  for (std::size_t g = 0; g < copies_.size(); ++g) {
+    if (std::find(which.begin(), which.end(), g) == which.end()) continue;
+    std::array<ParticleStress, 3> m = copies_[g].raw;
+    if (!halo.empty())
+      for (std::size_t k = 0; k < 3; ++k) {
+        std::vector<double> tmp;
+        for (std::vector<double>* c : {&m[k].xx, &m[k].yy, &m[k].xy}) {
+          halo.apply(*c, tmp);
+          c->swap(tmp);
+        }
       }
+    // M_i: column k is state k's measured (xx, yy, xy).
+    auto response = [&](std::size_t p) {
+      Eigen::Matrix3d M;
+      for (int k = 0; k < 3; ++k) M.col(k) << m[std::size_t(k)].xx[p], m[std::size_t(k)].yy[p], m[std::size_t(k)].xy[p];
+      return M;
+    };
+    // Targets: the normal states are the nominal stresses on the box (the body fills it). The shear
+    // state's load points are the side particles' centres, a wiggly line: its stress is the virial
+    // of its forces over the particles' areas, which is the Omega-weighted mean of any Zhou measure
+    // over the copy's whole body (the shear creep case defines its tau so).
+    double shear_mean = 0, total = 0;
+    for (std::size_t p = 0; p < n; ++p) shear_mean += omega_[p] * m[2].xy[p], total += omega_[p];
+    const Eigen::Matrix3d target = Eigen::Vector3d(1.0, 1.0, shear_mean / total).asDiagonal();
+    for (std::size_t p = 0; p < n; ++p) {
+      if (which[p] != g) continue;
+      const Eigen::Matrix3d M = response(p);
+      const Eigen::FullPivLU<Eigen::Matrix3d> lu(M);
+      // An inverted response (det < 0) would turn the creep of that particle against its stress.
+      if (!lu.isInvertible() || !(M.determinant() > 1e-6))
+        throw NumericalError("norton_creep: stress_calibration: particle " + std::to_string(p) +
+                             " reads the uniform stress states singularly or inverted (det M = " +
+                             std::to_string(M.determinant()) + ", expected near 1)");
+      const Eigen::Matrix3d C = target * lu.inverse();
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) c_[p][std::size_t(3 * r + c)] = C(r, c);
     }
   }
-  // M_i: column k is state k's measured (xx, yy, xy).
-  auto response = [&](std::size_t p) {
-    Eigen::Matrix3d M;
-    for (int k = 0; k < 3; ++k) M.col(k) << m[std::size_t(k)].xx[p], m[std::size_t(k)].yy[p], m[std::size_t(k)].xy[p];
-    return M;
-  };
-  // Targets: the normal states are the nominal stresses on the box (the body fills it). The shear
-  // state's load points are the side particles' centres, a wiggly line: its stress is the virial
-  // of its forces over the particles' areas, which is the Omega-weighted mean of any Zhou measure
-  // (the shear creep case defines its tau so).
-  double shear_mean = 0, total = 0;
-  for (std::size_t p = 0; p < n; ++p) shear_mean += omega[p] * m[2].xy[p], total += omega[p];
-  const Eigen::Matrix3d target = Eigen::Vector3d(1.0, 1.0, shear_mean / total).asDiagonal();
-  c_.assign(n, {});
-  for (std::size_t p = 0; p < n; ++p) {
-    const Eigen::Matrix3d M = response(p);
-    const Eigen::FullPivLU<Eigen::Matrix3d> lu(M);
-    // An inverted response (det < 0) would turn the creep of that particle against its stress.
-    if (!lu.isInvertible() || !(M.determinant() > 1e-6))
-      throw NumericalError("norton_creep: stress_calibration: particle " + std::to_string(p) +
-                           " reads the uniform stress states singularly or inverted (det M = " +
-                           std::to_string(M.determinant()) + ", expected near 1)");
-    const Eigen::Matrix3d C = target * lu.inverse();
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) c_[p][std::size_t(3 * r + c)] = C(r, c);
-  }
-  normal_ = Lattice(), shear_ = Lattice();
-  for (auto& u : u_) std::vector<double>().swap(u);
+  layers_ = lat.layer;
 }
 
 void UniformStateCalibration::apply(ParticleStress& s) const {

@@ -13,6 +13,23 @@
 // areas; its load points, the side particles' centres, lie inside the box). So a uniform stress
 // state reads as that state in every particle; then a uniform load creeps uniformly, which is
 // stress-free, and stays so for all time (the patch test of finite elements).
+// Layered bodies: a uniform stress state is an equilibrium state of a homogeneous body only (under
+// uniform tractions a layered body's stress is not uniform, and calibrating on it would remove its
+// interface stresses). So the states are solved on homogeneous copies of the lattice, every bond
+// with one layer's beam (beam_section of that layer's E_mu and r_mu, section_share kept), and
+// particle i takes M_i from the copy of its own layer: its reading corrected as if the material
+// around it were its own. M_i does not depend on the E_mu of the copy (scaling every stiffness
+// scales the displacements and leaves the forces of a traction state as they are), only on r_mu
+// and the geometry, so there is one copy per distinct r_mu. A single-layer body is its own copy.
+// Layer changes (tgo_growth turns top coat into oxide): C_i is a function of the particle's
+// current layer and of the halo (which never crosses a layer interface), so it is rebuilt from the
+// copies' stored readings whenever the labels change; a layer whose r_mu had no copy gets its copy
+// then (1-2 factorisations). The t = 0 correction of a converted particle would be the top coat's
+// (its geometry in a top-coat body), and a resumed run, which builds on the lattice it resumes,
+// would not repeat it.
+// Plane strain: the lattice carries the in-plane response, so the correction applies to the
+// in-plane reading (xx, yy, xy); norton_creep then takes sigma_zz from the corrected in-plane
+// stress (out_of_plane_stress).
 // Mirror sides: the normal states keep the mirror (a symmetry plane of theirs); the shear state,
 // antisymmetric across it, is solved on the box without the mirror bonds.
 // Stability: C_i is not symmetric, so the halo's proof (a self-adjoint S dg S, real non-negative
@@ -20,10 +37,14 @@
 // and every validation packing tried (1000-16000 discs, n = 1, 3, 5) ran stable. An unbalanced
 // reference load did not: a held particle taking a reaction made a neighbour's det M_i < 0 and
 // the creep grew without bound (docs/effects.md).
-// Limits: computed once, on the lattice at t = 0 and the loop's particle areas of the first rate
-// call; sections that change later keep the t = 0 correction; single-layer bodies, plane stress.
+// Limits: the copies are the lattice at t = 0 (sections of later changes, such as the
+// temperature's E_mu, do not enter: they scale E only), with the loop's particle areas of the first
+// rate call. Near an interface the particle's real neighbourhood is not its own material, so
+// there a uniform state is read exactly only where the layers' beams agree.
 #pragma once
 #include <array>
+#include <cstdint>
+#include <map>
 #include <vector>
 
 #include "norton_creep/halo_smoothing.hpp"
@@ -34,22 +55,49 @@ namespace tbc {
 
 class UniformStateCalibration {
  public:
-  /// Solves the three reference states on `lat` (its sections as now, no eigen-elongations): one
-  /// factorisation, or two with mirror lines (the shear state's lattice has none).
-  void prepare(const Lattice& lat);
-  bool prepared() const { return !u_[0].empty(); }
-  /// Builds C_i with the areas `omega` and the smoothing `halo` (empty: none); frees the states.
-  void build(const std::vector<double>& omega, const HaloSmoothing& halo);
+  /// Keeps `lat` (its sections as now, no eigen-elongations) and solves the three reference
+  /// states for every layer present: on `lat` itself for a single-layer body, else on one
+  /// homogeneous copy per distinct r_mu of `micro` (the beams of each layer; InputError if a
+  /// layer present has none). Each copy: one factorisation, or two with mirror lines.
+  void prepare(const Lattice& lat, const std::map<std::uint8_t, MicroMaterial>& micro);
+  bool prepared() const { return !base_.bonds.empty(); }
+  /// Builds C_i for the current layer labels of `lat` with the areas `omega` (kept from the first
+  /// call) and the smoothing `halo` (empty: none), when not built yet or when the labels changed
+  /// since (solving a copy for a layer new to the body).
+  void update(const Lattice& lat, const std::vector<double>& omega, const HaloSmoothing& halo);
   bool built() const { return !c_.empty(); }
   /// s <- C_i s per particle (xx, yy, xy).
   void apply(ParticleStress& s) const;
+  /// Number of homogeneous copies solved so far (one per distinct r_mu; 1 for a single-layer body).
+  std::size_t copies() const { return copies_.size(); }
+  /// Row-major C_i of particle p (after update).
+  const std::array<double, 9>& correction(std::size_t p) const { return c_[p]; }
 
  private:
-  Lattice normal_;  ///< the lattice of the normal states (and of the shear state without mirror lines)
-  Lattice shear_;   ///< with mirror lines: the shear state's lattice, without its mirror bonds
-  const Lattice& state_lattice(std::size_t k) const { return k == 2 && !normal_.mirrors.empty() ? shear_ : normal_; }
-  std::array<std::vector<double>, 3> u_;
-  std::vector<std::array<double, 9>> c_;  ///< row-major C_i
+  /// One homogeneous copy: its raw readings (Zhou, before the halo) of the three states.
+  struct Copy {
+    std::uint8_t layer = 0;  ///< the layer it was built from
+    double r_mu = 0;         ///< its beams' r_mu (NaN: a single-layer body without beam parameters)
+    std::array<std::vector<double>, 3> u;  ///< the states' displacements, until read
+    std::array<ParticleStress, 3> raw;     ///< the states' Zhou stresses with omega_
+  };
+  Lattice base_;  ///< the lattice at t = 0 without eigen-elongations (the single-layer body's copy)
+  std::map<std::uint8_t, MicroMaterial> micro_;
+  bool single_ = false;  ///< the body had one layer at t = 0: base_ is the copy of that layer
+  std::uint8_t single_layer_ = 0;
+  std::vector<Copy> copies_;
+  std::vector<double> omega_;
+  std::vector<std::uint8_t> layers_;       ///< the labels c_ was built for
+  std::vector<std::array<double, 9>> c_;   ///< row-major C_i
+
+  /// Whether copy c serves layer l (its own layer, or the same r_mu).
+  bool same_beam(const Copy& c, std::uint8_t l) const;
+  /// Index in copies_ of the copy for layer l, solving it when missing.
+  std::size_t copy_of(std::uint8_t l);
+  /// base_ with every bond given layer l's beam (or base_ itself for the single-layer body's layer).
+  Lattice homogeneous(std::uint8_t l) const;
+  void solve(Copy& c, const Lattice& lat) const;
+  void read(Copy& c, const Lattice& lat) const;
 };
 
 }  // namespace tbc

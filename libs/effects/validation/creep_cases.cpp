@@ -76,6 +76,39 @@ std::vector<double> norton_integral(const std::function<double(double)>& sigma, 
   return out;
 }
 
+/// Plane-strain creep of a material point under sigma_xx(t), sigma_yy = sigma_xy = 0, eps_zz = 0:
+/// sigma_zz = nu sigma_xx - E eps_zz^c, eps_dot^c = (3/2) B sigma_e^(n-1) dev(sigma) (the von Mises
+/// form). RK4 in steps of at most 1 s (the transient of sigma_zz has the time 1 / (E B) at n = 1,
+/// 83 s for the paper's BC). Returns the creep strains (xx, yy, zz) at `times`.
+std::vector<std::array<double, 3>> plane_strain_point(const std::function<double(double)>& sigma, double B, double n,
+                                                      double E, double nu, const std::vector<double>& times) {
+  auto rate = [&](double t, const std::array<double, 3>& e) {
+    const double sx = sigma(t), sz = nu * sx - E * e[2];
+    const double mean = (sx + sz) / 3.0;
+    const double se = std::sqrt(0.5 * ((sx - sz) * (sx - sz) + sx * sx + sz * sz));
+    const double c = se > 0 ? 1.5 * B * std::pow(se, n - 1.0) : 0.0;
+    return std::array<double, 3>{c * (sx - mean), c * (0.0 - mean), c * (sz - mean)};
+  };
+  std::vector<std::array<double, 3>> out;
+  std::array<double, 3> e{0, 0, 0};
+  double t = 0;
+  for (double t_end : times) {
+    const int steps = std::max(1, int(std::ceil((t_end - t) / 1.0)));
+    const double h = (t_end - t) / steps;
+    for (int k = 0; k < steps; ++k, t += h) {
+      auto add = [](const std::array<double, 3>& a, const std::array<double, 3>& b, double w) {
+        return std::array<double, 3>{a[0] + w * b[0], a[1] + w * b[1], a[2] + w * b[2]};
+      };
+      const auto k1 = rate(t, e), k2 = rate(t + h / 2, add(e, k1, h / 2)), k3 = rate(t + h / 2, add(e, k2, h / 2)),
+                 k4 = rate(t + h, add(e, k3, h));
+      for (int c = 0; c < 3; ++c) e[std::size_t(c)] += h / 6 * (k1[std::size_t(c)] + 2 * k2[std::size_t(c)] + 2 * k3[std::size_t(c)] + k4[std::size_t(c)]);
+    }
+    t = t_end;
+    out.push_back(e);
+  }
+  return out;
+}
+
 /// Max relative error: point-wise (monotonic histories) or normalised by the largest |theory|.
 double max_error(const std::vector<double>& sim, const std::vector<double>& th, bool by_peak) {
   double peak = 0, e = 0;
@@ -113,10 +146,13 @@ struct Setup {
   std::map<std::uint8_t, MicroMaterial> micro;
 };
 
-Setup make_setup(const Packing& pk, const MaterialTable& layer, double thickness, ParticleVolume volume) {
+Setup make_setup(const Packing& pk, const MaterialTable& layer, double thickness, ParticleVolume volume,
+                 bool plane_strain = false) {
   Setup s;
   const double ratio = micro_ratio(pk, 0.5, nullptr, volume);
-  s.micro = {{kBondCoat, {layer.E(kT) * ratio, 0.5, 1.0}}};
+  // plane strain: the lattice carries the in-plane modulus E / (1 - nu^2)
+  const double nu = layer.nu(kT), E = plane_strain ? layer.E(kT) / (1 - nu * nu) : layer.E(kT);
+  s.micro = {{kBondCoat, {E * ratio, 0.5, 1.0}}};
   s.lat = build_lattice(pk, s.micro, thickness);
   s.mats.add(layer);
   return s;
@@ -282,7 +318,7 @@ CreepCaseResult tensile_creep(const std::string& load_kind, double n, const Cree
   const MaterialTable layer = constant_layer("BC", 1, bc.E(kT), bc.nu(kT), 0, B, n, 700);
   const double F_c = 1.8e-2, thickness = F_c / (sigma_c * b);
   const Packing pk = rectangle_packing(L, b, opt.particles, opt.seed, -1, opt.edges);
-  Setup s = make_setup(pk, layer, thickness, opt.particle_volume);
+  Setup s = make_setup(pk, layer, thickness, opt.particle_volume, opt.plane_strain);
   Lattice& lat = s.lat;
   std::function<double(double)> force;  // total force on the right edge [N]
   if (load_kind == "constant") force = [=](double) { return F_c; };
@@ -321,9 +357,10 @@ CreepCaseResult tensile_creep(const std::string& load_kind, double n, const Cree
   }
   CreepCaseResult res;
   res.sigma_nominal = (load_kind == "constant" ? F_c : load_kind == "linear" ? 3.5e-2 : 1.6e-1) / (thickness * b);
-  res.name = "tensile_" + load_kind + (n == 1.0 ? "" : "_n" + std::to_string(int(n)));
+  res.name = "tensile_" + load_kind + (n == 1.0 ? "" : "_n" + std::to_string(int(n))) + (opt.plane_strain ? "_plane_strain" : "");
   res.particles = lat.particles();
   TimeLoopOptions to = loop_options(opt, kHours10, opt.tolerance, load_centre_areas(lat, opt, centre_sides));
+  to.plane_strain = opt.plane_strain;
   to.on_output = [&](const TimeLoopFrame& f) {
     const double a = force(f.time);
     std::vector<double> uc(f.u->size());
@@ -350,8 +387,21 @@ CreepCaseResult tensile_creep(const std::string& load_kind, double n, const Cree
   auto fx = creep_effects(opt);
   res.report = run_time_loop(lat, map, s.mats, s.micro, load, TemperatureHistory::constant(kT), fx, to);
   const auto sigma = [&](double t) { return force(t) / (thickness * b); };
-  res.theory_x = norton_integral(sigma, B, n, res.time);
-  for (double v : res.theory_x) res.theory_y.push_back(-0.5 * v);
+  // What the displacement measures see: the in-plane eigenstrain, which in plane strain is the
+  // creep strain plus nu eps_zz^c (the out-of-plane constraint).
+  std::vector<double> disp_theory_x, disp_theory_y;
+  if (!opt.plane_strain) {
+    res.theory_x = norton_integral(sigma, B, n, res.time);
+    for (double v : res.theory_x) res.theory_y.push_back(-0.5 * v);
+    disp_theory_x = res.theory_x, disp_theory_y = res.theory_y;
+  } else {
+    for (const auto& e : plane_strain_point(sigma, B, n, layer.E(kT), layer.nu(kT), res.time)) {
+      res.theory_x.push_back(e[0]);
+      res.theory_y.push_back(e[1]);
+      disp_theory_x.push_back(e[0] + layer.nu(kT) * e[2]);
+      disp_theory_y.push_back(e[1] + layer.nu(kT) * e[2]);
+    }
+  }
   const bool by_peak = load_kind == "cyclic";
   res.mean_vm_max_rel_error = max_error(res.mean_vm, res.theory_vm, by_peak);
   for (int k = 0; k < 6; ++k) {
@@ -364,9 +414,9 @@ CreepCaseResult tensile_creep(const std::string& load_kind, double n, const Cree
   res.max_rel_error_x = max_error(res.sim_x, res.theory_x, by_peak);
   res.max_rel_error_y = max_error(res.sim_y, res.theory_y, by_peak);
   res.max_rel_error = std::max(res.max_rel_error_x, res.max_rel_error_y);
-  res.disp_rel_error_x = max_error(res.disp_x, res.theory_x, by_peak);
-  res.disp_rel_error_y = max_error(res.disp_y, res.theory_y, by_peak);
-  res.edge_rel_error = max_error(res.edge_x, res.theory_x, by_peak);
+  res.disp_rel_error_x = max_error(res.disp_x, disp_theory_x, by_peak);
+  res.disp_rel_error_y = max_error(res.disp_y, disp_theory_y, by_peak);
+  res.edge_rel_error = max_error(res.edge_x, disp_theory_x, by_peak);
   res.wall_seconds = clock.seconds();
   return res;
 }

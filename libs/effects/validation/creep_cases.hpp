@@ -58,6 +58,10 @@ struct CreepCaseOptions {
   EquilibriumRoute equilibrium = EquilibriumRoute::kImplicit;
   double relaxation_tolerance = 1e-8;
   CreepIntegrator integrator = CreepIntegrator::kRungeKuttaChebyshev;
+  /// tensile_creep only: plane strain (eps_zz = 0; the lattice carries E / (1 - nu^2), sigma_zz
+  /// follows the constraint and relaxes by creep). Its theory: the material point under the same
+  /// sigma_xx with eps_zz = 0, integrated (RK4, 1 s steps).
+  bool plane_strain = false;
 };
 
 /// The creep-accuracy configuration (docs/effects.md, "Creep accuracy"): the rate law sees the

@@ -113,6 +113,7 @@ int study(int argc, char** argv) {
       o.integrator = v == "heun" ? tbc::CreepIntegrator::kHeun : tbc::CreepIntegrator::kRungeKuttaChebyshev;
     else if (key == "stress_volume") o.particle_volume = tbc::particle_volume_from_name(v);
     else if (key == "centre_sides") o.cells_end_at_load_centres = v == "1";
+    else if (key == "plane" && (v == "stress" || v == "strain")) o.plane_strain = v == "strain";
     else if (key == "json") json_out = v;
     else throw tbc::InputError("study: unknown key '" + key + "'");
   }

@@ -5,7 +5,7 @@
 // - Issue 4's cases, all seven, within its 1 % (x and y) at 1000 discs on two packings.
 // - Bending, a stress field that is not uniform: the error the calibration does not remove
 //   (measured, with the cause), and that it falls with the disc size.
-// - The calibration refuses what it cannot calibrate: layered bodies, plane strain.
+// Layered bodies and plane strain: test_layered_calibration.cpp.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -93,32 +93,6 @@ TEST(CreepPatchTest, BendingIsNotAPatchTest) {
   EXPECT_GT(small.max_rel_error, 0.02);  // the effect is there: the case can tell
   EXPECT_LT(large.max_rel_error, small.max_rel_error / 2.8);  // 4^(3/4) = 2.83
   EXPECT_LT(large.max_rel_error, 0.05);
-}
-
-// What the calibration refuses, with the reason in the message: a layered body (under uniform
-// tractions its stress is not uniform, and the correction would remove its interface stresses)
-// and plane strain (sigma_zz would need its own correction).
-TEST(CreepPatchTest, RefusesLayeredBodiesAndPlaneStrain) {
-  for (bool layered : {true, false}) {
-    const Packing pk = test::rectangle_packing(1e-5, 1e-5, 300, 7, layered ? 5e-6 : -1);
-    const std::map<std::uint8_t, MicroMaterial> micro = {{kBondCoat, {1e11, 0.5, 1.0}}, {kTopCoat, {5e10, 0.5, 1.0}}};
-    Lattice lat = build_lattice(pk, micro);
-    MaterialSet mats;
-    mats.add(test::constant_layer("BC", kBondCoat, 1e11, 0.3, 0, 1e-13, 1));
-    mats.add(test::constant_layer("TC", kTopCoat, 5e10, 0.2, 0, 1e-13, 1));
-    EffectContext ctx;
-    ctx.lattice = &lat;
-    ctx.materials = &mats;
-    ctx.micro = micro;
-    ctx.plane_strain = !layered;
-    auto fx = make_effect("norton_creep", "stress_calibration = \"uniform_states\"");
-    try {
-      fx->init(ctx);
-      ADD_FAILURE() << (layered ? "a two-layer body" : "plane strain") << " was accepted";
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(layered ? "single-layer" : "plane stress"), std::string::npos) << e.what();
-    }
-  }
 }
 
 }  // namespace
