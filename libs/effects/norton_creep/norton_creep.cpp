@@ -13,6 +13,7 @@ TBC_EFFECT("norton_creep", NortonCreep)
 #include <numbers>
 
 #include "tbc/core/errors.hpp"
+#include "tbc/core/log.hpp"
 #include "tbc/effects/registry.hpp"
 
 namespace tbc {
@@ -176,7 +177,11 @@ ParticleStress NortonCreep::law_stress(const EffectContext& ctx, std::vector<dou
     }
   }
   if (calibrate_) {
-    calibration_.update(*ctx.lattice, st.omega, halo_);  // builds, or rebuilds after a layer change
+    if (calibration_.update(*ctx.lattice, st.omega, halo_))  // builds, or rebuilds after a layer change
+      log_info("norton_creep: stress_calibration on " + std::to_string(calibration_.copies()) +
+               " homogeneous cop" + (calibration_.copies() == 1 ? "y" : "ies") + "; " +
+               std::to_string(calibration_.uncorrected()) +
+               " particles read as they are (a singular or inverted response)");
     std::vector<double> trace;
     if (ctx.plane_strain)
       for (std::size_t p = 0; p < st.xx.size(); ++p) trace.push_back(st.xx[p] + st.yy[p]);

@@ -188,8 +188,8 @@ std::size_t UniformStateCalibration::copy_of(std::uint8_t l) {
   return copies_.size() - 1;
 }
 
-void UniformStateCalibration::update(const Lattice& lat, const std::vector<double>& omega, const HaloSmoothing& halo) {
-  if (built() && lat.layer == layers_) return;
+bool UniformStateCalibration::update(const Lattice& lat, const std::vector<double>& omega, const HaloSmoothing& halo) {
+  if (built() && lat.layer == layers_) return false;
   const std::size_t n = base_.particles();
   if (omega_.empty()) {  // the first call: the copies of prepare() read with the loop's areas
     omega_ = omega;
@@ -199,6 +199,8 @@ void UniformStateCalibration::update(const Lattice& lat, const std::vector<doubl
   std::vector<std::size_t> which(n);
   for (std::size_t p = 0; p < n; ++p) which[p] = copy_of(lat.layer[p]);
   c_.assign(n, {});
+  degenerate_.assign(n, 0);
+  uncorrected_ = 0;
   for (std::size_t g = 0; g < copies_.size(); ++g) {
     if (std::find(which.begin(), which.end(), g) == which.end()) continue;
     std::array<ParticleStress, 3> m = copies_[g].raw;
@@ -226,18 +228,33 @@ void UniformStateCalibration::update(const Lattice& lat, const std::vector<doubl
     for (std::size_t p = 0; p < n; ++p) {
       if (which[p] != g) continue;
       const Eigen::Matrix3d M = response(p);
-      const Eigen::FullPivLU<Eigen::Matrix3d> lu(M);
-      // An inverted response (det < 0) would turn the creep of that particle against its stress.
-      if (!lu.isInvertible() || !(M.determinant() > 1e-6))
-        throw NumericalError("norton_creep: stress_calibration: particle " + std::to_string(p) +
-                             " reads the uniform stress states singularly or inverted (det M = " +
-                             std::to_string(M.determinant()) + ", expected near 1)");
-      const Eigen::Matrix3d C = target * lu.inverse();
+      // A rank-deficient response: a disc with one bond reads zero in every equilibrium state (the
+      // bond carries nothing), one with two bonds in line reads one direction only; such a disc
+      // carries no stress state of its own and there is nothing to correct. An inverted response
+      // (det M_i <= 0: without the halo, a disc of few bonds; 2 in 800 in the bilayer test) would
+      // turn the creep of that particle against its stress. Both keep their reading as it is
+      // (C_i = I), counted; many of them mean the reference states are wrong (below).
+      const Eigen::JacobiSVD<Eigen::Matrix3d> svd(M);
+      const auto sv = svd.singularValues();
+      if (!(sv(2) > kDegenerate * sv(0)) || !(M.determinant() > 0)) {
+        c_[p] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+        degenerate_[p] = 1;
+        ++uncorrected_;
+        continue;
+      }
+      const Eigen::Matrix3d C = target * M.inverse();
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) c_[p][std::size_t(3 * r + c)] = C(r, c);
     }
   }
+  // An unbalanced reference load (a held particle taking a reaction) inverted the responses of
+  // the discs around the support, and the creep grew without bound: the fraction left as read is
+  // a few in a thousand where the states are right.
+  if (double(uncorrected_) > kMostUncorrected * double(n))
+    throw NumericalError("norton_creep: stress_calibration: " + std::to_string(uncorrected_) + " of " +
+                         std::to_string(n) + " particles read the uniform stress states singularly or inverted");
   layers_ = lat.layer;
+  return true;
 }
 
 void UniformStateCalibration::apply(ParticleStress& s) const {

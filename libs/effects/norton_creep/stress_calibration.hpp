@@ -63,13 +63,21 @@ class UniformStateCalibration {
   bool prepared() const { return !base_.bonds.empty(); }
   /// Builds C_i for the current layer labels of `lat` with the areas `omega` (kept from the first
   /// call) and the smoothing `halo` (empty: none), when not built yet or when the labels changed
-  /// since (solving a copy for a layer new to the body).
-  void update(const Lattice& lat, const std::vector<double>& omega, const HaloSmoothing& halo);
+  /// since (solving a copy for a layer new to the body). Returns whether it (re)built.
+  bool update(const Lattice& lat, const std::vector<double>& omega, const HaloSmoothing& halo);
   bool built() const { return !c_.empty(); }
   /// s <- C_i s per particle (xx, yy, xy).
   void apply(ParticleStress& s) const;
   /// Number of homogeneous copies solved so far (one per distinct r_mu; 1 for a single-layer body).
   std::size_t copies() const { return copies_.size(); }
+  /// Particles left uncorrected (C_i = I) at the last update: a rank-deficient response (smallest
+  /// singular value of M_i below kDegenerate times its largest: a disc with one bond or two in
+  /// line) or an inverted one (det M_i <= 0). More than kMostUncorrected of all: NumericalError.
+  std::size_t uncorrected() const { return uncorrected_; }
+  static constexpr double kDegenerate = 1e-3;
+  static constexpr double kMostUncorrected = 0.05;
+  /// Whether particle p's reading is corrected (false: left as it is, see uncorrected()).
+  bool corrects(std::size_t p) const { return !degenerate_[p]; }
   /// Row-major C_i of particle p (after update).
   const std::array<double, 9>& correction(std::size_t p) const { return c_[p]; }
 
@@ -89,6 +97,8 @@ class UniformStateCalibration {
   std::vector<double> omega_;
   std::vector<std::uint8_t> layers_;       ///< the labels c_ was built for
   std::vector<std::array<double, 9>> c_;   ///< row-major C_i
+  std::vector<std::uint8_t> degenerate_;  ///< 1: C_i = I (rank-deficient response)
+  std::size_t uncorrected_ = 0;
 
   /// Whether copy c serves layer l (its own layer, or the same r_mu).
   bool same_beam(const Copy& c, std::uint8_t l) const;

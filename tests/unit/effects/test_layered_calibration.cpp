@@ -41,12 +41,13 @@ Packing three_layers(int particles, std::uint64_t seed) {
                       opt);
 }
 
-/// Zhou's stress of `lat` (default areas) at u.
+/// Zhou's stress of `lat` (default areas) at u, with the reference branch vectors (as the time
+/// loop reads it: small strain; the deformed ones add a term of the order of the strain).
 ParticleStress reading(const Lattice& lat, const std::vector<double>& u) {
   std::vector<double> f;
   std::vector<BondForces> bf;
   internal_forces(lat, u, Kinematics::kLinear, f, &bf);
-  return zhou_stress(lat, u, bf);
+  return zhou_stress(lat, std::vector<double>(u.size(), 0.0), bf);
 }
 
 // Three labels, one beam (E_mu and r_mu equal): the body is homogeneous, so a uniform traction
@@ -89,11 +90,15 @@ TEST(LayeredCalibration, PatchTestReadsAUniformStateInEveryLayer) {
     raw_miss = std::max(raw_miss, std::max(std::abs(st.xx[p] - sxx), std::abs(st.yy[p] - syy)) / sxx);
   cal.apply(st);
   double miss[4] = {0, 0, 0, 0};
+  // Discs with a rank-deficient response (one bond, or two in line) carry no stress state and
+  // stay as read: 13 of 1500 here, without the halo (asserted below 2 %).
+  EXPECT_LT(double(cal.uncorrected()), 0.02 * double(lat.particles()));
   for (std::size_t p = 0; p < lat.particles(); ++p) {
+    if (!cal.corrects(p)) continue;
     const double e = std::max({std::abs(st.xx[p] - sxx), std::abs(st.yy[p] - syy), std::abs(st.xy[p])}) / sxx;
     miss[lat.layer[p]] = std::max(miss[lat.layer[p]], e);
   }
-  std::printf("uncorrected %.3g; corrected BC %.3g TGO %.3g TC %.3g\n", raw_miss, miss[kBondCoat], miss[kOxide], miss[kTopCoat]);
+  std::printf("%zu of %zu discs uncorrected; uncorrected reading %.3g; corrected BC %.3g TGO %.3g TC %.3g\n", cal.uncorrected(), lat.particles(), raw_miss, miss[kBondCoat], miss[kOxide], miss[kTopCoat]);
   EXPECT_GT(raw_miss, 0.05);
   for (std::uint8_t l : {kBondCoat, kOxide, kTopCoat}) EXPECT_LT(miss[l], 1e-8) << layer_name(l);
 }
