@@ -42,7 +42,9 @@
 // rate call. Near an interface the particle's real neighbourhood is not its own material, so
 // there a uniform state is read exactly only where the layers' beams agree.
 #pragma once
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <vector>
@@ -78,6 +80,15 @@ class UniformStateCalibration {
   static constexpr double kMostUncorrected = 0.05;
   /// Whether particle p's reading is corrected (false: left as it is, see uncorrected()).
   bool corrects(std::size_t p) const { return !degenerate_[p]; }
+  /// max(1, |C_i|_inf) (largest row sum of |C_i|): how much the correction can raise a stress
+  /// read at particle p, and with it the law's sensitivity to the stress (the creep operator's
+  /// spectral radius bound, norton_creep.cpp).
+  double gain(std::size_t p) const {
+    const auto& C = c_[p];
+    double g = 1;
+    for (int r = 0; r < 3; ++r) g = std::max(g, std::abs(C[3 * r]) + std::abs(C[3 * r + 1]) + std::abs(C[3 * r + 2]));
+    return g;
+  }
   /// Row-major C_i of particle p (after update).
   const std::array<double, 9>& correction(std::size_t p) const { return c_[p]; }
 
