@@ -201,6 +201,7 @@ bool UniformStateCalibration::update(const Lattice& lat, const std::vector<doubl
   c_.assign(n, {});
   degenerate_.assign(n, 0);
   uncorrected_ = 0;
+  std::size_t singular = 0;  // of them singular or inverted
   for (std::size_t g = 0; g < copies_.size(); ++g) {
     if (std::find(which.begin(), which.end(), g) == which.end()) continue;
     std::array<ParticleStress, 3> m = copies_[g].raw;
@@ -239,19 +240,28 @@ bool UniformStateCalibration::update(const Lattice& lat, const std::vector<doubl
       if (!(sv(2) > kDegenerate * sv(0)) || !(M.determinant() > 0)) {
         c_[p] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
         degenerate_[p] = 1;
-        ++uncorrected_;
+        ++uncorrected_, ++singular;
         continue;
       }
       const Eigen::Matrix3d C = target * M.inverse();
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) c_[p][std::size_t(3 * r + c)] = C(r, c);
+      // A gain above kLargestGain: the disc's reading hardly sees one stress component, and off
+      // the uniform states the correction would multiply what it reads of the field's variation
+      // by as much (Zhou's own reading on the 16k TBC cell: |C_i| up to 700, 2 % of the discs
+      // above 10); the creep operator's spectral bound grows with it (norton_creep.cpp).
+      if (gain(p) > kLargestGain) {
+        c_[p] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+        degenerate_[p] = 1;
+        ++uncorrected_;
+      }
     }
   }
   // An unbalanced reference load (a held particle taking a reaction) inverted the responses of
   // the discs around the support, and the creep grew without bound: the fraction left as read is
   // a few in a thousand where the states are right.
-  if (double(uncorrected_) > kMostUncorrected * double(n))
-    throw NumericalError("norton_creep: stress_calibration: " + std::to_string(uncorrected_) + " of " +
+  if (double(singular) > kMostUncorrected * double(n))
+    throw NumericalError("norton_creep: stress_calibration: " + std::to_string(singular) + " of " +
                          std::to_string(n) + " particles read the uniform stress states singularly or inverted");
   layers_ = lat.layer;
   return true;

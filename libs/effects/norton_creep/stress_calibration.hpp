@@ -74,9 +74,11 @@ class UniformStateCalibration {
   std::size_t copies() const { return copies_.size(); }
   /// Particles left uncorrected (C_i = I) at the last update: a rank-deficient response (smallest
   /// singular value of M_i below kDegenerate times its largest: a disc with one bond or two in
-  /// line) or an inverted one (det M_i <= 0). More than kMostUncorrected of all: NumericalError.
+  /// line), an inverted one (det M_i <= 0), or a correction of gain (below) above kLargestGain.
+  /// More than kMostUncorrected of all singular or inverted: NumericalError.
   std::size_t uncorrected() const { return uncorrected_; }
   static constexpr double kDegenerate = 1e-3;
+  static constexpr double kLargestGain = 10;
   static constexpr double kMostUncorrected = 0.05;
   /// Whether particle p's reading is corrected (false: left as it is, see uncorrected()).
   bool corrects(std::size_t p) const { return !degenerate_[p]; }

@@ -91,8 +91,9 @@ TEST(LayeredCalibration, PatchTestReadsAUniformStateInEveryLayer) {
   cal.apply(st);
   double miss[4] = {0, 0, 0, 0};
   // Discs with a rank-deficient response (one bond, or two in line) carry no stress state and
-  // stay as read: 13 of 1500 here, without the halo (asserted below 2 %).
-  EXPECT_LT(double(cal.uncorrected()), 0.02 * double(lat.particles()));
+  // stay as read, and so do those of a gain above 10: 91 of 1500 here, without the halo
+  // (asserted below 8 %).
+  EXPECT_LT(double(cal.uncorrected()), 0.08 * double(lat.particles()));
   for (std::size_t p = 0; p < lat.particles(); ++p) {
     if (!cal.corrects(p)) continue;
     const double e = std::max({std::abs(st.xx[p] - sxx), std::abs(st.yy[p] - syy), std::abs(st.xy[p])}) / sxx;
