@@ -181,7 +181,7 @@ ParticleStress NortonCreep::law_stress(const EffectContext& ctx, std::vector<dou
       log_info("norton_creep: stress_calibration on " + std::to_string(calibration_.copies()) +
                " homogeneous cop" + (calibration_.copies() == 1 ? "y" : "ies") + "; " +
                std::to_string(calibration_.uncorrected()) +
-               " particles read as they are (a singular or inverted response)");
+               " particles read as they are (a singular or inverted response, or a gain above 10)");
     std::vector<double> trace;
     if (ctx.plane_strain)
       for (std::size_t p = 0; p < st.xx.size(); ++p) trace.push_back(st.xx[p] + st.yy[p]);
