@@ -241,8 +241,9 @@ double NortonCreep::spectral_radius(const EffectContext& ctx) const {
     const double Ep = m.E(T) / (ctx.plane_strain ? 1.0 - 2.0 * m.nu(T) : 1.0 - m.nu(T));
     // The calibrated law on Zhou's own stress reads C_i s_i: its rate moves C_i times as much
     // with the stress. Without the halo, M_i is a single particle's response and C_i reaches
-    // |C_i| ~ 10-700 on a few percent of the discs (TBC cell, 16k); a bound without it left the RKC
-    // stages short and the step control rejected step after step. With the halo, rate =
+    // |C_i| ~ 10-700 on a few percent of the discs (TBC cell, 16k; those above 10 are left as read,
+    // stress_calibration.hpp), and with the bound without it the cell crept at a fraction of the
+    // uncalibrated speed (docs/effects.md). With the halo, rate =
     // S g(C S sigma) spreads C_i over the halo's ~13 particles, where C_i is near I (the
     // validation packings ran stable without the factor, and keep their figures).
     const double gain = calibrate_ && halo_radius_ <= 0 && calibration_.built() ? calibration_.gain(p) : 1.0;

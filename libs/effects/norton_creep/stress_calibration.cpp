@@ -248,7 +248,7 @@ bool UniformStateCalibration::update(const Lattice& lat, const std::vector<doubl
         for (int c = 0; c < 3; ++c) c_[p][std::size_t(3 * r + c)] = C(r, c);
       // A gain above kLargestGain: the disc's reading hardly sees one stress component, and off
       // the uniform states the correction would multiply what it reads of the field's variation
-      // by as much (Zhou's own reading on the 16k TBC cell: |C_i| up to 700, 2 % of the discs
+      // by as much (Zhou's own reading on the 16k TBC cell: |C_i| up to 700, 676 of the 16,000 discs
       // above 10); the creep operator's spectral bound grows with it (norton_creep.cpp).
       if (gain(p) > kLargestGain) {
         c_[p] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
