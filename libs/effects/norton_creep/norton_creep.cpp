@@ -13,6 +13,7 @@ TBC_EFFECT("norton_creep", NortonCreep)
 #include <numbers>
 
 #include "tbc/core/errors.hpp"
+#include "tbc/core/log.hpp"
 #include "tbc/effects/registry.hpp"
 
 namespace tbc {
@@ -80,7 +81,7 @@ std::vector<ParamSpec> NortonCreep::schema() {
   s[7].choices = {"none", "uniform_states"};
   s[7].default_string = "none";
   s[7].doc = "uniform_states: each particle's stress measure corrected by its response to uniform stress states "
-             "(stress_calibration.hpp)";
+             "of a homogeneous copy of the lattice in its own layer's beams (stress_calibration.hpp)";
   return s;
 }
 
@@ -98,11 +99,12 @@ void NortonCreep::init(EffectContext& ctx) {
   if (halo_radius_ > 0) halo_ = HaloSmoothing(*ctx.lattice, halo_radius_);
   if (ctx.plane_strain) ctx.creep_ezz.assign(ctx.lattice->particles(), 0.0);
   if (calibrate_) {
-    if (ctx.plane_strain || boundary_forces_)
-      throw InputError(params_.source + ": [effects.norton_creep] stress_calibration = \"uniform_states\" is for "
-                       "plane stress with boundary_stress = \"zhou\"");
+    // love_weber's boundary term is a reading of its own, which the reference states do not have.
+    if (boundary_forces_)
+      throw InputError(params_.source + ": [effects.norton_creep] stress_calibration = \"uniform_states\" needs "
+                       "boundary_stress = \"zhou\"");
     calibration_ = UniformStateCalibration();
-    calibration_.prepare(*ctx.lattice);
+    calibration_.prepare(*ctx.lattice, ctx.micro);
   }
   for (std::size_t p = 0; p < ctx.lattice->particles(); ++p) {
     const MaterialTable& m = ctx.material_of(p);
@@ -175,8 +177,20 @@ ParticleStress NortonCreep::law_stress(const EffectContext& ctx, std::vector<dou
     }
   }
   if (calibrate_) {
-    if (!calibration_.built()) calibration_.build(st.omega, halo_);
+    if (calibration_.update(*ctx.lattice, st.omega, halo_))  // builds, or rebuilds after a layer change
+      log_info("norton_creep: stress_calibration on " + std::to_string(calibration_.copies()) +
+               " homogeneous cop" + (calibration_.copies() == 1 ? "y" : "ies") + "; " +
+               std::to_string(calibration_.uncorrected()) +
+               " particles read as they are (a singular or inverted response, or a gain above 10)");
+    std::vector<double> trace;
+    if (ctx.plane_strain)
+      for (std::size_t p = 0; p < st.xx.size(); ++p) trace.push_back(st.xx[p] + st.yy[p]);
     calibration_.apply(st);
+    // Plane strain: sigma_zz = nu (sxx + syy) - E (eps_th + eps_zz^c) of the corrected in-plane
+    // stress. The halo never crosses a layer, so nu is the particle's and the smoothed eps part stays.
+    if (ctx.plane_strain)
+      for (std::size_t p = 0; p < st.xx.size(); ++p)
+        szz[p] += ctx.material_of(p).nu(ctx.temperature) * (st.xx[p] + st.yy[p] - trace[p]);
   }
   return st;
 }
@@ -225,7 +239,15 @@ double NortonCreep::spectral_radius(const EffectContext& ctx) const {
     const double sn1 = n == 1.0 ? 1.0 : std::pow(se, n - 1.0);
     // plane stress: the biaxial modulus; plane strain: the constrained one E / (1 - 2 nu) bounds it
     const double Ep = m.E(T) / (ctx.plane_strain ? 1.0 - 2.0 * m.nu(T) : 1.0 - m.nu(T));
-    rate_max = std::max(rate_max, n * (2.0 * factor_ / 3.0) * m.norton_B(T) * sn1 * Ep);
+    // The calibrated law on Zhou's own stress reads C_i s_i: its rate moves C_i times as much
+    // with the stress. Without the halo, M_i is a single particle's response and C_i reaches
+    // |C_i| ~ 10-700 on a few percent of the discs (TBC cell, 16k; those above 10 are left as read,
+    // stress_calibration.hpp), and with the bound without it the cell crept at a fraction of the
+    // uncalibrated speed (docs/effects.md). With the halo, rate =
+    // S g(C S sigma) spreads C_i over the halo's ~13 particles, where C_i is near I (the
+    // validation packings ran stable without the factor, and keep their figures).
+    const double gain = calibrate_ && halo_radius_ <= 0 && calibration_.built() ? calibration_.gain(p) : 1.0;
+    rate_max = std::max(rate_max, n * (2.0 * factor_ / 3.0) * m.norton_B(T) * sn1 * Ep * gain);
   }
   return rate_max;
 }
