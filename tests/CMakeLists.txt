@@ -49,12 +49,16 @@ endforeach()
 
 # A run's outputs are published together or not at all (tests/cli/partial_outputs.sh): a write or
 # rename made to fail late in a run by the LD_PRELOAD shim fail_io.c leaves none of them behind.
-add_library(fail_io MODULE cli/fail_io.c)
-target_link_libraries(fail_io PRIVATE ${CMAKE_DL_LIBS})
-add_test(NAME cli.partial_outputs
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/partial_outputs.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
-                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/inputs $<TARGET_FILE:fail_io>)
-set_tests_properties(cli.partial_outputs PROPERTIES LABELS cli TIMEOUT 300)
+# Not in the sanitizer build: AddressSanitizer's runtime must be the first library loaded, ahead
+# of any LD_PRELOAD, so the shim cannot go first there; the Release pass runs it.
+if(NOT TBC_SANITIZE)
+  add_library(fail_io MODULE cli/fail_io.c)
+  target_link_libraries(fail_io PRIVATE ${CMAKE_DL_LIBS})
+  add_test(NAME cli.partial_outputs
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/partial_outputs.sh ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cli/inputs $<TARGET_FILE:fail_io>)
+  set_tests_properties(cli.partial_outputs PROPERTIES LABELS cli TIMEOUT 300)
+endif()
 
 # pack warns when the oxide is thinner than three particle diameters (and still writes the packing).
 add_test(NAME cli.pack.warns_thin_oxide
