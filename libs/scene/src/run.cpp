@@ -96,7 +96,7 @@ class ProbeRecorder {
  public:
   ProbeRecorder(const Scene& scene, const Lattice& lat, std::vector<std::int32_t> ids, bool with_temperature)
       : scene_(scene), lat_(lat), lines_(symmetry_lines(lat)), ids_(std::move(ids)), series_(ids_.size()),
-        fits_(ids_.size()), fit_labels_(ids_.size()), with_temperature_(with_temperature) {
+        with_temperature_(with_temperature) {
     for (std::size_t q = 0; q < ids_.size(); ++q) {
       const Probe& pr = scene.probes[q];
       layers_.push_back(pr.layer ? pr.layer : lat.layer[std::size_t(ids_[q])]);
@@ -110,6 +110,7 @@ class ProbeRecorder {
   }
   void record(double time, const std::map<std::string, std::vector<double>>& fields, const std::vector<std::uint8_t>& layer,
               double temperature = 0) {
+    update_fits(layer);
     for (std::size_t q = 0; q < ids_.size(); ++q) {
       auto& out = series_[q];
       out["time"].push_back(time);
@@ -137,7 +138,7 @@ class ProbeRecorder {
         out[std::string("scatter_") + name].push_back(sd);
       }
       out["scatter_von_mises"].push_back(mean_std(fields.at("von_mises")).second);
-      const PointRecovery& fit = recovery(q, layer);
+      const PointRecovery& fit = *fits_[q];
       out["fit_count"].push_back(double(fit.particles()));
       double c[4] = {0, 0, 0, 0};
       int i = 0;
@@ -151,17 +152,19 @@ class ProbeRecorder {
       out["von_mises"].push_back(fit.particles() == 0 ? 0.0 : zz ? von_mises_3d(c[0], c[1], c[3], c[2]) : von_mises(c[0], c[1], c[2]));
     }
   }
-  /// The recovery of probe q over the particles of its layer in `layer` (rebuilt when the labels change).
-  const PointRecovery& recovery(std::size_t q, const std::vector<std::uint8_t>& layer) {
-    const Probe& pr = scene_.probes[q];
-    const double R = probe_fit_radius(pr, lat_.mean_radius);
-    if (!fits_[q] || fit_labels_[q] != layer) {
-      if (interface_labels_ != layer) interface_ = interface_particles(lat_, layer), interface_labels_ = layer;
-      fits_[q] = std::make_unique<PointRecovery>(pr.x, pr.y, R, pr.fit, layers_[q], lat_.x0, lat_.y0, lat_.radius, layer,
-                                                 lines_, lat_.mean_radius, pr.fit_interface ? std::vector<char>{} : interface_);
-      fit_labels_[q] = layer;
+  /// The recoveries of all probes over the particles of their layers in `layer`, rebuilt only
+  /// when the labels change (TGO growth): one comparison per output, not one per probe.
+  void update_fits(const std::vector<std::uint8_t>& layer) {
+    if (!fits_.empty() && fit_labels_ == layer) return;
+    const std::vector<char> interface = interface_particles(lat_, layer);
+    fits_.clear();
+    for (std::size_t q = 0; q < ids_.size(); ++q) {
+      const Probe& pr = scene_.probes[q];
+      fits_.push_back(std::make_unique<PointRecovery>(pr.x, pr.y, probe_fit_radius(pr, lat_.mean_radius), pr.fit, layers_[q],
+                                                      lat_.x0, lat_.y0, lat_.radius, layer, lines_, lat_.mean_radius,
+                                                      pr.fit_interface ? std::vector<char>{} : interface));
     }
-    return *fits_[q];
+    fit_labels_ = layer;
   }
   /// Checkpoint: the series so far, under "probe/<name>/<series>".
   void save(Archive& a) const {
@@ -184,7 +187,7 @@ class ProbeRecorder {
       ProbeSeries ps{pr.name, std::int64_t(ids_[q]), pr.x, pr.y, std::move(series_[q])};
       ps.radius = pr.radius;
       ps.fit_radius = probe_fit_radius(pr, lat_.mean_radius);
-      ps.fit = recovery_fit_name(fits_[q] ? fits_[q]->degree() : pr.fit);
+      ps.fit = recovery_fit_name(q < fits_.size() ? fits_[q]->degree() : pr.fit);
       ps.layer = layers_[q];
       out.write_probe(ps);
     }
@@ -197,9 +200,7 @@ class ProbeRecorder {
   std::vector<std::int32_t> ids_;
   std::vector<std::map<std::string, std::vector<double>>> series_;
   std::vector<std::unique_ptr<PointRecovery>> fits_;
-  std::vector<std::vector<std::uint8_t>> fit_labels_;
-  std::vector<char> interface_;                 ///< interface_particles() of interface_labels_
-  std::vector<std::uint8_t> interface_labels_;
+  std::vector<std::uint8_t> fit_labels_;  ///< the labels fits_ were built on
   std::vector<std::uint8_t> layers_;
   std::vector<std::vector<std::size_t>> candidates_;
   bool with_temperature_ = false;
