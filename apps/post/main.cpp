@@ -8,6 +8,8 @@
 //     fem-probes       reads CalculiX's .dat and writes the stress histories at the probes P1..P6
 //                      and their values at the cycle points A..D (docs/formats.md, fem probe JSON).
 //     fem-convergence  compares fem_probes files of a mesh refinement (relative changes).
+//     fem-table        gathers the `post report --fem` reports of several configurations into one table
+//                      of the differences against the FEM (docs/formats.md, FEM table).
 //     vtk, map, plot, table, values, halo, report: a run's results (ParaView files, PNG maps and plots,
 //                      tables, the thermal-cycle report); usage and sample runs in results_commands.cpp.
 //
@@ -16,6 +18,7 @@
 //                 [--element quad8r|quad8|quad4] [--probes reference|NAME:X:Y,...] -o cell.inp
 //   post fem-probes cell.dat [--deck cell.inp] [--probes reference|NAME:X:Y,...] -o fem_probes.json
 //   post fem-convergence a.json b.json c.json... [--by element_size|cetol] -o convergence.json
+//   post fem-table NAME=report.json... -o fem_table.json [--markdown fem_table.md]
 //   post pareto runs.csv [--title T] [--front CASE] [--size 1100x750] -o pareto.png   # accuracy study plot (issue 8)
 //
 // Sample runs:
@@ -36,6 +39,7 @@
 #include "tbc/fem/deck_writer.hpp"
 #include "tbc/materials/material_file.hpp"
 #include "results_commands.hpp"
+#include "tbc/post/fem_table.hpp"
 #include "tbc/post/pareto.hpp"
 
 namespace {
@@ -171,6 +175,45 @@ int run_fem_convergence(const ConvergenceArgs& a) {
   return tbc::kExitOk;
 }
 
+struct FemTableArgs {
+  std::vector<std::string> reports;  ///< NAME=report.json
+  std::string output, markdown;
+};
+
+// post fem-table elastic-stress=a/report.json creep-stress=b/report.json ... -o report.json: the
+// reference cell against the FEM over several configurations (pipelines/tbc fem-compare, issue 18).
+int run_fem_table(const FemTableArgs& a) {
+  const std::string md = a.markdown.empty() ? std::filesystem::path(a.output).replace_extension(".md").string() : a.markdown;
+  tbc::check_output_path(a.output, "-o");
+  tbc::check_output_path(md, "--markdown");
+  tbc::OutputPlan plan;
+  std::vector<std::pair<std::string, nlohmann::json>> reports;
+  std::vector<std::string> sources;
+  for (const auto& spec : a.reports) {
+    const auto eq = spec.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
+      throw tbc::InputError("fem-table: '" + spec + "': expected NAME=report.json (a configuration's name and its post report --fem JSON)");
+    const std::string name = spec.substr(0, eq), file = spec.substr(eq + 1);
+    for (const auto& r : reports)
+      if (r.first == name) throw tbc::InputError("fem-table: configuration '" + name + "' given twice");
+    plan.input(file, "the report of configuration " + name);
+    auto j = nlohmann::json::parse(read_text(file), nullptr, false);
+    if (j.is_discarded()) throw tbc::InputError(file + ": not valid JSON (expected a post report JSON)");
+    reports.emplace_back(name, std::move(j));
+    sources.push_back(file);
+  }
+  plan.output(a.output, "-o");
+  plan.output(md, a.markdown.empty() ? "the Markdown table (derived from -o)" : "--markdown");
+  plan.check();
+  const nlohmann::json table = tbc::post::fem_table_json(reports, sources);
+  tbc::write_text_atomic(md, tbc::post::fem_table_markdown(table));
+  tbc::write_summary(a.output, table);
+  plan.commit();
+  tbc::log_info(std::to_string(reports.size()) + " configurations, worst " + std::to_string(100 * table["worst"]["ratio"].get<double>()) +
+                " % of the FEM scale (" + table["worst"]["at"].get<std::string>() + ") -> " + a.output + ", " + md);
+  return tbc::kExitOk;
+}
+
 struct ParetoArgs {
   std::string csv, output, title = "error against wall time", front_case;
   int width = 1100, height = 750;
@@ -234,6 +277,12 @@ int post_main(int argc, char** argv) {
   conv->add_option("--by", c.by, "the refined model parameter")->check(CLI::IsMember({"element_size", "cetol"}))->capture_default_str();
   conv->add_option("-o,--output", c.output, "convergence JSON")->required();
 
+  FemTableArgs ft;
+  auto* table = app.add_subcommand("fem-table", "one table of several configurations' differences against the FEM (their post report --fem JSONs)");
+  table->add_option("reports", ft.reports, "NAME=report.json, one per configuration, in table order")->required();
+  table->add_option("-o,--output", ft.output, "table JSON")->required();
+  table->add_option("--markdown", ft.markdown, "table Markdown (default: the JSON's name with .md)");
+
   ParetoArgs pa;
   std::string size;
   auto* pareto = app.add_subcommand("pareto", "PNG of an accuracy study: error against wall time, log-log, a marker per route (CSV with route, seconds, error)");
@@ -267,6 +316,7 @@ int post_main(int argc, char** argv) {
     }
     return run_pareto(pa);
   }
+  if (*table) return run_fem_table(ft);
   if (*deck) return run_fem_deck(d);
   if (*probes) return run_fem_probes(p);
   return run_fem_convergence(c);

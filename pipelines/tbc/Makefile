@@ -3,9 +3,13 @@
 # Two entry geometries, each through pack -> simulate -> post into out/<name>/:
 #   make sem              the default SEM image (data/sem) -> sem2mesh -> pack -> ...
 #   make reference-cell   the analytic reference cell (docs/conventions.md case 3) -> pack -> ...
-#   make fem-compare      reference-cell, then the FEM probes (pipelines/fem, `make -C ../fem creep`,
-#                         about 3 min at its default mesh; an existing fem_probes.json is used as is)
-#                         beside ours in report.json / report.md
+#   make fem-compare      the reference cell against the finite-element reference (pipelines/fem):
+#                         four runs on one packing, elastic and creep (no TGO growth, the FEM's
+#                         variant) in plane stress and plane strain (FEM_CASES), each with its
+#                         report beside the FEM (out/fem-compare/<case>/report.md), and the table of
+#                         all of them at every cycle point: out/fem-compare/report.md / report.json
+#                         (post fem-table; docs/accuracy.md). The FEM runs when its probes are
+#                         missing (`make -C ../fem creep|elastic [PLANE=strain]`, minutes each).
 # `make` (all) runs sem and reference-cell.
 #
 # Variables:
@@ -28,7 +32,9 @@
 #             configuration: halo-smoothed stress on Laguerre cells, docs/effects.md)
 #   CREEP_CALIBRATION none (default) | uniform_states (norton_creep stress_calibration: each
 #             particle's reading corrected on uniform states of its own layer, docs/effects.md)
-#   FEM_PROBES the FEM probe JSON of fem-compare (default ../fem/out/creep[-strain]/fem_probes.json)
+#   FEM_CASES fem-compare's configurations, KIND-PLANE with KIND elastic | creep and PLANE stress | strain
+#             (default all four); FEM_OUT the FEM's output folder (../fem/out); FEM_SIZE its element size
+#             [m] when it has to run (empty: pipelines/fem's default, 0.5 um)
 #   make reference-cell PARTICLES=3000 OUT=small
 #   make reference-cell EFFECTS=thermal_expansion,temperature_dependent_elasticity,norton_creep OUT=nogrowth
 #
@@ -62,7 +68,9 @@ CREEP_CALIBRATION ?= none
 CREEP_ROTATION ?= none
 HEAT_FRAMES    ?= 10
 DWELL_FRAMES   ?= 20
-FEM_PROBES ?= ../fem/out/creep$(if $(filter strain,$(PLANE)),-strain,)/fem_probes.json
+FEM_CASES  ?= elastic-stress creep-stress elastic-strain creep-strain
+FEM_OUT    ?= ../fem/out
+FEM_SIZE   ?=
 # OUT names the folder of the one geometry asked for (sem or reference-cell / fem-compare).
 SEM_DIR    := out/sem
 CELL_DIR   := out/reference-cell
@@ -76,6 +84,7 @@ ifneq ($(OUT),)
     CELL_DIR := out/$(OUT)
   endif
 endif
+FEM_DIR    := $(if $(OUT),out/$(OUT),out/fem-compare)
 ALL_PROBES := P1,P2,P3,P4,P5,P6
 TC_PROBES  := P5,P6
 ROOT       := $(abspath ../..)
@@ -99,7 +108,7 @@ $(SEM_DIR)/packing.h5: $(SEM_DIR)/labels.png $(BIN)/pack
 	@$(call run,$(BIN)/pack --mask-meta $(SEM_DIR)/labels.json --particles $(PARTICLES) --seed $(SEED) --edges $(EDGES) -o $@ \
 	  --vtp $(@D)/packing.vtp --summary $(@D)/pack.json,$(@D)/log.pack)
 
-$(CELL_DIR)/packing.h5: $(BIN)/pack
+$(sort $(CELL_DIR)/packing.h5 $(FEM_DIR)/packing.h5): $(BIN)/pack
 	@mkdir -p $(@D)
 	@$(call run,$(BIN)/pack --reference-cell --particles $(PARTICLES) --seed $(SEED) --edges $(EDGES) $(if $(GRADING),--grading $(GRADING),) -o $@ \
 	  --vtp $(@D)/packing.vtp --summary $(@D)/pack.json,$(@D)/log.pack)
@@ -148,12 +157,33 @@ REPORT = $(BIN)/post report $(1)/results.h5 $(if $(filter $(SEM_DIR),$(1)),--sta
 	@$(call run,$(call REPORT,$*),$*/log.post-report)
 	@echo "report: $*/report.md"
 
-# --- the finite-element reference beside ours
-$(FEM_PROBES):
-	$(MAKE) -C ../fem creep PLANE=$(PLANE)
-fem-compare: $(CELL_DIR)/post.json $(FEM_PROBES)
-	@$(call run,$(call REPORT,$(CELL_DIR),--fem $(FEM_PROBES)),$(CELL_DIR)/log.post-report)
-	@echo "report with the FEM beside: $(CELL_DIR)/report.md"
+# --- the finite-element reference beside ours: one packing, a run per configuration KIND-PLANE (its
+# effects and plane from the name; every other variable as given), its report with the FEM's probes
+# of the same kind and plane, then the table of all of them.
+fem_kind   = $(word 1,$(subst -, ,$(1)))
+fem_plane  = $(word 2,$(subst -, ,$(1)))
+fem_probes = $(FEM_OUT)/$(call fem_kind,$(1))$(if $(filter strain,$(call fem_plane,$(1))),-strain,)/fem_probes.json
+fem_effects = thermal_expansion,temperature_dependent_elasticity$(if $(filter creep,$(call fem_kind,$(1))),$(comma)norton_creep,)
+comma := ,
+$(foreach c,$(FEM_CASES),$(if $(and $(filter elastic creep,$(call fem_kind,$(c))),$(filter stress strain,$(call fem_plane,$(c))),$(filter 2,$(words $(subst -, ,$(c))))),,\
+  $(error FEM_CASES: '$(c)': expected KIND-PLANE with KIND elastic or creep and PLANE stress or strain)))
+
+fem-compare: $(FEM_DIR)/report.json
+$(FEM_DIR)/%/packing.h5: $(FEM_DIR)/packing.h5
+	@mkdir -p $(@D) && cp $(<D)/pack.json $(@D)/pack.json && cp $< $@
+$(FEM_DIR)/%/scene.toml: $(FEM_DIR)/%/packing.h5 FORCE
+	@$(SCENE_ENV) EFFECTS=$(call fem_effects,$*) PLANE=$(call fem_plane,$*) DIR=$(@D) GEOMETRY=reference-cell \
+	  NAME=$(notdir $(FEM_DIR))/$* bash make_scene.sh
+# The FEM of one kind and plane (pipelines/fem), when its probes are missing.
+$(FEM_OUT)/%/fem_probes.json:
+	$(MAKE) -C ../fem $(firstword $(subst -, ,$*)) PLANE=$(if $(findstring -strain,$*),strain,stress) OUT=$(abspath $(FEM_OUT)) \
+	  $(if $(FEM_SIZE),SIZE=$(FEM_SIZE),)
+.SECONDEXPANSION:
+$(FEM_DIR)/%/report.json: $(FEM_DIR)/%/post.json $$(call fem_probes,$$*)
+	@$(call run,$(call REPORT,$(FEM_DIR)/$*,--fem $(call fem_probes,$*)),$(FEM_DIR)/$*/log.post-report)
+$(FEM_DIR)/report.json $(FEM_DIR)/report.md &: $(foreach c,$(FEM_CASES),$(FEM_DIR)/$(c)/report.json) $(BIN)/post
+	@$(call run,$(BIN)/post fem-table $(foreach c,$(FEM_CASES),$(c)=$(FEM_DIR)/$(c)/report.json) -o $(FEM_DIR)/report.json,$(FEM_DIR)/log.post-fem-table)
+	@echo "the reference cell against the FEM: $(FEM_DIR)/report.md"
 
 # --- ParaView screenshot of the reference cell at A: screenshot.py under pvpython, offscreen (xvfb-run
 # without a display); skipped, exit 0, where there is no pvpython (scripts/install-deps.sh --with-paraview)

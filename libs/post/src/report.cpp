@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <set>
 #include <sstream>
 
 #include "tbc/core/atomic_file.hpp"
@@ -27,7 +28,9 @@ const std::vector<std::pair<std::string, std::string>> kComponents = {
 
 /// Per cycle point, the largest |ours - FEM| of sigma_xx and sigma_yy over the probes, against the
 /// FEM's largest |sigma_xx|, |sigma_yy| over the probes at that point; at B and C (everything has
-/// relaxed) against A's, so that a relaxed state is not judged by its own tiny scale.
+/// relaxed), and at any point whose own scale is below a thousandth of A's (D without creep: the
+/// cell is stress-free again), against A's, so that a relaxed state is not judged by its own tiny
+/// scale.
 json fem_worst(const json& fp, const std::vector<NamedTime>& points) {
   json out = json::object();
   auto scale_at = [&](const std::string& point) {
@@ -40,8 +43,9 @@ json fem_worst(const json& fp, const std::vector<NamedTime>& points) {
   };
   const double scale_A = scale_at("A");
   for (const auto& p : points) {
-    const bool relaxed = (p.name == "B" || p.name == "C") && scale_A > 0;
-    const double scale = relaxed ? scale_A : scale_at(p.name);
+    const double own = scale_at(p.name);
+    const bool relaxed = scale_A > 0 && (p.name == "B" || p.name == "C" || own < 1e-3 * scale_A);
+    const double scale = relaxed ? scale_A : own;
     double worst = -1;
     std::string where;
     for (const auto& [n, pj] : fp.items()) {
@@ -462,6 +466,7 @@ json report_json(const ResultsFile& res, const ReportOptions& o) {
     const json fem = read_json_file(*o.fem_probes, "FEM probe JSON of post fem-probes");
     if (fem.value("format", "") != "tbc-fem-probes") throw InputError(o.fem_probes->string() + ": not a post fem-probes file (format)");
     json fj = {{"source", o.fem_probes->string()}};
+    std::set<std::string> time_noted;
     const json model = fem.value("model", json::object());
     for (const char* key : {"element_size", "element", "plane", "creep", "tgo_growth"})
       fj[key] = model.is_object() && model.contains(key) ? model[key] : json(nullptr);
@@ -476,6 +481,10 @@ json report_json(const ResultsFile& res, const ReportOptions& o) {
         if (!fem["probes"][n].contains(p.name)) continue;
         const json& f = fem["probes"][n][p.name];
         const json& ours = probes[n][p.name];
+        if (f.contains("time") && f["time"].is_number() && std::abs(f["time"].get<double>() - p.time) > 1e-6 * std::max(1.0, std::abs(p.time)) &&
+            time_noted.insert(p.name).second)
+          notes.push_back("FEM: point " + p.name + " is at t = " + num(f["time"].get<double>()) + " s in the FEM and at " + num(p.time) +
+                          " s here (another temperature history: the difference compares different states)");
         json fv = json::object(), dv = json::object();
         for (const auto& [key, s] : kComponents) {
           fv[key] = f.contains(key) ? f[key] : json(nullptr);
