@@ -21,7 +21,7 @@
 #               particle's reading corrected on uniform states of its own layer, docs/effects.md)
 #   CREEP_ROTATION none (default) | compatible: norton_creep eigen_rotation (the beams' stress-free
 #               end rotations follow the creep strain's compatible rotation, docs/effects.md)
-#   ROOT        the repository root;  NAME, PARTICLES, SEED, EDGES (copied into run.json)
+#   ROOT        the repository root;  NAME, PARTICLES, SEED, EDGES, GRADING (copied into run.json)
 # Output: DIR/scene.toml (rewritten only when it changes, so an unchanged scene does not rerun
 # simulate), DIR/run.json, DIR/points (the cycle points A..D as A=T,B=T,...), DIR/zoom (x0,y0,x1,y1
 # in um of the top-coat zoom).
@@ -164,6 +164,7 @@ cat > "$DIR/run.json" <<EOF
   "particles_requested": ${PARTICLES:-0},
   "seed": ${SEED:-1},
   "packing_edges": "${EDGES:-cut}",
+  "grading": $( [[ -n ${GRADING:-} ]] && echo "\"$GRADING\"" || echo null ),
   "effects": $(json_list "${effects[@]}"),
   "plane": "$PLANE",
   "solver": "$SOLVER",
