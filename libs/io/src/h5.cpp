@@ -107,6 +107,20 @@ std::vector<std::string> File::members(const std::string& group_path) const {
   return names;
 }
 
+std::vector<std::string> File::attributes(const std::string& object_path) const {
+  std::vector<std::string> names;
+  if (object_path != "/" && !has(object_path)) return names;
+  Handle o{H5Oopen(id_, object_path.c_str(), H5P_DEFAULT), H5Oclose};
+  if (o.id < 0) return names;
+  auto cb = [](hid_t, const char* name, const H5A_info_t*, void* data) -> herr_t {
+    static_cast<std::vector<std::string>*>(data)->push_back(name);
+    return 0;
+  };
+  H5Aiterate2(o.id, H5_INDEX_NAME, H5_ITER_INC, nullptr, cb, &names);
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
 void File::copy_from(const File& src, const std::string& src_path, const std::string& dst_path) {
   if (!src.has(src_path)) throw IoError(src.name_ + ": missing object " + src_path);
   ensure_group(parent_of(dst_path));

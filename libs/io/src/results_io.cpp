@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include "tbc/core/atomic_file.hpp"
@@ -297,6 +298,29 @@ std::size_t ResultsFile::select_frame(const std::string& sel) const {
 
 std::vector<std::string> ResultsFile::probe_names() const { return list_groups(impl_->raw, "/probes"); }
 
+std::vector<ResultsEffect> ResultsFile::effects() const {
+  const h5::File& h = impl_->file;
+  std::vector<std::pair<long, std::string>> groups;  // "<k>_<name>", in k order
+  for (const auto& g : list_groups(impl_->raw, "/effects")) {
+    char* end = nullptr;
+    const long k = std::strtol(g.c_str(), &end, 10);
+    if (end == g.c_str() || *end != '_')
+      throw IoError(path_.string() + ": /effects/" + g + ": expected a group named <index>_<effect>");
+    groups.emplace_back(k, g);
+  }
+  std::sort(groups.begin(), groups.end());
+  std::vector<ResultsEffect> out;
+  for (const auto& [k, g] : groups) {
+    const std::string path = "/effects/" + g;
+    ResultsEffect e;
+    e.name = h.has_attribute(path, "effect") ? h.read_string(path, "effect") : g.substr(g.find('_') + 1);
+    for (const auto& a : h.attributes(path))
+      if (a != "effect") e.parameters.emplace_back(a, h.read_string(path, a));
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
 ProbeSeries ResultsFile::read_probe(const std::string& name) const {
   const std::string g = "/probes/" + name;
   const h5::File& h = impl_->file;
@@ -323,7 +347,8 @@ ProbeSeries ResultsFile::read_probe(const std::string& name) const {
 // ---
 namespace {
 
-void write_header(h5::File& h, const ResultsParticles& p, double thickness, const std::map<std::string, std::string>& attributes) {
+void write_header(h5::File& h, const ResultsParticles& p, double thickness, const std::map<std::string, std::string>& attributes,
+                  const std::vector<ResultsEffect>& effects) {
   h.write_attribute("/", "format", std::string(kResultsFormat));
   h.write_attribute("/", "format_version", kResultsFormatVersion);
   h.write_attribute("/", "tool", std::string("simulate"));
@@ -333,6 +358,17 @@ void write_header(h5::File& h, const ResultsParticles& p, double thickness, cons
   h.write("/particles/y", p.y);
   h.write("/particles/radius", p.radius);
   h.write("/particles/layer", p.layer);
+  h.ensure_group("/effects");
+  for (std::size_t k = 0; k < effects.size(); ++k) {
+    const ResultsEffect& e = effects[k];
+    const std::string g = "/effects/" + std::to_string(k) + "_" + e.name;
+    h.ensure_group(g);
+    h.write_attribute(g, "effect", e.name);
+    for (const auto& [key, value] : e.parameters) {
+      if (key == "effect" || key.empty()) throw InputError(h.name() + ": effect " + e.name + ": bad parameter name '" + key + "'");
+      h.write_attribute(g, key, value);
+    }
+  }
   h.ensure_group("/frames");
 }
 
@@ -433,6 +469,7 @@ struct ResultsWriter::Impl {
   ResultsParticles particles;  // spool: each frame file repeats them (a complete results file)
   double thickness = 1;
   std::map<std::string, std::string> attributes;
+  std::vector<ResultsEffect> effects;
   std::filesystem::path spool;  // empty: frames go straight into the temporary target
   std::unique_ptr<AtomicOutput> out;
   std::unique_ptr<h5::File> file;
@@ -447,7 +484,8 @@ std::filesystem::path ResultsWriter::spool_folder(const std::filesystem::path& t
 }
 
 ResultsWriter::ResultsWriter(const std::filesystem::path& target, const ResultsParticles& p, double thickness,
-                             const std::map<std::string, std::string>& attributes, const ResultsSpool& spool) {
+                             const std::map<std::string, std::string>& attributes, const ResultsSpool& spool,
+                             const std::vector<ResultsEffect>& effects) {
   const std::size_t n = p.x.size();
   if (p.y.size() != n || p.radius.size() != n || p.layer.size() != n)
     throw InputError(target.string() + ": particle arrays x, y, radius, layer differ in length");
@@ -455,11 +493,12 @@ ResultsWriter::ResultsWriter(const std::filesystem::path& target, const ResultsP
   impl_->target = target;
   impl_->thickness = thickness;
   impl_->attributes = attributes;
+  impl_->effects = effects;
   particles_ = n;
   if (!spool.enabled) {
     impl_->out = std::make_unique<AtomicOutput>(target);
     impl_->file = std::make_unique<h5::File>(h5::File::create(impl_->out->temp_path()));
-    write_header(*impl_->file, p, thickness, attributes);
+    write_header(*impl_->file, p, thickness, attributes, effects);
     return;
   }
   namespace fs = std::filesystem;
@@ -520,7 +559,7 @@ void ResultsWriter::write_frame(const FrameInfo& info, const std::map<std::strin
   } else {  // a complete one-frame results file, published atomically
     write_file_atomic(spool_frame(impl_->spool, frames_), [&](const std::filesystem::path& tmp) {
       h5::File h = h5::File::create(tmp);
-      write_header(h, impl_->particles, impl_->thickness, impl_->attributes);
+      write_header(h, impl_->particles, impl_->thickness, impl_->attributes, impl_->effects);
       h.write_attribute("/", "spool_frame", std::int64_t(frames_));
       write_frame_group(h, frame_group(0), info, fields, layer, bond_fields);
       h.write_attribute("/", "frames", std::int64_t(1));
@@ -548,7 +587,7 @@ void ResultsWriter::commit() {
   if (!impl_->spool.empty()) {  // gather the spooled frames into the target
     impl_->out = std::make_unique<AtomicOutput>(impl_->target);
     impl_->file = std::make_unique<h5::File>(h5::File::create(impl_->out->temp_path()));
-    write_header(*impl_->file, impl_->particles, impl_->thickness, impl_->attributes);
+    write_header(*impl_->file, impl_->particles, impl_->thickness, impl_->attributes, impl_->effects);
     for (std::size_t k = 0; k < frames_; ++k) {
       const h5::File src = h5::File::open_read(spool_frame(impl_->spool, k));
       impl_->file->copy_from(src, frame_group(0), frame_group(k));

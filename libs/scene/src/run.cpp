@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
 #include "tbc/core/archive.hpp"
 #include "tbc/core/atomic_file.hpp"
@@ -369,12 +370,34 @@ std::vector<char> ramp_intervals(const TemperatureHistory& history, const std::v
   return ramp;
 }
 
+/// Each effect's resolved parameters (Effect::describe, "key = value unit"), logged one effect a
+/// line and returned for the results file (/effects).
+std::vector<ResultsEffect> resolved_effects(const std::vector<std::unique_ptr<Effect>>& effects) {
+  std::vector<ResultsEffect> out;
+  for (const auto& e : effects) {
+    ResultsEffect r{e->name(), {}};
+    std::string line = "effect " + e->name() + ":";
+    const std::vector<std::string> params = e->describe();
+    for (std::size_t i = 0; i < params.size(); ++i) {
+      const std::string& p = params[i];
+      const auto eq = p.find(" = ");
+      if (eq == std::string::npos) throw std::logic_error("effect " + e->name() + ": describe() gave '" + p + "', not 'key = value'");
+      r.parameters.emplace_back(p.substr(0, eq), p.substr(eq + 3));
+      line += (i ? ", " : " ") + p;
+    }
+    if (params.empty()) line += " no parameters";
+    log_info(line);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
 /// The effects route: libs/effects' time loop over the output times; frames carry the temperature.
 nlohmann::json run_scene_with_effects(const Scene& scene, const RunOptions& run, Lattice& lat, const DofMap& map,
                                       const std::vector<double>& f1, const std::vector<std::int32_t>& probe_ids,
                                       const std::map<std::uint8_t, MicroMaterial>& micro, std::size_t packing_bonds) {
   auto effects = parse_effects(scene.text, scene.file.string());
-  for (const auto& e : effects) log_info("Selecting " + e->name());
+  const std::vector<ResultsEffect> resolved = resolved_effects(effects);
   const MaterialSet materials = read_material_set(scene.material_tables);
   const TemperatureHistory history = scene_temperature(scene);
   MechanicalLoad load{f1, [&scene](double t) { return scene.load_function(t, scene.end_time); }};
@@ -391,7 +414,7 @@ nlohmann::json run_scene_with_effects(const Scene& scene, const RunOptions& run,
   ProgressEta eta(ramp_intervals(history, scene.output_times));
   ResultsSpool spool{true, run.resume != nullptr, k};
   ResultsWriter out(run.results, {lat.x0, lat.y0, lat.radius, lat.layer}, scene.thickness,
-                    {{"version", std::string(version())}, {"solver", scene.solver}, {"kinematics", std::string("linear")}}, spool);
+                    {{"version", std::string(version())}, {"solver", scene.solver}, {"kinematics", std::string("linear")}}, spool, resolved);
   TimeLoopOptions opt;
   opt.output_times = scene.output_times;
   opt.tolerance = scene.step_tolerance;

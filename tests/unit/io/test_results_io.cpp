@@ -73,6 +73,34 @@ TEST(ResultsIo, RoundTripWithOptionalFields) {
   EXPECT_EQ(r.select_frame("time=200"), 1u);
 }
 
+// /effects: one group per effect in run order (index first, so 10 follows 9), the parameters as
+// written; a file written without effects reads as none.
+TEST(ResultsIo, EffectsKeepTheirOrderAndParameters) {
+  const auto path = scratch("effects.h5");
+  std::vector<tbc::ResultsEffect> fx;
+  for (int k = 0; k < 11; ++k) fx.push_back({"effect" + std::to_string(10 - k), {{"b", std::to_string(k) + " Pa"}, {"a", "'x'"}}});
+  {
+    tbc::ResultsWriter w(path, three(), 1.0, {}, {}, fx);
+    w.write_frame({0.0, 0.0, {}}, fields(1e-9));
+    w.commit();
+  }
+  const auto back = tbc::ResultsFile(path).effects();
+  ASSERT_EQ(back.size(), fx.size());
+  for (std::size_t k = 0; k < fx.size(); ++k) {
+    EXPECT_EQ(back[k].name, fx[k].name);
+    ASSERT_EQ(back[k].parameters.size(), 2u);
+    EXPECT_EQ(back[k].parameters[0], fx[k].parameters[1]);  // by key
+    EXPECT_EQ(back[k].parameters[1], fx[k].parameters[0]);
+  }
+  const auto none = scratch("no_effects.h5");
+  {
+    tbc::ResultsWriter w(none, three(), 1.0);
+    w.write_frame({0.0, 0.0, {}}, fields(1e-9));
+    w.commit();
+  }
+  EXPECT_TRUE(tbc::ResultsFile(none).effects().empty());
+}
+
 TEST(ResultsIo, ErrorsNameFileFrameAndField) {
   const auto path = scratch("err.h5");
   {

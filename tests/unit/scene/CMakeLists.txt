@@ -1,3 +1,4 @@
 target_link_libraries(test_scene PRIVATE tbc_io)
 target_link_libraries(test_scene PRIVATE tbc_packing)
 target_link_libraries(test_scene PRIVATE tbc_materials)
+target_link_libraries(test_scene PRIVATE tbc_effects)

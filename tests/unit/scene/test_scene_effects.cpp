@@ -10,6 +10,7 @@
 
 #include "tbc/core/errors.hpp"
 #include "tbc/core/log.hpp"
+#include "tbc/effects/registry.hpp"
 #include "tbc/io/packing_io.hpp"
 #include "tbc/io/results_io.hpp"
 #include "tbc/packing/pack.hpp"
@@ -73,6 +74,36 @@ TEST(SceneEffects, FreeHeatingExpandsWithoutStress) {
   EXPECT_LT(worst_strain, 1e-6);
   ASSERT_EQ(probe.series.at("temperature").size(), 3u);
   EXPECT_DOUBLE_EQ(probe.series.at("temperature")[1], 562.5);  // halfway through the linear ramp
+  fs::remove_all(dir);
+}
+
+// The results file keeps every effect of the run, in the scene's order, with its resolved
+// parameters: those the scene sets and the defaults of those it leaves out.
+TEST(SceneEffects, ResultsFileHoldsTheResolvedParameters) {
+  tbc::set_quiet(true);
+  const auto dir = write_case("params", "[effects.temperature_dependent_elasticity]\nrefactor_threshold = 0.05\n"
+                                        "[effects.thermal_expansion]\n[effects.norton_creep]\n");
+  {  // held at 25 degC, below the creep onset: the run only has to write its frames
+    std::ifstream in(dir / "scene.toml");
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    in.close();
+    text.replace(text.find("values = [25, 1100]"), 19, "values = [25, 25]");
+    std::ofstream(dir / "scene.toml") << text;
+  }
+  tbc::run_scene(tbc::read_scene(dir / "scene.toml"), dir / "results.h5");
+  const auto fx = tbc::read_results(dir / "results.h5").effects();
+  ASSERT_EQ(fx.size(), 3u);
+  EXPECT_EQ(fx[0].name, "temperature_dependent_elasticity");
+  ASSERT_EQ(fx[0].parameters.size(), 1u);
+  EXPECT_EQ(fx[0].parameters[0].first, "refactor_threshold");
+  EXPECT_EQ(fx[0].parameters[0].second, "0.05 -");
+  EXPECT_EQ(fx[1].name, "thermal_expansion");
+  EXPECT_TRUE(fx[1].parameters.empty());
+  EXPECT_EQ(fx[2].name, "norton_creep");
+  const auto defaults = tbc::describe_params(tbc::effect_schema("norton_creep"), tbc::default_params(tbc::effect_schema("norton_creep")));
+  ASSERT_EQ(fx[2].parameters.size(), defaults.size());
+  for (const auto& [key, value] : fx[2].parameters)
+    EXPECT_NE(std::find(defaults.begin(), defaults.end(), key + " = " + value), defaults.end()) << key << " = " << value;
   fs::remove_all(dir);
 }
 

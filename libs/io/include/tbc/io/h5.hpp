@@ -43,6 +43,8 @@ class File {
   void ensure_group(const std::string& group_path);
   /// Names of the links (datasets and groups) in a group, sorted; empty if the group is absent.
   std::vector<std::string> members(const std::string& group_path) const;
+  /// Names of the attributes of an object, sorted; empty if the object is absent.
+  std::vector<std::string> attributes(const std::string& object_path) const;
   /// Copies the object `src_path` of `src` (a group with everything in it, or a dataset) to
   /// `dst_path` here (parents created), data and attributes unchanged (H5Ocopy).
   void copy_from(const File& src, const std::string& src_path, const std::string& dst_path);

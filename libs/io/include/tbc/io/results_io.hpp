@@ -77,6 +77,14 @@ struct ProbeSeries {
   std::string fit;
 };
 
+/// One effect of the run and its resolved parameters (/effects/<k>_<name>, in the scene's order):
+/// each parameter's key and its value as logged, with its unit ("6.2e-12 1/(Pa^n s)", "'stress'",
+/// "true"). A run without effects has none; a file of the first simulate versions too.
+struct ResultsEffect {
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> parameters;  ///< (key, "value unit")
+};
+
 /// An open, validated results file. Cheap to construct (reads the particles and frame
 /// attributes only); frame arrays are read on demand.
 class ResultsFile {
@@ -122,6 +130,8 @@ class ResultsFile {
   std::size_t nearest_frame(double t) const;
 
   std::vector<std::string> probe_names() const;
+  /// The effects of the run in the scene's order, parameters by key (sorted); empty when none.
+  std::vector<ResultsEffect> effects() const;
   /// IoError naming the probe (and those present) if absent.
   ProbeSeries read_probe(const std::string& name) const;
 
@@ -156,8 +166,10 @@ struct ResultsSpool {
 class ResultsWriter {
  public:
   /// Root attributes such as solver, kinematics, version: written as strings. `thickness` [m].
+  /// `effects`: the run's effects and their resolved parameters (the /effects group).
   ResultsWriter(const std::filesystem::path& target, const ResultsParticles& particles, double thickness,
-                const std::map<std::string, std::string>& attributes = {}, const ResultsSpool& spool = {});
+                const std::map<std::string, std::string>& attributes = {}, const ResultsSpool& spool = {},
+                const std::vector<ResultsEffect>& effects = {});
   ~ResultsWriter();
   /// The spool folder of a target: "<target>.frames".
   static std::filesystem::path spool_folder(const std::filesystem::path& target);
