@@ -1,7 +1,8 @@
 // norton_creep: rates from Zhou's stress, creep displacements on the beams, the stable-step bound.
 // Relaxation time of a particle: tau = 1 / (n (2f/3) B sigma_e^(n-1) E'), E' = E / (1 - nu) the
 // plane-stress biaxial modulus (larger than the uniaxial E and 2G, so the bound is conservative);
-// the time loop keeps every step below safety * min tau and its error below the tolerance.
+// the time loop keeps every step below safety * min tau and its error below the scene's
+// [solver] step_tolerance (the one error control of every rate effect).
 // References: paper eq. 6-8; docs/conventions.md ("Norton creep").
 #include "norton_creep/norton_creep.hpp"
 
@@ -21,7 +22,6 @@ namespace tbc {
 NortonCreep::NortonCreep(const EffectParams& p) : params_(p) {
   factor_ = p.string("norton_form") == "paper" ? 2.0 : 1.5;
   safety_ = p.number("safety");
-  tolerance_ = p.number("tolerance");
   boundary_forces_ = p.string("boundary_stress") == "love_weber";
   if (p.string("stress_smoothing") == "halo") halo_radius_ = p.number("halo_radius");
   calibrate_ = p.string("stress_calibration") == "uniform_states";
@@ -29,69 +29,67 @@ NortonCreep::NortonCreep(const EffectParams& p) : params_(p) {
 }
 
 std::vector<ParamSpec> NortonCreep::schema() {
-  std::vector<ParamSpec> s(9);
-  s[0].key = "tolerance";
+  std::vector<ParamSpec> s(8);
+  s[0].key = "safety";
   s[0].unit = "-";
   s[0].min = 0;
   s[0].min_exclusive = true;
-  s[0].max = 0.5;
-  s[0].default_number = 1e-3;
-  s[0].doc = "error per step of the creep strain (Heun vs Euler) relative to the strain scale";
-  s[1].key = "safety";
+  s[0].max = 1.5;
+  s[0].default_number = 0.5;
+  s[0].doc = "step <= safety * smallest relaxation time 1 / (n B sigma_e^(n-1) E')";
+  s[1].key = "norton_form";
+  s[1].type = ParamType::kString;
   s[1].unit = "-";
-  s[1].min = 0;
-  s[1].min_exclusive = true;
-  s[1].max = 1.5;
-  s[1].default_number = 0.5;
-  s[1].doc = "step <= safety * smallest relaxation time 1 / (n B sigma_e^(n-1) E')";
-  s[2].key = "norton_form";
+  s[1].choices = {"von_mises", "paper"};
+  s[1].default_string = "von_mises";
+  s[1].doc = "von_mises: (3/2) B sigma_e^(n-1) dev(sigma); paper: eq. 7 literally (factor 2)";
+  s[2].key = "plane";
   s[2].type = ParamType::kString;
   s[2].unit = "-";
-  s[2].choices = {"von_mises", "paper"};
-  s[2].default_string = "von_mises";
-  s[2].doc = "von_mises: (3/2) B sigma_e^(n-1) dev(sigma); paper: eq. 7 literally (factor 2)";
-  s[3].key = "plane";
+  s[2].choices = {"scene", "stress", "strain"};
+  s[2].default_string = "scene";
+  s[2].doc = "the scene's plane (top-level key plane); stating it here must agree with the scene";
+  s[3].key = "boundary_stress";
   s[3].type = ParamType::kString;
   s[3].unit = "-";
-  s[3].choices = {"scene", "stress", "strain"};
-  s[3].default_string = "scene";
-  s[3].doc = "the scene's plane (top-level key plane); stating it here must agree with the scene";
-  s[4].key = "boundary_stress";
+  s[3].choices = {"zhou", "love_weber"};
+  s[3].default_string = "zhou";
+  s[3].doc = "stress of the rate law: zhou (bonds only); love_weber adds a loaded or supported particle's "
+             "external force at its boundary point r n_out";
+  s[4].key = "stress_smoothing";
   s[4].type = ParamType::kString;
   s[4].unit = "-";
-  s[4].choices = {"zhou", "love_weber"};
-  s[4].default_string = "zhou";
-  s[4].doc = "stress of the rate law: zhou (bonds only); love_weber adds a loaded or supported particle's "
-             "external force at its boundary point r n_out";
-  s[5].key = "stress_smoothing";
-  s[5].type = ParamType::kString;
-  s[5].unit = "-";
-  s[5].choices = {"none", "halo"};
-  s[5].default_string = "none";
-  s[5].doc = "none: each particle creeps with its own Zhou stress; halo: rate = S g(S sigma), S a symmetric "
+  s[4].choices = {"none", "halo"};
+  s[4].default_string = "none";
+  s[4].doc = "none: each particle creeps with its own Zhou stress; halo: rate = S g(S sigma), S a symmetric "
              "mean over the same-layer particles within halo_radius";
-  s[6].key = "halo_radius";
-  s[6].unit = "mean radii";
-  s[6].min = 1;
-  s[6].max = 20;
-  s[6].default_number = 4;
-  s[6].doc = "radius of the halo of stress_smoothing = halo, in mean particle radii";
-  s[7].key = "stress_calibration";
+  s[5].key = "halo_radius";
+  s[5].unit = "mean radii";
+  s[5].min = 1;
+  s[5].max = 20;
+  s[5].default_number = 4;
+  s[5].doc = "radius of the halo of stress_smoothing = halo, in mean particle radii";
+  s[6].key = "stress_calibration";
+  s[6].type = ParamType::kString;
+  s[6].unit = "-";
+  s[6].choices = {"none", "uniform_states"};
+  s[6].default_string = "none";
+  s[6].doc = "uniform_states: each particle's stress measure corrected by its response to uniform stress states "
+             "of a homogeneous copy of the lattice in its own layer's beams (stress_calibration.hpp)";
+  s[7].key = "eigen_rotation";
   s[7].type = ParamType::kString;
   s[7].unit = "-";
-  s[7].choices = {"none", "uniform_states"};
+  s[7].choices = {"none", "compatible"};
   s[7].default_string = "none";
-  s[7].doc = "uniform_states: each particle's stress measure corrected by its response to uniform stress states "
-             "of a homogeneous copy of the lattice in its own layer's beams (stress_calibration.hpp)";
-  s[8].key = "eigen_rotation";
-  s[8].type = ParamType::kString;
-  s[8].unit = "-";
-  s[8].choices = {"none", "compatible"};
-  s[8].default_string = "none";
-  s[8].doc = "none: the creep strain enters the beams as displacements only (paper eq. 8); compatible: the beams' "
+  s[7].doc = "none: the creep strain enters the beams as displacements only (paper eq. 8); compatible: the beams' "
              "stress-free end rotations also follow the rotation of the creep strain field, so that a creep "
              "curvature is stress-free";
   return s;
+}
+
+std::vector<std::pair<std::string, std::string>> NortonCreep::retired_keys() {
+  return {{"tolerance", "the creep steps' error control is the time loop's, one for every rate effect: "
+                        "set [solver] step_tolerance (default 1e-3)"}};
 }
 
 std::vector<std::string> NortonCreep::describe() const { return describe_params(schema(), params_); }

@@ -9,7 +9,8 @@
 // The stress is Zhou's with the scene's particle areas (stress_volume, tbc/lattice/stress.hpp).
 // Usage (scene):
 //   [effects.norton_creep]
-//   tolerance = 1e-3   # error per step / strain scale (Heun vs Euler)
+//   safety = 0.5               # step <= safety * smallest relaxation time (the step's error
+//                              # is the scene's [solver] step_tolerance)
 //   boundary_stress = "zhou"   # or "love_weber": loaded/supported particles add F_ext (x) r n_out
 //   stress_smoothing = "none"  # or "halo": rate = S g(S sigma) over halo_radius (halo_smoothing.hpp)
 //   halo_radius = 4            # mean particle radii
@@ -33,6 +34,8 @@ class NortonCreep : public Effect {
  public:
   explicit NortonCreep(const EffectParams& params);
   static std::vector<ParamSpec> schema();
+  /// `tolerance`: the step error is the time loop's [solver] step_tolerance.
+  static std::vector<std::pair<std::string, std::string>> retired_keys();
   std::string name() const override { return "norton_creep"; }
   unsigned hooks() const override { return kHookRate; }
   std::vector<std::string> required_fields() const override { return {"creep_strain", "temperature"}; }
@@ -58,14 +61,11 @@ class NortonCreep : public Effect {
   /// Mean creep strain (xx, yy, xy) over `ids` (all particles if empty) weighted by the particle
   /// areas `omega` (those of Zhou's stress, ParticleStress::omega): the region's mean strain.
   std::array<double, 3> mean_strain(const std::vector<double>& omega, const std::vector<std::int32_t>& ids = {}) const;
-  /// Tolerance of the time integration (scene key `tolerance`).
-  double tolerance() const { return tolerance_; }
 
  private:
   EffectParams params_;
   double factor_ = 1.5;     ///< f of the rate law
   double safety_ = 0.5;     ///< step <= safety * smallest relaxation time
-  double tolerance_ = 1e-3;
   bool boundary_forces_ = false;  ///< boundary_stress = "love_weber": the external forces' term
   /// The stress the rate law sees: Zhou's, plus the boundary term at loaded/supported particles.
   ParticleStress creep_stress(const EffectContext& ctx) const;

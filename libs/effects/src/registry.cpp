@@ -21,12 +21,14 @@ namespace {
 struct Entry {
   std::vector<ParamSpec> (*schema)();
   std::unique_ptr<Effect> (*create)(const EffectParams&);
+  std::vector<std::pair<std::string, std::string>> (*retired)();
 };
 
 const std::map<std::string, Entry>& registry() {
 #undef TBC_EFFECT
 #define TBC_EFFECT(name, cls) \
-  {name, Entry{&cls::schema, [](const EffectParams& p) -> std::unique_ptr<Effect> { return std::make_unique<cls>(p); }}},
+  {name, Entry{&cls::schema, [](const EffectParams& p) -> std::unique_ptr<Effect> { return std::make_unique<cls>(p); }, \
+               &cls::retired_keys}},
   static const std::map<std::string, Entry> map = {
 #include "effects_list.inc"
   };
@@ -79,6 +81,12 @@ EffectParams resolve(const std::string& name, const std::vector<ParamSpec>& sche
     auto it = std::find_if(schema.begin(), schema.end(), [&](const ParamSpec& p) { return p.key == key; });
     const std::string loc = location(file, node.source()) + ": " + where;
     if (it == schema.end()) {
+      const auto retired = entry(name).retired();
+      const auto r = std::find_if(retired.begin(), retired.end(), [&](const auto& rk) { return rk.first == key; });
+      if (r != retired.end()) {
+        errors.push_back(loc + key + ": not a key of this effect any more: " + r->second);
+        continue;
+      }
       errors.push_back(loc + "unknown key '" + key + "'" + did_you_mean(key, keys) +
                        (keys.empty() ? "; this effect takes no keys" : "; valid keys: " + join_names(keys)));
       continue;

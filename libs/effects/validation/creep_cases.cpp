@@ -211,8 +211,8 @@ std::vector<double> edge_forces(const Lattice& lat, std::vector<Load> loads, con
 }
 
 std::vector<std::unique_ptr<Effect>> creep_effects(const CreepCaseOptions& opt) {
-  std::ostringstream os;  // %.17g: std::to_string would print a tolerance of 1e-7 as 0.000000
-  os << std::setprecision(17) << "tolerance = " << opt.tolerance << "\nsafety = " << opt.safety
+  std::ostringstream os;  // %.17g: std::to_string would print a safety of 1e-7 as 0.000000
+  os << std::setprecision(17) << "safety = " << opt.safety
      << "\nboundary_stress = \"" << opt.boundary_stress << "\"\nstress_smoothing = \"" << opt.stress_smoothing
      << "\"\nhalo_radius = " << opt.halo_radius << "\nstress_calibration = \"" << opt.stress_calibration << "\"\neigen_rotation = \""
      << opt.eigen_rotation << "\"";

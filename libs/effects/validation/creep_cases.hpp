@@ -23,7 +23,7 @@ namespace tbc::validation {
 struct CreepCaseOptions {
   int particles = 1000;
   std::uint64_t seed = 3;
-  double tolerance = 1e-3;   ///< norton_creep tolerance
+  double tolerance = 1e-3;   ///< the time loop's step tolerance of the creep cases
   double safety = 0.5;       ///< norton_creep safety
   int outputs = 10;          ///< output times over the history
   PackingEdges edges = PackingEdges::kWalls;  ///< packing edges of the tensile bar

@@ -337,7 +337,7 @@ TEST(NortonCreep, TenHourDwellInOneIntervalIsSplitAndReported) {
   MechanicalLoad load;
   load.f_unit = external_forces(s.lat, {{"right", 5e6 * 1e-5, 0, false}});  // 5 MPa
   std::vector<std::unique_ptr<Effect>> fx;
-  fx.push_back(make_effect("norton_creep", "tolerance = 1e-3"));
+  fx.push_back(make_effect("norton_creep", ""));
   TimeLoopOptions opt;
   opt.integrator = integrator;
   opt.output_times = {36000};  // one interval for the whole dwell

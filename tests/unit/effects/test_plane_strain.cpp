@@ -130,7 +130,7 @@ Relaxation relax(bool plane_strain) {
   // -E / (1 - nu) B s / 2; plane stress (the lattice's modulus E' = E / (1 - nu^2)): ds/dt = -E' B s.
   r.tau_theory = plane_strain ? 2 * (1 - kNu) / (kE * kB) : (1 - kNu * kNu) / (kE * kB);
   const std::vector<double> times = {0.0, 0.5 * r.tau_theory, r.tau_theory, 2 * r.tau_theory};
-  const auto m = run(c, bcs, "[effects.thermal_expansion]\n[effects.norton_creep]\ntolerance = 1e-4\n", times, plane_strain);
+  const auto m = run(c, bcs, "[effects.thermal_expansion]\n[effects.norton_creep]\n", times, plane_strain);
   std::vector<double> t;
   for (std::size_t k = 1; k < times.size(); ++k) {
     t.push_back(times[k]);

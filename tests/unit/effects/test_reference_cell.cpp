@@ -34,7 +34,7 @@ TEST(ReferenceCell, FourEffectsOverTheThermalCycle) {
   load.f_unit.assign(lat.dofs(), 0.0);
   auto fx = parse_effects(
       "[effects.thermal_expansion]\n[effects.temperature_dependent_elasticity]\n"
-      "[effects.norton_creep]\ntolerance = 1e-2\n[effects.tgo_growth]\n", "cell.toml");
+      "[effects.norton_creep]\n[effects.tgo_growth]\n", "cell.toml");
   TimeLoopOptions opt;
   opt.output_times = {kCycleA, kCycleB, kCycleC, kCycleD};
   opt.max_increment = 30;  // ramps in 10 increments

@@ -39,16 +39,25 @@ TEST(Registry, UnknownEffectListsKnownAndSuggests) {
 TEST(Registry, EveryBadKeyReportedWithLineUnitAndSuggestion) {
   const std::string scene =
       "[mesh]\nfile = 'x.h5'\n"                          // other tables belong to the scene parser
-      "[effects.norton_creep]\ntolerence = 1e-3\n"       // line 4
+      "[effects.norton_creep]\nhalo_radus = 4\n"          // line 4
       "safety = -1\n"                                    // line 5
       "norton_form = 'papr'\n"                           // line 6
       "[effects.tgo_growth]\nonset_temperature = 'hot'\n";  // line 8
   const std::string m = error_of([&] { parse_effects(scene, "s.toml"); });
-  EXPECT_NE(m.find("s.toml:4: [effects.norton_creep] unknown key 'tolerence'; did you mean 'tolerance'?"), std::string::npos) << m;
+  EXPECT_NE(m.find("s.toml:4: [effects.norton_creep] unknown key 'halo_radus'; did you mean 'halo_radius'?"), std::string::npos) << m;
   EXPECT_NE(m.find("s.toml:5: [effects.norton_creep] safety = -1: must be in (0, 1.5] (-)"), std::string::npos) << m;
   EXPECT_NE(m.find("s.toml:6: [effects.norton_creep] norton_form = 'papr': must be one of von_mises, paper; did you mean 'paper'?"),
             std::string::npos) << m;
   EXPECT_NE(m.find("s.toml:8: [effects.tgo_growth] onset_temperature: must be a number (degC)"), std::string::npos) << m;
+}
+
+// norton_creep's `tolerance` never reached the time loop, whose [solver] step_tolerance controls
+// the error of every rate effect: a scene that gives it is told where the setting is.
+TEST(Registry, RetiredKeySaysWhereItsSettingWent) {
+  const std::string m = error_of([] { parse_effects("[effects.norton_creep]\ntolerance = 1e-4\n", "s.toml"); });
+  EXPECT_NE(m.find("s.toml:2: [effects.norton_creep] tolerance: not a key of this effect any more: "), std::string::npos) << m;
+  EXPECT_NE(m.find("[solver] step_tolerance"), std::string::npos) << m;
+  for (const auto& p : effect_schema("norton_creep")) EXPECT_NE(p.key, "tolerance");
 }
 
 TEST(Registry, EffectsInFileOrderAndOnlyThoseGiven) {

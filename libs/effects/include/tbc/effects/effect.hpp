@@ -11,6 +11,7 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tbc/core/archive.hpp"
@@ -169,6 +170,9 @@ void update_bond_section(EffectContext& ctx, std::size_t k, double T);
 class Effect {
  public:
   virtual ~Effect() = default;
+  /// Keys an effect no longer takes, each with where its setting went: a scene giving one is
+  /// refused with that text (the registry reads it as Class::retired_keys(); hide this to list any).
+  static std::vector<std::pair<std::string, std::string>> retired_keys() { return {}; }
   /// Registered name ("norton_creep").
   virtual std::string name() const = 0;
   /// Bitmask of EffectHook values.

@@ -2,7 +2,7 @@
 // that CMake gathers from libs/effects/*/*.cpp into the generated effects_list.inc. Adding an
 // effect touches no file here. Scene tables are validated against the schema: unknown keys, wrong
 // types and out-of-range values are reported all together, each as
-//   scene.toml:23: [effects.norton_creep] tolerance = -1: must be > 0 (-)
+//   scene.toml:23: [effects.norton_creep] safety = -1: must be in (0, 1.5] (-)
 // with a "did you mean" for unknown names and keys.
 #pragma once
 #include <memory>
@@ -23,7 +23,7 @@ const std::vector<ParamSpec>& effect_schema(const std::string& name);
 /// Makes an effect from already validated parameters.
 std::unique_ptr<Effect> make_effect(const std::string& name, const EffectParams& params);
 
-/// Makes an effect from the body of its TOML table ("tolerance = 1e-3\nplane = 'stress'"; empty:
+/// Makes an effect from the body of its TOML table ("safety = 0.5\nplane = 'stress'"; empty:
 /// defaults). `source` names the text in messages. InputError listing every problem.
 std::unique_ptr<Effect> make_effect(const std::string& name, std::string_view table_body,
                                     const std::string& source = "effect");
