@@ -11,6 +11,7 @@ add_library(tbc_core
   src/archive.cpp
   src/stop_signal.cpp
   src/resources.cpp
+  src/format.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/version.cpp)
 target_include_directories(tbc_core PUBLIC include)
 target_link_libraries(tbc_core PUBLIC nlohmann_json::nlohmann_json)

@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "tbc/core/errors.hpp"
+#include "tbc/core/format.hpp"
 #include "tbc/core/suggest.hpp"
 
 #include "effects_headers.inc"
@@ -44,13 +45,6 @@ const Entry& entry(const std::string& name) {
   return it->second;
 }
 
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
 std::string location(const std::string& file, const toml::source_region& r) {
   std::ostringstream s;
   s << file;
@@ -61,9 +55,9 @@ std::string location(const std::string& file, const toml::source_region& r) {
 std::string range_text(const ParamSpec& p) {
   std::ostringstream s;
   const bool lo = std::isfinite(p.min), hi = std::isfinite(p.max);
-  if (lo && hi) s << "must be in " << (p.min_exclusive ? "(" : "[") << fmt(p.min) << ", " << fmt(p.max) << "]";
-  else if (lo) s << "must be " << (p.min_exclusive ? "> " : ">= ") << fmt(p.min);
-  else if (hi) s << "must be <= " << fmt(p.max);
+  if (lo && hi) s << "must be in " << (p.min_exclusive ? "(" : "[") << format_number(p.min, 10) << ", " << format_number(p.max, 10) << "]";
+  else if (lo) s << "must be " << (p.min_exclusive ? "> " : ">= ") << format_number(p.min, 10);
+  else if (hi) s << "must be <= " << format_number(p.max, 10);
   s << " (" << p.unit << ")";
   return s.str();
 }
@@ -100,7 +94,7 @@ EffectParams resolve(const std::string& name, const std::vector<ParamSpec>& sche
       }
       const bool below = p.min_exclusive ? !(*v > p.min) : !(*v >= p.min);
       if (!std::isfinite(*v) || below || !(*v <= p.max)) {
-        errors.push_back(loc + key + " = " + fmt(*v) + ": " + range_text(p));
+        errors.push_back(loc + key + " = " + format_number(*v, 10) + ": " + range_text(p));
         continue;
       }
       out.numbers[key] = *v;
@@ -173,7 +167,7 @@ EffectParams default_params(const std::vector<ParamSpec>& schema) {
 std::vector<std::string> describe_params(const std::vector<ParamSpec>& schema, const EffectParams& p) {
   std::vector<std::string> out;
   for (const auto& s : schema) {
-    if (s.type == ParamType::kNumber) out.push_back(s.key + " = " + fmt(p.number(s.key)) + " " + s.unit);
+    if (s.type == ParamType::kNumber) out.push_back(s.key + " = " + format_number(p.number(s.key), 10) + " " + s.unit);
     else if (s.type == ParamType::kString) out.push_back(s.key + " = '" + p.string(s.key) + "'");
     else out.push_back(s.key + " = " + (p.flag(s.key) ? "true" : "false"));
   }

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "tbc/core/errors.hpp"
+#include "tbc/core/format.hpp"
 #include "tbc/core/log.hpp"
 #include "tbc/core/stop_signal.hpp"
 #include "tbc/solver/explicit.hpp"
@@ -275,13 +276,6 @@ class Equilibrium {
   std::vector<BondForces> bond_forces_;
   ParticleStress stress_;
 };
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
-}
 
 }  // namespace
 
@@ -591,7 +585,7 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
 
   if (!rs) {
     eq.solve(t);
-    if (opt.equilibrium == EquilibriumRoute::kImplicit) rep.notes.back() += " in " + fmt(eq.solve_seconds()) + " s";
+    if (opt.equilibrium == EquilibriumRoute::kImplicit) rep.notes.back() += " in " + format_number(eq.solve_seconds(), 4) + " s";
   }
   auto output = [&](double time) {
     if (!opt.on_output) return;
@@ -600,7 +594,7 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
   };
   auto where = [&]() {
     std::ostringstream os;
-    os << "t = " << fmt(ctx.time) << " s, T = " << fmt(ctx.temperature) << " degC, increment " << rep.steps + 1;
+    os << "t = " << format_number(ctx.time, 4) << " s, T = " << format_number(ctx.temperature, 4) << " degC, increment " << rep.steps + 1;
     return os.str();
   };
   auto checkpoint = [&]() {
@@ -658,7 +652,7 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
         };
         for (;;) {
           if (dt < opt.min_step)
-            throw NumericalError("time loop: step " + fmt(dt) + " s at t = " + fmt(t) +
+            throw NumericalError("time loop: step " + format_number(dt, 4) + " s at t = " + format_number(t, 4) +
                                  " s is below min_step (error control cannot meet the tolerance)" + last_rejection);
           if (rkc) {
             err = rkc_step(t, dt, rho, y0);
@@ -729,8 +723,8 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
       rep.smallest_step = std::min(rep.smallest_step, h_min);
       rep.largest_step = std::max(rep.largest_step, h_max);
       if (steps_here > 1)
-        rep.notes.push_back("output interval to " + fmt(t_out) + " s split into " + std::to_string(steps_here) +
-                            " steps (" + fmt(h_min) + " .. " + fmt(h_max) + " s)");
+        rep.notes.push_back("output interval to " + format_number(t_out, 4) + " s split into " + std::to_string(steps_here) +
+                            " steps (" + format_number(h_min, 4) + " .. " + format_number(h_max, 4) + " s)");
       output(t);
       ++next_out;
       steps_here = 0;
@@ -741,7 +735,7 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
     if (opt.on_checkpoint && (sig || (opt.checkpoint_due && opt.checkpoint_due(rep.steps)))) checkpoint();
     if (sig)
       throw Interrupted(sig, std::string("stopped by ") + signal_name(sig) + " after increment " + std::to_string(rep.steps) +
-                                 " at t = " + fmt(t) + " s" + (opt.on_checkpoint ? " (checkpoint written)" : " (no checkpoint)"));
+                                 " at t = " + format_number(t, 4) + " s" + (opt.on_checkpoint ? " (checkpoint written)" : " (no checkpoint)"));
   }
   rep.wall_seconds = wall_before + clock.seconds();
   return rep;

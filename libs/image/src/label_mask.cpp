@@ -22,15 +22,20 @@ std::uint8_t LabelMask::label_at(double x, double y) const {
 }
 
 namespace {
-double pixel_size_from_json(const fs::path& json_path) {
+/// The metadata JSON (labels.json, --mask-meta); IoError if it cannot be opened, InputError if
+/// it is not JSON, both naming the file.
+nlohmann::json read_metadata_json(const fs::path& json_path) {
   std::ifstream f(json_path);
   if (!f) throw IoError(json_path.string() + ": cannot open metadata file");
-  nlohmann::json j;
   try {
-    j = nlohmann::json::parse(f);
+    return nlohmann::json::parse(f);
   } catch (const std::exception& e) {
     throw InputError(json_path.string() + ": not valid JSON (" + e.what() + ")");
   }
+}
+
+double pixel_size_from_json(const fs::path& json_path) {
+  const nlohmann::json j = read_metadata_json(json_path);
   if (!j.contains("pixel_size") || !j["pixel_size"].is_number())
     throw InputError(json_path.string() + ": field 'pixel_size' missing or not a number (expected metres)");
   return j["pixel_size"].get<double>();
@@ -92,14 +97,7 @@ LabelMask read_label_mask(const fs::path& path, std::optional<double> pixel_size
 }
 
 fs::path label_mask_path_from_metadata(const fs::path& json_path) {
-  std::ifstream f(json_path);
-  if (!f) throw IoError(json_path.string() + ": cannot open metadata file");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(f);
-  } catch (const std::exception& e) {
-    throw InputError(json_path.string() + ": not valid JSON (" + e.what() + ")");
-  }
+  const nlohmann::json j = read_metadata_json(json_path);
   fs::path mask = json_path;
   mask.replace_extension(".png");
   if (j.contains("mask")) {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "tbc/core/errors.hpp"
+#include "tbc/core/format.hpp"
 
 namespace tbc {
 namespace fs = std::filesystem;
@@ -23,13 +24,6 @@ namespace {
 
 constexpr ttag_t kTagFei = 34682;    // FEI / Thermo Fisher SEM metadata (INI text)
 constexpr ttag_t kTagZeiss = 34118;  // Zeiss SmartSEM metadata (text)
-
-std::string fmt(double v) {
-  std::ostringstream o;
-  o.precision(6);
-  o << v;
-  return o.str();
-}
 
 /// Metres per unit for a length unit as microscopes and ImageJ write it; 0 if unknown.
 double unit_metres(std::string u) {
@@ -65,10 +59,10 @@ std::optional<std::pair<double, std::string>> value_after(const std::string& tex
 /// One pixel size from separate x and y sizes: both positive and finite, equal within 1 %.
 double square(double x, double y, const std::string& src, const std::string& what) {
   if (!(x > 0) || !(y > 0) || !std::isfinite(x) || !std::isfinite(y))
-    throw InputError(src + ": " + what + " gives pixel size " + fmt(x) + " x " + fmt(y) +
+    throw InputError(src + ": " + what + " gives pixel size " + format_number(x) + " x " + format_number(y) +
                      " m; expected a positive length (or pass --pixel-size)");
   if (std::abs(x - y) > 0.01 * std::max(x, y))
-    throw InputError(src + ": " + what + " gives pixels that are not square (" + fmt(x) + " m wide, " + fmt(y) +
+    throw InputError(src + ": " + what + " gives pixels that are not square (" + format_number(x) + " m wide, " + format_number(y) +
                      " m high); sem2mesh needs square pixels: resample the image or pass --pixel-size");
   return x;
 }
@@ -76,8 +70,8 @@ double square(double x, double y, const std::string& src, const std::string& wha
 /// A pixel size from a resolution field, unless it is coarser than a microscope scale.
 void take_resolution(PixelSizeLookup& r, double metres, const std::string& source) {
   if (metres > kMaxResolutionPixelSize) {
-    r.ignored = source + " gives " + fmt(metres) + " m per pixel, taken as a display default (more than " +
-                fmt(kMaxResolutionPixelSize) + " m), not a scale";
+    r.ignored = source + " gives " + format_number(metres) + " m per pixel, taken as a display default (more than " +
+                format_number(kMaxResolutionPixelSize) + " m), not a scale";
     return;
   }
   r.metres = metres;
@@ -144,10 +138,10 @@ PixelSizeLookup from_tiff(const fs::path& path, const std::string& src) {
     if (const auto v = value_after(*zeiss, "Image Pixel Size")) {
       const double u = unit_metres(v->second);
       if (u == 0)
-        throw InputError(src + ": Zeiss tag 34118 'Image Pixel Size = " + fmt(v->first) + " " + v->second +
+        throw InputError(src + ": Zeiss tag 34118 'Image Pixel Size = " + format_number(v->first) + " " + v->second +
                          "': unknown unit; expected pm, nm, um, mm (or pass --pixel-size)");
       r.metres = square(v->first * u, v->first * u, src, "Zeiss tag 34118 Image Pixel Size");
-      r.source = "Zeiss tag 34118 Image Pixel Size " + fmt(v->first) + " " + v->second;
+      r.source = "Zeiss tag 34118 Image Pixel Size " + format_number(v->first) + " " + v->second;
       return r;
     }
   }
@@ -163,7 +157,7 @@ PixelSizeLookup from_tiff(const fs::path& path, const std::string& src) {
       const double m = unit_metres(u);
       if (m > 0) {  // ImageJ writes pixels per unit, ResolutionUnit none
         r.metres = square(m / xr, m / yr, src, "ImageJ unit=" + u + " with XResolution/YResolution");
-        r.source = "ImageJ ImageDescription unit=" + u + ", XResolution " + fmt(xr) + " per " + u;
+        r.source = "ImageJ ImageDescription unit=" + u + ", XResolution " + format_number(xr) + " per " + u;
         return r;
       }
     }
@@ -172,7 +166,7 @@ PixelSizeLookup from_tiff(const fs::path& path, const std::string& src) {
     const double per = unit == RESUNIT_INCH ? 0.0254 : 0.01;
     const std::string name = unit == RESUNIT_INCH ? "inch" : "cm";
     const double m = square(per / xr, per / yr, src, "TIFF XResolution/YResolution");
-    take_resolution(r, m, "TIFF XResolution " + fmt(xr) + " per " + name);
+    take_resolution(r, m, "TIFF XResolution " + format_number(xr) + " per " + name);
   }
   return r;
 }

@@ -13,6 +13,7 @@
 #include <toml++/toml.h>
 
 #include "tbc/core/errors.hpp"
+#include "tbc/core/format.hpp"
 #include "tbc/core/suggest.hpp"
 
 namespace tbc {
@@ -25,13 +26,6 @@ const std::vector<std::string> kFractureKeys = {"K_Ic", "K_IIc", "G_Ic", "G_IIc"
 const std::vector<std::string> kInterfaceNames = {"BC_TGO", "TGO_TC"};
 const std::vector<std::string> kTableKeys = {"T", "value"};
 const std::vector<std::string> kLayerNames = {"BC", "TGO", "TC"};  // labels 1, 2, 3
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
 
 /// "file:line" (or "file" when the line is unknown); a stream, since GCC 12 warns falsely
 /// (-Wrestrict) on `":" + std::to_string(n)`.
@@ -104,7 +98,7 @@ bool read_property(const toml::node& node, Property p, const std::string& layer,
   if (auto x = number_of(node)) {
     const std::string why = check_value(p, *x, u);
     if (!why.empty()) {
-      probs.add(&node, key + " = " + fmt(*x) + ": " + why);
+      probs.add(&node, key + " = " + format_number(*x, 10) + ": " + why);
       return false;
     }
     out = PiecewiseLinear(*x);
@@ -145,7 +139,7 @@ bool read_property(const toml::node& node, Property p, const std::string& layer,
       ok = false;
       continue;
     }
-    t_text += (t_text.empty() ? "" : ", ") + fmt(*T);
+    t_text += (t_text.empty() ? "" : ", ") + format_number(*T, 10);
     if (!v) {
       probs.add(vs->get(i), key + ".value" + idx + ": expected a number or nan for \"no data\" (" + u.unit(p) + ")");
       ok = false;
@@ -154,7 +148,7 @@ bool read_property(const toml::node& node, Property p, const std::string& layer,
     if (std::isnan(*v)) continue;  // a blank of the paper's table: no data here, never zero
     const std::string why = check_value(p, *v, u);
     if (!why.empty()) {
-      probs.add(vs->get(i), key + ".value" + idx + " = " + fmt(*v) + ": " + why);
+      probs.add(vs->get(i), key + ".value" + idx + " = " + format_number(*v, 10) + ": " + why);
       ok = false;
       continue;
     }

@@ -10,6 +10,7 @@
 
 #include "tbc/core/atomic_file.hpp"
 #include "tbc/core/errors.hpp"
+#include "tbc/core/format.hpp"
 
 namespace tbc::post::draw {
 
@@ -28,11 +29,8 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
   return t;
 }
 
-std::string fmt(double v) {
-  char b[32];
-  if (v != 0 && (std::abs(v) >= 1e7 || std::abs(v) < 1e-3)) std::snprintf(b, sizeof b, "%.3g", v);
-  else std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
+std::string compact(double v) {
+  return format_number(v, v != 0 && (std::abs(v) >= 1e7 || std::abs(v) < 1e-3) ? 3 : 6);
 }
 
 cv::Scalar colour(double t, bool diverging) {

@@ -10,8 +10,9 @@ namespace tbc::post::draw {
 
 /// About `target` "nice" tick values (1, 2, 5 x 10^k steps) covering [lo, hi].
 std::vector<double> nice_ticks(double lo, double hi, int target = 6);
-/// Compact number: "300", "1.5", "-2e+03".
-std::string fmt(double v);
+/// Compact number for ticks and titles: "300", "1.5", "-2e+03" (format_number, 3 digits when
+/// |v| >= 1e7 or < 1e-3, else 6).
+std::string compact(double v);
 /// Colour (BGR) of t in [0, 1]: viridis, or blue-white-red when `diverging`.
 cv::Scalar colour(double t, bool diverging);
 /// Line colours of the plots (tab10).

@@ -93,9 +93,9 @@ MapInfo write_field_map(const std::filesystem::path& png, const ResultsFile& res
   std::string head = o.field + (o.halo_radius > 0 ? " halo" : "");
   if (!o.title_suffix.empty()) head += " " + o.title_suffix;
   std::ostringstream when;
-  when << "frame " << k << ", t = " << draw::fmt(fi.time) << " s";
-  if (fi.time >= 7200) when << " (" << draw::fmt(std::round(fi.time / 36.0) / 100.0) << " h)";
-  if (fi.temperature) when << ", T = " << draw::fmt(*fi.temperature) << " C";
+  when << "frame " << k << ", t = " << draw::compact(fi.time) << " s";
+  if (fi.time >= 7200) when << " (" << draw::compact(std::round(fi.time / 36.0) / 100.0) << " h)";
+  if (fi.temperature) when << ", T = " << draw::compact(*fi.temperature) << " C";
   constexpr double kTitleScale = 0.7;
   int base = 0;
   const std::string one_line = head + "  " + when.str();
@@ -160,13 +160,13 @@ MapInfo write_field_map(const std::filesystem::path& png, const ResultsFile& res
   for (double t : draw::nice_ticks(X0 * 1e6, X1 * 1e6, std::max(2, pw / 110))) {
     const int x = left + int(std::lround((t * 1e-6 - X0) * s));
     cv::line(img, {x, top + ph}, {x, top + ph + 6}, {0, 0, 0}, 1);
-    draw::text(img, draw::fmt(t), {x, top + ph + 24}, 0.55, draw::Align::kCentre);
+    draw::text(img, draw::compact(t), {x, top + ph + 24}, 0.55, draw::Align::kCentre);
   }
   draw::text(img, "x [um]", {left + pw / 2, top + ph + 55}, 0.6, draw::Align::kCentre);
   for (double t : draw::nice_ticks(Y0 * 1e6, Y1 * 1e6, std::max(2, ph / 90))) {
     const int y = top + int(std::lround((Y1 - t * 1e-6) * s));
     cv::line(img, {left - 6, y}, {left, y}, {0, 0, 0}, 1);
-    draw::text(img, draw::fmt(t), {left - 9, y + 6}, 0.55, draw::Align::kRight);
+    draw::text(img, draw::compact(t), {left - 9, y + 6}, 0.55, draw::Align::kRight);
   }
   draw::vertical_text(img, "y [um]", {18, top + ph / 2}, 0.6);
   // Colour bar.
@@ -177,7 +177,7 @@ MapInfo write_field_map(const std::filesystem::path& png, const ResultsFile& res
   for (double t : draw::nice_ticks(info.vmin, info.vmax, 6)) {
     const int y = by + int(std::lround((info.vmax - t) / (info.vmax - info.vmin) * (bh - 1)));
     cv::line(img, {bx + bw, y}, {bx + bw + 5, y}, {0, 0, 0}, 1);
-    draw::text(img, draw::fmt(t), {bx + bw + 8, y + 5}, 0.5);
+    draw::text(img, draw::compact(t), {bx + bw + 8, y + 5}, 0.5);
   }
   draw::vertical_text(img, o.field + (o.halo_radius > 0 ? " (halo)" : "") + " [" + f.display_unit + "]", {bx + bw + 68, by + bh / 2}, 0.6);
   if (two_lines) {  // from the left edge of the picture, so that a narrow one holds the longer line

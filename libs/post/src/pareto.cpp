@@ -180,7 +180,7 @@ void write_pareto_plot(const std::filesystem::path& png, const std::vector<Paret
     const int x = px(std::pow(10.0, k));
     cv::line(img, {x, top}, {x, top + ph}, {215, 215, 215}, 1);
     cv::line(img, {x, top + ph}, {x, top + ph + 7}, {0, 0, 0}, 1);
-    draw::text(img, draw::fmt(std::pow(10.0, k)), {x, top + ph + 25}, 0.55, draw::Align::kCentre);
+    draw::text(img, draw::compact(std::pow(10.0, k)), {x, top + ph + 25}, 0.55, draw::Align::kCentre);
   }
   for (int k = yt.front(); k <= yt.back(); ++k) {
     for (int m = 2; m <= 9 && k < yt.back(); ++m) {

@@ -128,7 +128,7 @@ void write_line_plot(const std::filesystem::path& png, const LinePlot& pl) {
       const int x = left + p.px0 + int(std::lround((t / xs - p.t0) / (p.t1 - p.t0) * (p.px1 - p.px0)));
       cv::line(img, {x, top}, {x, top + ph}, {230, 230, 230}, 1);
       cv::line(img, {x, top + ph}, {x, top + ph + 6}, {0, 0, 0}, 1);
-      const std::string label = draw::fmt(t);
+      const std::string label = draw::compact(t);
       int base = 0;
       const int w = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, 0.55, 1, &base).width;
       if (x - w / 2 < last + 20) continue;  // too close to the previous label (at a panel boundary)
@@ -147,7 +147,7 @@ void write_line_plot(const std::filesystem::path& png, const LinePlot& pl) {
     const int y = py(t);
     cv::line(img, {left, y}, {left + pw, y}, {230, 230, 230}, 1);
     cv::line(img, {left - 6, y}, {left, y}, {0, 0, 0}, 1);
-    draw::text(img, draw::fmt(t), {left - 9, y + 6}, 0.55, draw::Align::kRight);
+    draw::text(img, draw::compact(t), {left - 9, y + 6}, 0.55, draw::Align::kRight);
   }
   if (y0 < 0 && y1 > 0) cv::line(img, {left, py(0)}, {left + pw, py(0)}, {150, 150, 150}, 1);
   draw::vertical_text(img, pl.y_label, {20, top + ph / 2}, 0.6);

@@ -13,6 +13,7 @@
 
 #include "tbc/core/atomic_file.hpp"
 #include "tbc/core/errors.hpp"
+#include "tbc/core/format.hpp"
 #include "tbc/core/packing.hpp"
 #include "tbc/core/summary.hpp"
 #include "tbc/core/version.hpp"
@@ -63,13 +64,6 @@ std::string label_name(std::int64_t l) {
   if (l == kOxide) return "TGO";
   if (l == kTopCoat) return "TC";
   return "layer" + std::to_string(l);
-}
-
-std::string num(double v, int prec = 6) {
-  std::ostringstream os;
-  os.precision(prec);
-  os << v;
-  return os.str();
 }
 
 json read_json_file(const std::filesystem::path& p, const std::string& what) {
@@ -190,12 +184,12 @@ json report_json(const ResultsFile& res, const ReportOptions& o) {
   for (const auto& p : o.points) {
     const double tol = 1e-6 * std::max(1.0, std::abs(p.time));
     if (p.time < t0 - tol || p.time > t1 + tol)
-      throw InputError("cycle point " + p.name + " = " + num(p.time) + " s: outside the run's frames (t = " + num(t0) + " .. " +
-                       num(t1) + " s)");
+      throw InputError("cycle point " + p.name + " = " + format_number(p.time) + " s: outside the run's frames (t = " + format_number(t0) + " .. " +
+                       format_number(t1) + " s)");
     const std::size_t k = res.nearest_frame(p.time);
     const double ft = res.frame_info(k).time;
     if (std::abs(ft - p.time) > tol)
-      notes.push_back(p.name + ": no frame at t = " + num(p.time) + " s; the nearest frame " + std::to_string(k) + " (t = " + num(ft) +
+      notes.push_back(p.name + ": no frame at t = " + format_number(p.time) + " s; the nearest frame " + std::to_string(k) + " (t = " + format_number(ft) +
                       " s) is reported");
     frame_of.push_back(k);
     json pj = {{"time", p.time}, {"frame", k}, {"frame_time", ft}};
@@ -262,7 +256,7 @@ json report_json(const ResultsFile& res, const ReportOptions& o) {
       }
       if (recovered && count == 0 && support > 0) {
         // the value comes from the fit alone: no particle centre within the probe's radius
-        const std::string why = n + " at " + o.points[i].name + ": no disc (no particle centre within " + num(ps.radius * 1e6, 3) +
+        const std::string why = n + " at " + o.points[i].name + ": no disc (no particle centre within " + format_number(ps.radius * 1e6, 3) +
                                 " um of the point); the value is recovered from the " + std::to_string(std::llround(support)) +
                                 " particles within the fit radius, disc_mean null";
         v["note"] = why;
@@ -270,7 +264,7 @@ json report_json(const ResultsFile& res, const ReportOptions& o) {
       }
       if (support == 0) {
         const std::string why = n + " at " + o.points[i].name + ": no " + (ps.layer ? label_name(ps.layer) : std::string("layer")) +
-                                " particle within " + num((recovered && ps.fit_radius > 0 ? ps.fit_radius : ps.radius) * 1e6, 3) +
+                                " particle within " + format_number((recovered && ps.fit_radius > 0 ? ps.fit_radius : ps.radius) * 1e6, 3) +
                                 " um of the point in this frame's labels" +
                                 (ps.layer == kTopCoat ? " (TGO growth may have turned them into oxide)" : "") + ": values null";
         v["note"] = why;
@@ -455,8 +449,8 @@ json report_json(const ResultsFile& res, const ReportOptions& o) {
       "per cycle k: the probes at A_k..D_k (as under probes); oxide at the cycle's last point: mean_thickness = the TGO "
       "discs' area / the packing's area fraction / interface_length (the length of the initial TGO's top, a polyline "
       "through the highest TGO disc top in columns four mean radii wide; the frame's labels), grown = that minus frame 0's, "
-      "exposure_time = time at T >= " + num(o.oxidation_onset) + " degC from the frames' temperatures, theory_grown = K "
-      "sqrt(exposure_time) with K = " + num(o.growth_constant) + " m s^-0.5 (tgo_growth's default)";
+      "exposure_time = time at T >= " + format_number(o.oxidation_onset) + " degC from the frames' temperatures, theory_grown = K "
+      "sqrt(exposure_time) with K = " + format_number(o.growth_constant) + " m s^-0.5 (tgo_growth's default)";
   // The finite-element reference beside ours.
   if (o.fem_probes) {
     const json fem = read_json_file(*o.fem_probes, "FEM probe JSON of post fem-probes");
@@ -516,9 +510,9 @@ std::string report_markdown(const json& r) {
   md << "## Stage times\n\n| stage | seconds |\n|---|---|\n";
   for (const auto& [k, v] : r["stages"].items()) {
     if (k == "total_seconds") continue;
-    md << "| " << k << " | " << num(v["seconds"].get<double>(), 4) << " |\n";
+    md << "| " << k << " | " << format_number(v["seconds"].get<double>(), 4) << " |\n";
   }
-  md << "| total | " << num(r["stages"]["total_seconds"].get<double>(), 4) << " |\n\n";
+  md << "| total | " << format_number(r["stages"]["total_seconds"].get<double>(), 4) << " |\n\n";
   // Cycle points.
   std::vector<std::string> pts;
   for (const auto& [k, v] : r["points"].items()) pts.push_back(k);
@@ -528,8 +522,8 @@ std::string report_markdown(const json& r) {
   md << "## Cycle points\n\n| point | time [s] | frame | frame time [s] | T [degC] |\n|---|---|---|---|---|\n";
   for (const auto& p : pts) {
     const json& v = r["points"][p];
-    md << "| " << p << " | " << num(v["time"].get<double>()) << " | " << v["frame"] << " | " << num(v["frame_time"].get<double>())
-       << " | " << (v["temperature"].is_number() ? num(v["temperature"].get<double>(), 5) : "-") << " |\n";
+    md << "| " << p << " | " << format_number(v["time"].get<double>()) << " | " << v["frame"] << " | " << format_number(v["frame_time"].get<double>())
+       << " | " << (v["temperature"].is_number() ? format_number(v["temperature"].get<double>(), 5) : "-") << " |\n";
   }
   md << "\n## Probes (sigma_xx / sigma_yy / sigma_xy / von Mises, MPa)\n\n"
         "Values recovered at the point (a least-squares fit over the particles of the probe's layer, docs/accuracy.md) with "
@@ -579,17 +573,17 @@ std::string report_markdown(const json& r) {
           "|---|---|---|---|---|---|---|---|\n";
     for (const auto& c : r["cycles"]) {
       const json& ox = c["oxide"];
-      md << "| " << c["cycle"] << " | " << ox["at"].get<std::string>() << " | " << num(ox["time"].get<double>()) << " | "
-         << num(ox["mean_thickness"].get<double>() * 1e6, 4) << " | " << num(ox["grown"].get<double>() * 1e6, 4) << " | "
-         << num(ox["exposure_time"].get<double>() / 3600, 5) << " | " << num(ox["theory_grown"].get<double>() * 1e6, 4) << " | "
-         << num(ox["interface_length"].get<double>() * 1e6, 4) << " |\n";
+      md << "| " << c["cycle"] << " | " << ox["at"].get<std::string>() << " | " << format_number(ox["time"].get<double>()) << " | "
+         << format_number(ox["mean_thickness"].get<double>() * 1e6, 4) << " | " << format_number(ox["grown"].get<double>() * 1e6, 4) << " | "
+         << format_number(ox["exposure_time"].get<double>() / 3600, 5) << " | " << format_number(ox["theory_grown"].get<double>() * 1e6, 4) << " | "
+         << format_number(ox["interface_length"].get<double>() * 1e6, 4) << " |\n";
     }
   }
   double margin = 0;
   for (const auto& [l, lv] : r["layers"].items())
     for (const auto& [p, v] : lv.items()) margin = v["interior"].value("edge_margin", 0.0);
   md << "\n## sigma_xx extremes per layer (MPa, at (x, y) um; the frame's layer labels)\n\n"
-     << "All particles, and the interior: farther than " << num(margin * 1e6, 3)
+     << "All particles, and the interior: farther than " << format_number(margin * 1e6, 3)
      << " um from the left, right and bottom edges (the constrained edges).\n\n";
   md << "| layer | point | n | min | at | max | at | mean | interior min | at | interior max | at |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -615,7 +609,7 @@ std::string report_markdown(const json& r) {
   if (r.contains("fem")) {
     const json& f = r["fem"];
     md << "\n## Beside the finite-element reference\n\n`" << f["source"].get<std::string>() << "`: element size "
-       << (f["element_size"].is_number() ? num(f["element_size"].get<double>() * 1e6, 3) + " um" : std::string("?")) << ", "
+       << (f["element_size"].is_number() ? format_number(f["element_size"].get<double>() * 1e6, 3) + " um" : std::string("?")) << ", "
        << (f["element"].is_string() ? f["element"].get<std::string>() : std::string("?")) << ", plane "
        << (f["plane"].is_string() ? f["plane"].get<std::string>() : std::string("?")) << ", creep " << f["creep"].dump()
        << ", no TGO growth. Diff = ours - FEM (MPa).\n\n";
@@ -637,7 +631,7 @@ std::string report_markdown(const json& r) {
       for (const auto& [p, w] : f["worst"].items())
         md << "| " << p << " | " << mpa(w["largest_diff"]) << " | " << w["at"].get<std::string>() << " | " << mpa(w["fem_scale"]) << " ("
            << w["scale_from"].get<std::string>() << ") | "
-           << (w["ratio"].is_number() ? num(100 * w["ratio"].get<double>(), 3) + " %" : std::string("-")) << " |\n";
+           << (w["ratio"].is_number() ? format_number(100 * w["ratio"].get<double>(), 3) + " %" : std::string("-")) << " |\n";
     }
   }
   if (!r["notes"].empty()) {

@@ -8,24 +8,19 @@
 
 #include "tbc/core/atomic_file.hpp"
 #include "tbc/core/errors.hpp"
+#include "tbc/core/format.hpp"
 #include "tbc/core/packing.hpp"
 #include "tbc/post/fields.hpp"
 
 namespace tbc::post {
 namespace {
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
 // A table's value: a NaN or Inf is refused as the JSON tables refuse it (write_summary), naming
 // the table and the cell, and nothing is written; a CSV never holds "nan".
 std::string num(double v, const std::filesystem::path& csv, const std::string& where) {
   if (!std::isfinite(v))
-    throw NumericalError(csv.string() + ": non-finite value (" + num(v) + ") in result '" + where +
+    throw NumericalError(csv.string() + ": non-finite value (" + format_number(v, 10) + ") in result '" + where +
                          "' (the results file holds it); nothing written");
-  return num(v);
+  return format_number(v, 10);
 }
 std::string layer_label(std::uint8_t l) {
   try {
@@ -126,7 +121,7 @@ nlohmann::json values_at_times(const ResultsFile& res, const std::vector<NamedTi
   const double tol = 1e-9 * std::max(1.0, std::abs(t1));
   for (const auto& t : times)
     if (t.time < t0 - tol || t.time > t1 + tol)
-      throw InputError("--times " + t.name + "=" + num(t.time) + ": outside the run's frames (t = " + num(t0) + " .. " + num(t1) + " s)");
+      throw InputError("--times " + t.name + "=" + format_number(t.time, 10) + ": outside the run's frames (t = " + format_number(t0, 10) + " .. " + format_number(t1, 10) + " s)");
   std::vector<ProbeSeries> probes;
   for (const auto& n : res.probe_names()) probes.push_back(res.read_probe(n));
   nlohmann::json out = {{"format", "tbc-post-values"}, {"version", 1}, {"source", res.path().string()},

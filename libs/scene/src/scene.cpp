@@ -11,26 +11,18 @@
 
 #include "tbc/core/errors.hpp"
 #include "tbc/core/log.hpp"
+#include "tbc/core/suggest.hpp"
 #include "tbc/materials/material_table.hpp"
 
 namespace tbc {
 
-std::string closest_key(const std::string& key, const std::vector<std::string>& valid) {
-  std::string best;
-  std::size_t best_d = 4;
-  for (const auto& v : valid) {
-    std::vector<std::size_t> prev(v.size() + 1), cur(v.size() + 1);
-    for (std::size_t j = 0; j <= v.size(); ++j) prev[j] = j;
-    for (std::size_t i = 1; i <= key.size(); ++i) {
-      cur[0] = i;
-      for (std::size_t j = 1; j <= v.size(); ++j)
-        cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (key[i - 1] == v[j - 1] ? 0 : 1)});
-      prev = cur;
-    }
-    if (prev[v.size()] < best_d) best_d = prev[v.size()], best = v;
-  }
-  return best;
+namespace {
+/// '; did you mean "X"?' (the scene's messages quote as TOML does) when tbc::closest_match finds X.
+std::string suggestion(const std::string& word, const std::vector<std::string>& valid) {
+  const std::string near = closest_match(word, valid);
+  return near.empty() ? std::string() : "; did you mean \"" + near + "\"?";
 }
+}  // namespace
 
 double TimeFunction::operator()(double t, double end_time) const {
   if (kind == "constant") return 1.0;
@@ -145,8 +137,7 @@ struct Ctx {
         continue;
       }
       std::string msg = "unknown key";
-      const std::string near = closest_key(key, valid);
-      if (!near.empty()) msg += "; did you mean \"" + near + "\"?";
+      msg += suggestion(key, valid);
       std::string list;
       for (const auto& s : valid) list += (list.empty() ? "" : ", ") + s;
       throw InputError(where(v) + ": " + path + key + ": " + msg + " (valid: " + list + ")");
@@ -176,8 +167,7 @@ struct Ctx {
       std::string list;
       for (const auto& s : allowed) list += (list.empty() ? "" : ", ") + s;
       std::string msg = "\"" + *v + "\" is not one of " + list;
-      const std::string near = closest_key(*v, allowed);
-      if (!near.empty()) msg += "; did you mean \"" + near + "\"?";
+      msg += suggestion(*v, allowed);
       fail(*n, path + key, msg);
     }
     return *v;
@@ -225,8 +215,7 @@ std::uint8_t layer_of(const Ctx& c, const toml::node& n, const std::string& name
   if (name == "TGO") return kOxide;
   if (name == "TC") return kTopCoat;
   std::string msg = "unknown layer";
-  const std::string near = closest_key(name, {"BC", "TGO", "TC"});
-  if (!near.empty()) msg += "; did you mean \"" + near + "\"?";
+  msg += suggestion(name, {"BC", "TGO", "TC"});
   c.fail(n, "[materials] " + name, msg + " (valid: BC, TGO, TC)");
 }
 
@@ -235,8 +224,7 @@ std::uint8_t probe_layer(const Ctx& c, const toml::node& n, const std::string& n
   if (name == "TGO") return kOxide;
   if (name == "TC") return kTopCoat;
   std::string msg = "\"" + name + "\": unknown layer";
-  const std::string near = closest_key(name, {"BC", "TGO", "TC"});
-  if (!near.empty()) msg += "; did you mean \"" + near + "\"?";
+  msg += suggestion(name, {"BC", "TGO", "TC"});
   c.fail(n, "[[probe]] layer", msg + " (valid: BC, TGO, TC)");
 }
 

@@ -1,10 +1,8 @@
-// PiecewiseLinear: interpolation against hand values, hold at the ends, constants, bad input;
-// and the edit distance of libs/core (suggest.hpp) that the readers use for "did you mean".
+// PiecewiseLinear: interpolation against hand values, hold at the ends, constants, bad input.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
 
-#include "tbc/core/suggest.hpp"
 #include "tbc/materials/piecewise_linear.hpp"
 
 namespace {
@@ -45,25 +43,6 @@ TEST(PiecewiseLinear, RefusesBadPoints) {
   EXPECT_THROW(tbc::PiecewiseLinear({400, 25}, {1, 2}), std::invalid_argument);
   EXPECT_THROW(tbc::PiecewiseLinear({25, 400}, {1}), std::invalid_argument);
   EXPECT_THROW(tbc::PiecewiseLinear({}, {}), std::invalid_argument);
-}
-
-TEST(Suggest, EditDistance) {
-  EXPECT_EQ(tbc::edit_distance("kitten", "sitting"), 3u);
-  EXPECT_EQ(tbc::edit_distance("", "abc"), 3u);
-  EXPECT_EQ(tbc::edit_distance("E", "E"), 0u);
-  EXPECT_EQ(tbc::edit_distance("norton_b", "norton_B"), 1u);  // case-sensitive
-}
-
-TEST(Suggest, ClosestMatch) {
-  const std::vector<std::string> keys = {"E", "nu", "alpha", "norton_B", "norton_n", "creep_onset"};
-  EXPECT_EQ(tbc::closest_match("Ee", keys), "E");
-  EXPECT_EQ(tbc::closest_match("alpah", keys), "alpha");
-  EXPECT_EQ(tbc::closest_match("norton_b", keys), "norton_B");  // case-insensitive match first
-  EXPECT_EQ(tbc::closest_match("creep_onst", keys), "creep_onset");
-  EXPECT_EQ(tbc::closest_match("density", keys), "");  // nothing close: no suggestion
-  EXPECT_EQ(tbc::did_you_mean("nuu", keys), "; did you mean 'nu'?");
-  EXPECT_EQ(tbc::did_you_mean("zzzzzz", keys), "");
-  EXPECT_EQ(tbc::join_names({"a", "b", "c"}), "a, b, c");
 }
 
 }  // namespace

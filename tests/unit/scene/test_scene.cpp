@@ -21,11 +21,6 @@ namespace {
 
 const std::filesystem::path kInputs = TBC_SOURCE_DIR "/tests/cli/inputs";
 
-TEST(Scene, ClosestKey) {
-  EXPECT_EQ(tbc::closest_key("tolerence", {"type", "tolerance", "safety"}), "tolerance");
-  EXPECT_EQ(tbc::closest_key("zzzzzzzz", {"type", "tolerance"}), "");
-}
-
 TEST(Scene, UnknownKeyNamesClosest) {
   try {
     tbc::read_scene(kInputs / "sim_typo.toml");

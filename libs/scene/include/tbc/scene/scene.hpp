@@ -133,7 +133,4 @@ struct Scene {
 /// Reads and checks a scene file; InputError (file:line: key: reason) or IoError.
 Scene read_scene(const std::filesystem::path& path);
 
-/// Levenshtein distance; the closest of `valid` to `key` (empty if none is within 3 edits).
-std::string closest_key(const std::string& key, const std::vector<std::string>& valid);
-
 }  // namespace tbc
