@@ -1,7 +1,7 @@
 // "Did you mean ...?" for unknown names in input files and on command lines.
 // A Levenshtein edit distance and the closest of a list of valid names, so that a message can
 // say `unknown key 'Ee' in [layers.BC]; did you mean 'E'?` and list the valid names. The one
-// implementation: the materials, effects and scene readers and the tools' options use it.
+// implementation: the materials, effects and scene readers use it.
 #pragma once
 #include <cstddef>
 #include <string>
