@@ -33,6 +33,7 @@ packages=(
   libcli11-dev           # command lines
   libtomlplusplus-dev    # scene files
   nlohmann-json3-dev     # summary JSON files
+  jq                     # reading those JSON files in the pipelines (pipelines/lib/json.sh)
   libgtest-dev libgmock-dev  # tests
   libbenchmark-dev       # benchmarks
   clang libclang-rt-14-dev  # libFuzzer targets (tests/fuzz)

@@ -1,5 +1,6 @@
 # Flattens a pretty-printed JSON file (one key per line, as nlohmann::json::dump(2) writes it) into
-# "a.b.c value" lines, objects only: members of arrays are left out. No jq on a fresh machine.
+# "a.b.c value" lines, objects only: members of arrays are left out. In awk rather than jq because
+# it keeps each value as the tool wrote it (jq would print 300.0 as 300).
 function key(s) { sub(/^"/, "", s); sub(/".*$/, "", s); return s }
 {
   line = $0; sub(/^[ \t]+/, "", line); sub(/[ \t]*,$/, "", line)
