@@ -1,5 +1,6 @@
 # Tests are discovered by name: tests/unit/<lib>/test_*.cpp form one GoogleTest program per
-# library (test_<lib>), and tests/cli/*.cases list bad-input cases for the tools.
+# library (test_<lib>), tests/cli/*.cases list bad-input cases for the tools and tests/cli/*.warnings
+# the warnings of runs that succeed.
 file(GLOB unit_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)
 foreach(dir ${unit_dirs})
   if(IS_DIRECTORY ${dir})
@@ -18,14 +19,18 @@ foreach(dir ${unit_dirs})
   endif()
 endforeach()
 
-# Bad-input cases: each line of tests/cli/<tool>.cases is
+# Command-line cases, one a line of tests/cli/<tool>.cases (bad input) or tests/cli/<tool>.warnings
+# (a successful run's warnings):
 #   name | expected message substring | arguments [| setup shell command]   (run from a scratch directory)
-# The case passes when the tool exits non-zero, prints the substring on stderr, leaves nothing in
-# the scratch directory besides the inputs it was given and leaves those byte-identical.
-file(GLOB case_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cases)
-foreach(case_file ${case_files})
+# A .cases case passes when the tool exits non-zero, prints the substring on stderr, leaves nothing in
+# the scratch directory besides the inputs it was given and leaves those byte-identical. A .warnings
+# case passes when the tool exits 0 and prints the substring on stderr (a leading '!': does not
+# print the rest), its inputs byte-identical (tests/cli/run_case.sh, mode warns); it is named
+# cli.<tool>.warns.<name>.
+function(add_cli_cases case_file mode prefix)
   get_filename_component(tool ${case_file} NAME_WE)
   file(READ ${case_file} content)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${case_file})  # an edited case re-runs CMake
   string(REPLACE ";" "<semicolon>" content "${content}")  # keep ';' in messages out of CMake lists
   string(REPLACE "\n" ";" lines "${content}")
   foreach(line ${lines})
@@ -40,11 +45,19 @@ foreach(case_file ${case_files})
     string(STRIP "${CMAKE_MATCH_3}" args)
     string(STRIP "${CMAKE_MATCH_5}" setup)
     # (run_case.sh turns <semicolon> back into ';': CTest would split the argument on it.)
-    add_test(NAME cli.${tool}.${name}
+    add_test(NAME cli.${tool}.${prefix}${name}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_case.sh $<TARGET_FILE:${tool}>
-                     ${CMAKE_CURRENT_SOURCE_DIR}/cli/inputs "${expected}" "${args}" "${setup}")
-    set_tests_properties(cli.${tool}.${name} PROPERTIES LABELS cli)
+                     ${CMAKE_CURRENT_SOURCE_DIR}/cli/inputs "${expected}" "${args}" "${setup}" ${mode})
+    set_tests_properties(cli.${tool}.${prefix}${name} PROPERTIES LABELS cli)
   endforeach()
+endfunction()
+file(GLOB case_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cases)
+foreach(case_file ${case_files})
+  add_cli_cases(${case_file} fails "")
+endforeach()
+file(GLOB warning_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.warnings)
+foreach(warning_file ${warning_files})
+  add_cli_cases(${warning_file} warns "warns.")
 endforeach()
 
 # A run's outputs are published together or not at all (tests/cli/partial_outputs.sh): a write or
@@ -59,12 +72,6 @@ if(NOT TBC_SANITIZE)
                    ${CMAKE_CURRENT_SOURCE_DIR}/cli/inputs $<TARGET_FILE:fail_io>)
   set_tests_properties(cli.partial_outputs PROPERTIES LABELS cli TIMEOUT 300)
 endif()
-
-# pack warns when the oxide is thinner than three particle diameters (and still writes the packing).
-add_test(NAME cli.pack.warns_thin_oxide
-         COMMAND $<TARGET_FILE:pack> --reference-cell --particles 150 -o ${CMAKE_CURRENT_BINARY_DIR}/thin_oxide.h5)
-set_tests_properties(cli.pack.warns_thin_oxide PROPERTIES LABELS cli
-                     PASS_REGULAR_EXPRESSION "warning: the TGO is .* less than three particle diameters")
 
 # The main job end to end, reduced (pipelines/tbc reference-cell, 1500 discs, 10 min dwell; about
 # 15 s on one core): report.json keeps the keys scripts rely on (tests/pipeline/check_report.cpp).

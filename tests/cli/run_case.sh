@@ -1,12 +1,18 @@
 #!/usr/bin/env bash
-# One bad-input case: TOOL must exit non-zero, print EXPECTED on stderr, write nothing (no file or
-# folder left besides the inputs) and leave every input byte-identical (checksums before/after).
-# Usage: run_case.sh TOOL INPUTS_DIR EXPECTED "ARGS..." ["SETUP"]
-#   ARGS split on spaces; run in a scratch dir holding copies of INPUTS_DIR, so that any file the
-#   tool leaves behind is seen. SETUP (optional) is a shell command run there first, to make what
-#   a plain copy cannot: links to inputs, a FIFO, a folder, a foreign file in a spool folder.
+# One case of a tool's command line, run in a scratch dir holding copies of INPUTS_DIR.
+# MODE fails (a bad-input case, tests/cli/*.cases, the default): TOOL must exit non-zero, print
+#   EXPECTED on stderr, write nothing (no file or folder left besides the inputs) and leave every
+#   input byte-identical (checksums before/after).
+# MODE warns (a warning case, tests/cli/*.warnings): TOOL must exit 0 and print EXPECTED on stderr
+#   (with a leading '!': must not print the rest), and leave every input byte-identical; it may
+#   write its outputs.
+# Usage: run_case.sh TOOL INPUTS_DIR EXPECTED "ARGS..." ["SETUP"] [MODE]
+#   ARGS split on spaces, so that any file the tool leaves behind is seen. SETUP (optional, may be
+#   empty) is a shell command run there first, to make what a plain copy cannot: links to inputs,
+#   a FIFO, a folder, a foreign file in a spool folder.
 set -u
-tool=$1 inputs=$2 expected=${3//<semicolon>/;} args=${4//<semicolon>/;} setup=${5:-}
+tool=$1 inputs=$2 expected=${3//<semicolon>/;} args=${4//<semicolon>/;} setup=${5:-} mode=${6:-fails}
+case $mode in fails|warns) ;; *) echo "FAIL: unknown MODE '$mode' (fails or warns)"; exit 1 ;; esac
 setup=${setup//<semicolon>/;}
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
@@ -22,12 +28,21 @@ timeout ${RUN_CASE_TIMEOUT:-60} "$tool" $args >stdout.txt 2>stderr.txt </dev/nul
 rc=$?
 after=$(snapshot)
 fail=0
-if [ "$rc" -eq 0 ]; then echo "FAIL: exit code 0, expected non-zero"; fail=1; fi
-if [ "$rc" -eq 124 ]; then echo "FAIL: still running after ${RUN_CASE_TIMEOUT:-60} s"; fail=1; fi
-if ! grep -qF -- "$expected" stderr.txt; then echo "FAIL: stderr lacks: $expected"; fail=1; fi
-if [ "$before" != "$after" ]; then
+if [ "$rc" -eq 124 ]; then echo "FAIL: still running after ${RUN_CASE_TIMEOUT:-60} s"; fail=1
+elif [ "$mode" = fails ] && [ "$rc" -eq 0 ]; then echo "FAIL: exit code 0, expected non-zero"; fail=1
+elif [ "$mode" = warns ] && [ "$rc" -ne 0 ]; then echo "FAIL: exit code $rc, expected 0"; fail=1; fi
+if [ "$mode" = warns ] && [ "${expected:0:1}" = '!' ]; then
+  if grep -qF -- "${expected:1}" stderr.txt; then echo "FAIL: stderr holds: ${expected:1}"; fail=1; fi
+elif ! grep -qF -- "$expected" stderr.txt; then echo "FAIL: stderr lacks: $expected"; fail=1; fi
+if [ "$mode" = fails ] && [ "$before" != "$after" ]; then
   echo "FAIL: files left behind or inputs changed (< before, > after):"
   diff <(echo "$before") <(echo "$after")
+  fail=1
+fi
+# A successful run adds its outputs; every entry there before must still be there, unchanged.
+if [ "$mode" = warns ] && [ -n "$(comm -23 <(echo "$before" | sort) <(echo "$after" | sort))" ]; then
+  echo "FAIL: inputs changed or removed (lines of before that after lacks):"
+  comm -23 <(echo "$before" | sort) <(echo "$after" | sort)
   fail=1
 fi
 echo "--- stderr (exit $rc):"; cat stderr.txt
