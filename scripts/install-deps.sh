@@ -38,7 +38,6 @@ packages=(
   libbenchmark-dev       # benchmarks
   clang libclang-rt-14-dev  # libFuzzer targets (tests/fuzz)
   calculix-ccx           # finite-element reference of the TBC cell (pipelines/fem, tests/unit/fem)
-  jq                     # JSON in pipeline scripts and tests
 )
 missing=()
 for p in "${packages[@]}"; do
