@@ -477,7 +477,7 @@ json report_json(const ResultsFile& res, const ReportOptions& o) {
         const json& ours = probes[n][p.name];
         if (f.contains("time") && f["time"].is_number() && std::abs(f["time"].get<double>() - p.time) > 1e-6 * std::max(1.0, std::abs(p.time)) &&
             time_noted.insert(p.name).second)
-          notes.push_back("FEM: point " + p.name + " is at t = " + num(f["time"].get<double>()) + " s in the FEM and at " + num(p.time) +
+          notes.push_back("FEM: point " + p.name + " is at t = " + format_number(f["time"].get<double>()) + " s in the FEM and at " + format_number(p.time) +
                           " s here (another temperature history: the difference compares different states)");
         json fv = json::object(), dv = json::object();
         for (const auto& [key, s] : kComponents) {
