@@ -50,6 +50,10 @@ void update_bond_section(EffectContext& ctx, std::size_t k, double T) {
                                lat.radius[std::size_t(b.j)], lat.thickness);
   s.A *= b.section_share;  // a disc bonded to its own mirror image carries half a beam
   s.I *= b.section_share;
+  if (!ctx.bond_stiffness_factor.empty()) {  // a damaged bond keeps its damage
+    ctx.bond_undamaged_E[k] = s.E;
+    s.E *= ctx.bond_stiffness_factor[k];
+  }
   if (s.E != b.section.E || s.A != b.section.A || s.I != b.section.I) {
     b.section = s;
     ctx.sections_changed = true;

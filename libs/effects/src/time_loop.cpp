@@ -334,6 +334,10 @@ void save_context(const EffectContext& ctx, const Lattice& lat, Archive& a) {
     a.put("context/half_reference", std::move(h));
   }
   if (!ctx.creep_ezz.empty()) a.put("context/creep_ezz", ctx.creep_ezz);
+  if (!ctx.bond_undamaged_E.empty()) {
+    a.put("context/bond_undamaged_E", ctx.bond_undamaged_E);
+    a.put("context/bond_stiffness_factor", ctx.bond_stiffness_factor);
+  }
   a.put("context/clock", {ctx.time, ctx.temperature});
   a.put_ints("context/flags", {ctx.sections_changed, ctx.geometry_changed});
 }
@@ -344,6 +348,10 @@ void restore_context(EffectContext& ctx, const Lattice& lat, const Archive& a) {
     for (std::size_t k = 0; k < lat.bonds.size(); ++k) ctx.half_reference[k] = {h[2 * k], h[2 * k + 1]};
   }
   if (!ctx.creep_ezz.empty()) ctx.creep_ezz = a.reals("context/creep_ezz", lat.particles());
+  if (!ctx.bond_undamaged_E.empty()) {
+    ctx.bond_undamaged_E = a.reals("context/bond_undamaged_E", lat.bonds.size());
+    ctx.bond_stiffness_factor = a.reals("context/bond_stiffness_factor", lat.bonds.size());
+  }
   const auto& c = a.reals("context/clock", 2);
   ctx.time = c[0], ctx.temperature = c[1];
   const auto& fl = a.ints("context/flags");
@@ -420,6 +428,51 @@ std::string non_finite_state(const Lattice& lat, const std::vector<double>& u, c
   return "";
 }
 
+/// After bonds broke: "" when every group of particles still joined by unbroken bonds holds a
+/// prescribed DOF or an unbroken mirror bond, else what came loose (a fragment held by nothing
+/// but the broken bonds' residual stiffness: the structure has failed).
+std::string loose_fragment(const Lattice& lat, const DofMap& map, const std::vector<double>& factor) {
+  const std::size_t n = lat.particles();
+  std::vector<std::size_t> parent(n);
+  for (std::size_t p = 0; p < n; ++p) parent[p] = p;
+  auto root = [&](std::size_t p) {
+    while (parent[p] != p) p = parent[p] = parent[parent[p]];
+    return p;
+  };
+  std::vector<std::uint8_t> held(n, 0);
+  for (std::size_t p = 0; p < n; ++p)
+    for (std::size_t c = 0; c < 3; ++c)
+      if (map.index[3 * p + c] < 0) held[p] = 1;
+  for (std::size_t k = 0; k < lat.bonds.size(); ++k) {
+    if (factor[k] <= 1e-2) continue;  // broken (the residual stiffness is at most 1e-2)
+    const BeamBond& b = lat.bonds[k];
+    if (b.mirror >= 0) {
+      held[std::size_t(b.i)] = 1;
+      continue;
+    }
+    parent[root(std::size_t(b.i))] = root(std::size_t(b.j));
+  }
+  std::vector<std::uint8_t> root_held(n, 0);
+  for (std::size_t p = 0; p < n; ++p)
+    if (held[p]) root_held[root(p)] = 1;
+  std::vector<std::size_t> size(n, 0);
+  std::vector<double> sx(n, 0), sy(n, 0);
+  std::size_t worst = n;
+  for (std::size_t p = 0; p < n; ++p) {
+    const std::size_t r = root(p);
+    if (root_held[r]) continue;
+    ++size[r], sx[r] += lat.x0[p], sy[r] += lat.y0[p];
+    if (worst == n || size[r] > size[worst]) worst = r;
+  }
+  if (worst == n) return "";
+  std::size_t loose = 0;
+  for (std::size_t p = 0; p < n; ++p) loose += !root_held[root(p)];
+  std::ostringstream os;
+  os << loose << " particle(s) are held by no support any more; the largest loose fragment has " << size[worst]
+     << " particle(s) around (" << sx[worst] / double(size[worst]) << ", " << sy[worst] / double(size[worst]) << ") m";
+  return os.str();
+}
+
 }  // namespace
 
 TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet& materials,
@@ -452,9 +505,10 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
       ctx.half_reference[k] = {0.5 * lat.bonds[k].length0, 0.5 * lat.bonds[k].length0};
   }
   // One list per hook: the loop walks only these.
-  std::vector<Effect*> on_T, on_incr, on_rate, on_update;
+  std::vector<Effect*> on_T, on_incr, on_rate, on_update, on_damage;
   for (auto& e : effects) {
     const unsigned h = e->hooks();
+    if (h & kHookDamage) on_damage.push_back(e.get());
     if (h & kHookTemperature) on_T.push_back(e.get());
     if (h & kHookIncrement) on_incr.push_back(e.get());
     if (h & kHookRate) on_rate.push_back(e.get());
@@ -478,6 +532,11 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
   std::size_t next_out = 0, steps_here = 0;
   double h_min = std::numeric_limits<double>::infinity(), h_max = 0;
   double dt_try = opt.first_step;
+  // Damage: the largest increment while bonds break (halved when more than the bound break in
+  // one increment, doubled back after an increment within it).
+  double dt_damage = std::numeric_limits<double>::infinity();
+  std::size_t damage_bound = std::numeric_limits<std::size_t>::max();
+  for (Effect* e : on_damage) damage_bound = std::min(damage_bound, e->max_breaks_per_increment());
   double wall_before = 0;  // wall seconds of the interrupted run(s)
   const Archive* rs = opt.resume;
   std::unique_ptr<Equilibrium> eq_ptr;
@@ -488,6 +547,7 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
     restore_context(ctx, lat, *rs);
     const auto& st = rs->reals("loop/state", 5);
     t = st[0], dt_try = st[1], h_min = st[2], h_max = st[3], wall_before = st[4];
+    if (!on_damage.empty()) dt_damage = rs->reals("loop/damage_step", 1)[0];
     const auto& ls = rs->ints("loop/position");
     if (ls.size() != 2 || ls[0] < 0 || std::size_t(ls[0]) > opt.output_times.size())
       throw IoError(rs->source + ": loop/position: not a position of this run's output times");
@@ -589,9 +649,41 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
     return emax / (opt.tolerance * scale());
   };
 
+  // The damage cascade at time `time`: damage from the last equilibrium, re-equilibrate, again,
+  // until no bond changes; stops early once more than `bound` bonds broke. Returns the bonds
+  // that broke. NumericalError when a fragment comes loose or the cascade does not settle.
+  constexpr std::size_t kMaxCascade = 500;
+  std::size_t cascade_solves = 0;
+  auto cascade = [&](double time, std::size_t bound) {
+    std::size_t broke = 0;
+    for (std::size_t it = 0;; ++it) {
+      std::size_t changed = 0, broke_now = 0;
+      for (Effect* e : on_damage) {
+        const DamageUpdate d = e->update_damage(ctx);
+        changed += d.changed, broke_now += d.newly_broken;
+      }
+      broke += broke_now;
+      if (!changed) break;
+      if (broke_now) {
+        const std::string loose = loose_fragment(lat, map, ctx.bond_stiffness_factor);
+        if (!loose.empty())
+          throw NumericalError("bond failure: the structure has failed: " + loose + " after " + std::to_string(broke) +
+                               " bond(s) broke in this increment; the run stops here");
+      }
+      if (broke > bound) break;
+      if (it >= kMaxCascade)
+        throw NumericalError("bond failure: damage still grows after " + std::to_string(kMaxCascade) +
+                             " re-equilibrations within one increment");
+      eq.solve(time);
+      ++cascade_solves;
+    }
+    return broke;
+  };
+
   if (!rs) {
     eq.solve(t);
     if (opt.equilibrium == EquilibriumRoute::kImplicit) rep.notes.back() += " in " + fmt(eq.solve_seconds()) + " s";
+    if (!on_damage.empty()) cascade(t, std::numeric_limits<std::size_t>::max());
   }
   auto output = [&](double time) {
     if (!opt.on_output) return;
@@ -610,6 +702,7 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
     save_context(ctx, lat, a);
     eq.save(a);
     a.put("loop/state", {t, dt_try, h_min, h_max, wall_before + clock.seconds()});
+    if (!on_damage.empty()) a.put("loop/damage_step", dt_damage);
     a.put_ints("loop/position", {std::int64_t(next_out), std::int64_t(steps_here)});
     save_report(rep, a);
     opt.on_checkpoint(a);
@@ -625,11 +718,24 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
       continue;
     }
     try {
+     // With damage, the state before the increment, to take it again shorter when too many bonds
+     // break in it (the lattice, the context, the effects, the equilibrium, the rate state).
+     Archive before;
+     std::vector<double> y_before;
+     double dt_try_before = dt_try;
+     if (!on_damage.empty()) {
+       for (std::size_t k = 0; k < effects.size(); ++k) effects[k]->save(before, effect_prefix(k));
+       save_lattice(lat, before);
+       save_context(ctx, lat, before);
+       eq.save(before);
+       y_before = y;
+     }
+     for (;;) {
       // End the increment at the next output time or temperature table point.
       double t_end = t_out;
       auto b = std::upper_bound(breaks.begin(), breaks.end(), t * (1 + 1e-14) + 1e-12);
       if (b != breaks.end()) t_end = std::min(t_end, *b);
-      double dt = std::min(t_end - t, opt.max_increment);
+      double dt = std::min({t_end - t, opt.max_increment, dt_damage});
       double err = 0;
       // Rate states that cannot change over this increment (T linear in it: both ends) are skipped.
       bool rate_now = false;
@@ -710,6 +816,28 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
         if (ctx.sections_changed || ctx.geometry_changed) eq.solve(t);  // re-equilibrate after discrete changes
         if (!on_rate.empty()) get_state(y);
       }
+      if (!on_damage.empty()) {
+        const std::size_t broke = cascade(t, damage_bound);
+        if (broke > damage_bound) {
+          const double h = t - t0;
+          if (h <= opt.min_step)
+            throw NumericalError("bond failure: more than max_breaks_per_increment = " + std::to_string(damage_bound) +
+                                 " bonds break even in an increment of " + fmt(h) +
+                                 " s (min_step): the crack grows unstably, the structure fails here");
+          // Take the increment again, half as long, from the state before it.
+          for (std::size_t k = 0; k < effects.size(); ++k) effects[k]->restore(ctx, before, effect_prefix(k));
+          restore_lattice(lat, before);
+          restore_context(ctx, lat, before);
+          eq.restore(before);
+          ctx.sections_changed = true;  // the factor is that of the damaged bonds
+          y = y_before, dt_try = dt_try_before;
+          t = t0;
+          dt_damage = std::max(0.5 * h, opt.min_step);
+          ++rep.rejected;
+          continue;
+        }
+        if (broke <= damage_bound / 2 && std::isfinite(dt_damage)) dt_damage *= 2;
+      }
       for (Effect* e : on_update) e->update_state(ctx);
       // NaN / Inf anywhere stops the run here, before a checkpoint could keep the bad state.
       const std::string bad = non_finite_state(lat, eq.u(), eq.stress(), on_rate, y, offset);
@@ -721,6 +849,8 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
       rep.step_size.push_back(t - t0);
       h_min = std::min(h_min, t - t0);
       h_max = std::max(h_max, t - t0);
+      break;
+     }
     } catch (const NumericalError& e) {
       throw NumericalError(std::string(e.what()) + " (time loop at " + where() + ")");
     }
@@ -743,8 +873,24 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
       throw Interrupted(sig, std::string("stopped by ") + signal_name(sig) + " after increment " + std::to_string(rep.steps) +
                                  " at t = " + fmt(t) + " s" + (opt.on_checkpoint ? " (checkpoint written)" : " (no checkpoint)"));
   }
+  if (!on_damage.empty())
+    rep.notes.push_back("bond failure: " + std::to_string(cascade_solves) + " re-equilibration(s) after damage" +
+                        (rep.rejected ? ", " + std::to_string(rep.rejected) + " increment(s) taken again shorter or rejected" : std::string()));
   rep.wall_seconds = wall_before + clock.seconds();
   return rep;
+}
+
+void add_effect_bond_fields(const TimeLoopFrame& frame, std::map<std::string, std::vector<double>>& fields) {
+  if (!frame.context) return;
+  for (const auto& e : *frame.effects) e->bond_frame_fields(*frame.context, fields);
+}
+
+std::string effect_frame_notes(const TimeLoopFrame& frame) {
+  std::string s;
+  if (!frame.context) return s;
+  for (const auto& e : *frame.effects)
+    if (std::string n = e->frame_note(*frame.context); !n.empty()) s += (s.empty() ? "" : "; ") + n;
+  return s;
 }
 
 void add_effect_fields(const TimeLoopFrame& frame, std::map<std::string, std::vector<double>>& fields) {

@@ -408,11 +408,20 @@ nlohmann::json run_scene_with_effects(const Scene& scene, const RunOptions& run,
     auto fields = frame_fields(*fr.u, *fr.stress);
     add_effect_fields(fr, fields);  // creep strain; szz and von Mises with it in plane strain
     probes.record(fr.time, fields, lat.layer, fr.temperature);
+    auto bond_fields = frame_bond_fields(scene, lat, *fr.bond_forces, packing_bonds);
+    {  // bond_damage, bond_broken (bond_failure): the packing's bonds, mirror bonds left out
+      std::map<std::string, std::vector<double>> damage;
+      add_effect_bond_fields(fr, damage);
+      for (auto& [name, v] : damage) {
+        v.resize(packing_bonds);
+        bond_fields[name] = std::move(v);
+      }
+    }
     out.write_frame({fr.time, load.factor(fr.time), fr.temperature}, std::move(fields),
-                    lat.layer != initial_layer ? lat.layer : std::vector<std::uint8_t>{},
-                    frame_bond_fields(scene, lat, *fr.bond_forces, packing_bonds));
+                    lat.layer != initial_layer ? lat.layer : std::vector<std::uint8_t>{}, bond_fields);
     std::ostringstream os;
     os << "t = " << fr.time << " s, T = " << fr.temperature << " degC, output " << k + 1 << "/" << nt;
+    if (const std::string note = effect_frame_notes(fr); !note.empty()) os << ", " << note;
     eta.frame_written(k, wall_clock.seconds(), process_cpu_seconds());
     if (const auto rest = eta.remaining()) os << ", ETA " << std::lround(*rest) << " s";
     log_info(os.str());

@@ -29,6 +29,14 @@ enum EffectHook : unsigned {
   kHookIncrement = 1u << 1,    ///< end_increment(): discrete changes over an accepted increment
   kHookRate = 1u << 2,         ///< rate-type internal state integrated in time (state/rate/apply)
   kHookUpdate = 1u << 3,       ///< update_state(): after an accepted equilibrium
+  kHookDamage = 1u << 4,       ///< update_damage(): after every equilibrium of an increment's end
+                               ///< (the loop re-equilibrates until nothing changes: a cascade)
+};
+
+/// What update_damage() changed at one equilibrium.
+struct DamageUpdate {
+  std::size_t changed = 0;       ///< bonds whose stiffness changed (the loop re-equilibrates)
+  std::size_t newly_broken = 0;  ///< of those, bonds that broke (D reached 1)
 };
 
 /// Type of a scene parameter.
@@ -107,6 +115,12 @@ struct EffectContext {
   bool elasticity_follows_temperature = false;  ///< set by temperature_dependent_elasticity
   bool sections_changed = false;                       ///< set by an effect that changed sections
   bool geometry_changed = false;                       ///< set by an effect that changed rest lengths
+  /// Damage (kHookDamage effects; empty otherwise): per bond the stiffness factor (1 - D, floored
+  /// at a residual fraction), and the modulus the bond would have undamaged. update_bond_section
+  /// keeps the latter and applies the former, so that moduli that follow the temperature or a
+  /// relabelled layer keep their damage.
+  std::vector<double> bond_stiffness_factor;
+  std::vector<double> bond_undamaged_E;
   /// Largest relative change of a bond's modulus since the last factorisation for which the old
   /// factor is reused with iterative refinement (temperature_dependent_elasticity sets it).
   double refactor_threshold = 0.0;
@@ -203,6 +217,17 @@ class Effect {
   virtual double state_scale(const EffectContext&) const { return 1.0; }
   /// kHookUpdate: an equilibrium at time t was accepted.
   virtual void update_state(EffectContext&) {}
+  /// kHookDamage: evaluates damage at the current equilibrium (ctx.u) and changes the sections of
+  /// the bonds whose damage grew; the loop re-equilibrates while changed > 0.
+  virtual DamageUpdate update_damage(EffectContext&) { return {}; }
+  /// kHookDamage: largest number of bonds that may break within one increment (the loop shortens
+  /// an increment beyond it).
+  virtual std::size_t max_breaks_per_increment() const { return std::numeric_limits<std::size_t>::max(); }
+  /// Per-bond fields this effect adds to every output frame (name -> one value per bond of the
+  /// lattice, mirror bonds included; docs/formats.md).
+  virtual void bond_frame_fields(const EffectContext&, std::map<std::string, std::vector<double>>& /*out*/) const {}
+  /// One line on the state for the log of an output frame ("" for none).
+  virtual std::string frame_note(const EffectContext&) const { return ""; }
   /// Per-particle fields this effect adds to every output frame (name -> values; docs/formats.md).
   virtual void frame_fields(const EffectContext&, std::map<std::string, std::vector<double>>& /*out*/) const {}
   /// kHookRate: what entry i of the state is, for messages ("particle 12, creep strain xy").

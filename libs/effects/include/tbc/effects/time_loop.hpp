@@ -41,6 +41,13 @@ struct TimeLoopFrame {
 /// szz (out_of_plane_stress) and von_mises with szz: merged into `fields`.
 void add_effect_fields(const TimeLoopFrame& frame, std::map<std::string, std::vector<double>>& fields);
 
+/// The effects' per-bond output fields of a frame (Effect::bond_frame_fields: bond_damage,
+/// bond_broken), one value per bond of the lattice, merged into `fields`.
+void add_effect_bond_fields(const TimeLoopFrame& frame, std::map<std::string, std::vector<double>>& fields);
+
+/// The effects' lines on the state for the log of a frame (Effect::frame_note), "; "-joined.
+std::string effect_frame_notes(const TimeLoopFrame& frame);
+
 /// How rate states (creep) advance: Runge-Kutta-Chebyshev (stable for any step: its stages grow
 /// with the step over the relaxation time) or Heun (steps below the effects' stable_step).
 enum class CreepIntegrator { kRungeKuttaChebyshev, kHeun };
