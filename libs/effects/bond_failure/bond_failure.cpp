@@ -82,7 +82,7 @@ BondLoading bond_loading(const Lattice& lat, std::size_t k, const std::vector<do
   l.sigma = N / A;
   l.bending = std::max(std::abs(M1), std::abs(M2)) * (0.5 * h) / I;
   l.tau = std::abs(M1 + M2) / L / A;
-  l.energy = 0.5 * N * du + 0.5 * (M1 * t1 + M2 * t2);
+  l.energy = 0.5 * N * std::max(du, 0.0) + 0.5 * (M1 * t1 + M2 * t2);  // axial part in tension only
   return l;
 }
 
@@ -111,7 +111,7 @@ std::vector<ParamSpec> BondFailure::schema() {
   num("friction_coefficient", "-", 0, false, 10, 0.5, "mu = tan(phi) of the Mohr-Coulomb shear strength c - mu sigma inside a layer (assumed)");
   num("bk_exponent", "-", 0, true, 10, 2.0, "eta of Benzeggagh-Kenane G_c = G_Ic + (G_IIc - G_Ic) B^eta at interfaces (assumed)");
   num("max_breaks_per_increment", "-", 1, false, 1e9, 20, "more bonds breaking in one increment shorten it");
-  num("damage_tolerance", "-", 0, true, 0.5, 1e-3, "a damage change below it does not re-equilibrate");
+  num("damage_tolerance", "-", 0, true, 0.5, 1e-3, "a relative stiffness change (D - D_old) / (1 - D_old) below it does not re-equilibrate");
   num("residual_stiffness", "-", 0, true, 1e-2, 1e-6, "stiffness fraction a broken bond keeps (the matrix stays regular)");
   for (const char* r : kRegions)
     for (const char* k : kKeys) {
@@ -168,7 +168,7 @@ void BondFailure::init(EffectContext& ctx) {
     iface_[{std::uint8_t(mats.by_name(a).label()), std::uint8_t(mats.by_name(c).label())}] = b;
   }
   const std::size_t m = ctx.lattice->bonds.size();
-  kappa_.assign(m, 0.0), kappa_f_.assign(m, 0.0), damage_.assign(m, 0.0);
+  kappa_.assign(m, 0.0), kappa_f_.assign(m, 0.0), damage_.assign(m, 0.0), onset_energy_.assign(m, 0.0);
   ctx.bond_stiffness_factor.assign(m, 1.0);
   ctx.bond_undamaged_E.resize(m);
   for (std::size_t k = 0; k < m; ++k) ctx.bond_undamaged_E[k] = ctx.lattice->bonds[k].section.E;
@@ -193,17 +193,26 @@ DamageUpdate BondFailure::update_damage(EffectContext& ctx) {
     const BondStrength* s = strength(lat.layer[std::size_t(b.i)], lat.layer[std::size_t(b.j)]);
     if (!s) continue;
     const BondLoading l = bond_loading(lat, k, u, ctx.bond_undamaged_E[k]);
-    const BondCriterion c = bond_criterion(*s, l);
-    if (!(c.lambda > kappa_[k])) continue;
-    kappa_[k] = c.lambda;
-    if (!(kappa_[k] > 1)) continue;
-    if (kappa_f_[k] == 0) {  // onset: the softening that dissipates G_c A along this mode
-      const double kf = std::isfinite(c.lambda) && l.energy > 0 ? c.G_c * b.section.A * c.lambda * c.lambda / l.energy : 1.0;
+    if (kappa_f_[k] == 0) {  // before onset: the strength criterion
+      const BondCriterion c = bond_criterion(*s, l);
+      if (!(c.lambda > 1)) continue;
+      // Onset: W0, the energy at lambda = 1 along the present deformation, and the softening
+      // that dissipates G_c A (kappa_f W0 = G_c A, README.md).
+      const double W0 = std::isfinite(c.lambda) && l.energy > 0 ? l.energy / (c.lambda * c.lambda) : 0.0;
+      const double kf = W0 > 0 ? c.G_c * b.section.A / W0 : 1.0;
+      onset_energy_[k] = W0;
       kappa_f_[k] = kf > 1 ? kf : 1.0;
+      kappa_[k] = std::isfinite(c.lambda) ? c.lambda : 2.0;
       if (!(kf > 1)) ++snapped_;
+    } else {  // after onset: the energy norm sqrt(W / W0), whatever the mode
+      const double xi = std::sqrt(l.energy / onset_energy_[k]);
+      if (!(xi > kappa_[k])) continue;
+      kappa_[k] = xi;
     }
     const double D = softening_damage(kappa_[k], kappa_f_[k]);
-    if (!(D >= 1.0) && D - damage_[k] < tolerance_) continue;
+    // Re-equilibrate when the stiffness changes by more than the tolerance relative to itself
+    // (the force error is then below the tolerance times the force, also deep in the softening).
+    if (!(D >= 1.0) && D - damage_[k] < tolerance_ * (1.0 - damage_[k])) continue;
     damage_[k] = D;
     ctx.bond_stiffness_factor[k] = std::max(1.0 - D, residual_);
     b.section.E = ctx.bond_undamaged_E[k] * ctx.bond_stiffness_factor[k];
@@ -247,6 +256,7 @@ std::string BondFailure::frame_note(const EffectContext& ctx) const {
 void BondFailure::save(Archive& a, const std::string& prefix) const {
   a.put(prefix + "kappa", kappa_);
   a.put(prefix + "kappa_final", kappa_f_);
+  a.put(prefix + "onset_energy", onset_energy_);
   a.put(prefix + "damage", damage_);
   a.put_int(prefix + "snapped", std::int64_t(snapped_));
 }
@@ -255,13 +265,12 @@ void BondFailure::restore(EffectContext& ctx, const Archive& a, const std::strin
   const std::size_t m = ctx.lattice->bonds.size();
   kappa_ = a.reals(prefix + "kappa", m);
   kappa_f_ = a.reals(prefix + "kappa_final", m);
+  onset_energy_ = a.reals(prefix + "onset_energy", m);
   damage_ = a.reals(prefix + "damage", m);
   snapped_ = std::size_t(a.ints(prefix + "snapped").at(0));
   // The context's damage arrays follow from D; the undamaged moduli are restored by the loop
   // (context/bond_undamaged_E) after this.
   for (std::size_t k = 0; k < m; ++k) ctx.bond_stiffness_factor[k] = std::max(1.0 - damage_[k], residual_);
-  for (std::size_t k = 0; k < m; ++k)
-    if (damage_[k] == 0) ctx.bond_stiffness_factor[k] = 1.0;
 }
 
 }  // namespace tbc

@@ -11,10 +11,12 @@
 // across an interface (normal strength N0, shear strength S0; quadratic onset, Benzeggagh-Kenane):
 //   lambda = sqrt( (<sigma + sigma_b> / N0)^2 + (tau / S0)^2 ),
 //   G_c = G_Ic + (G_IIc - G_Ic) B^eta,  B = tau^2 / (<sigma + sigma_b>^2 + tau^2);
-// <x> = max(x, 0): pure compression never damages. Onset at kappa = max over the history of
-// lambda = 1; the bond's force then falls linearly to zero at kappa_f = G_c A lambda^2 / W (fixed at
-// onset), so a bond dissipates G_c A, A = h t its section (the crack area it carries), whatever its
-// length: D = kappa_f (kappa - 1) / (kappa (kappa_f - 1)). kappa_f <= 1 (a bond too long for its
+// <x> = max(x, 0): pure compression never damages. Onset at lambda = 1, where the bond's energy
+// is W0 = W / lambda^2; from then on kappa = the history maximum of sqrt(W+ / W0) (W+: W with the
+// axial part in tension only), and D = kappa_f (kappa - 1) / (kappa (kappa_f - 1)), kappa_f =
+// G_c A / W0: along a proportional path the force falls linearly to zero, and along any path the
+// energy dissipated, the integral of W dD, is kappa_f W0 = G_c A, A = h t the section (the crack
+// area the bond carries), whatever its length (crack band) or mode. kappa_f <= 1 (a bond too long for its
 // G_c: snap-back) breaks at onset and is counted. Units: Pa, J/m^2. Usage (scene):
 //   [effects.bond_failure]
 //   layers = "TC,TGO"              # layers whose bonds can break (data: [layers.X.fracture])
@@ -101,7 +103,7 @@ class BondFailure : public Effect {
   std::map<std::pair<std::uint8_t, std::uint8_t>, BondStrength> iface_;  ///< by (lower, higher) label
   std::size_t max_breaks_ = 20;
   double tolerance_ = 1e-3, residual_ = 1e-6;
-  std::vector<double> kappa_, kappa_f_, damage_;
+  std::vector<double> kappa_, kappa_f_, damage_, onset_energy_;
   std::size_t snapped_ = 0;
 };
 

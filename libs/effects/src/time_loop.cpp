@@ -653,7 +653,7 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
   // until no bond changes; stops early once more than `bound` bonds broke. Returns the bonds
   // that broke. NumericalError when a fragment comes loose or the cascade does not settle.
   constexpr std::size_t kMaxCascade = 500;
-  std::size_t cascade_solves = 0;
+  std::size_t cascade_solves = 0, unstable_notes = 0;
   auto cascade = [&](double time, std::size_t bound) {
     std::size_t broke = 0;
     for (std::size_t it = 0;; ++it) {
@@ -672,8 +672,9 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
       }
       if (broke > bound) break;
       if (it >= kMaxCascade)
-        throw NumericalError("bond failure: damage still grows after " + std::to_string(kMaxCascade) +
-                             " re-equilibrations within one increment");
+        throw NumericalError("bond failure: the structure has failed: damage still grows after " + std::to_string(kMaxCascade) +
+                             " re-equilibrations at fixed load (no equilibrium: the load exceeds what the damaged "
+                             "structure carries; " + std::to_string(broke) + " bond(s) broke in this increment); the run stops here");
       eq.solve(time);
       ++cascade_solves;
     }
@@ -817,13 +818,19 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
         if (!on_rate.empty()) get_state(y);
       }
       if (!on_damage.empty()) {
-        const std::size_t broke = cascade(t, damage_bound);
-        if (broke > damage_bound) {
-          const double h = t - t0;
-          if (h <= opt.min_step)
-            throw NumericalError("bond failure: more than max_breaks_per_increment = " + std::to_string(damage_bound) +
-                                 " bonds break even in an increment of " + fmt(h) +
-                                 " s (min_step): the crack grows unstably, the structure fails here");
+        std::size_t broke = cascade(t, damage_bound);
+        const double h = t - t0, h_floor = std::max(opt.min_step, 1e-6 * t_out);
+        if (broke > damage_bound && h <= h_floor * (1 + 1e-9)) {
+          // Even the shortest increment breaks more than the bound: the crack grows at fixed
+          // load (unstable growth); the cascade runs to its end at this time.
+          eq.solve(t);
+          ++cascade_solves;
+          broke += cascade(t, std::numeric_limits<std::size_t>::max());
+          if (unstable_notes++ < 10)
+            rep.notes.push_back("bond failure: " + std::to_string(broke) + " bonds broke at fixed load at t = " + fmt(t) +
+                                " s (unstable crack growth: more than max_breaks_per_increment = " +
+                                std::to_string(damage_bound) + " even in an increment of " + fmt(h) + " s)");
+        } else if (broke > damage_bound) {
           // Take the increment again, half as long, from the state before it.
           for (std::size_t k = 0; k < effects.size(); ++k) effects[k]->restore(ctx, before, effect_prefix(k));
           restore_lattice(lat, before);
@@ -832,7 +839,7 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
           ctx.sections_changed = true;  // the factor is that of the damaged bonds
           y = y_before, dt_try = dt_try_before;
           t = t0;
-          dt_damage = std::max(0.5 * h, opt.min_step);
+          dt_damage = std::max(0.5 * h, h_floor);
           ++rep.rejected;
           continue;
         }
