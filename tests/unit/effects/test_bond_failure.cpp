@@ -184,6 +184,8 @@ TEST(BondFailure, MixedModeOnsetIsQuadraticAndTheEnergyIsBenzeggaghKenane) {
     EXPECT_GE(p.onset, s0 * (1 - 1e-12)) << "a = " << a << ", b = " << b;
     EXPECT_LE(p.onset, s0 + ds * (1 + 1e-9)) << "a = " << a << ", b = " << b;
     EXPECT_NEAR(p.work / (Gc * A), 1.0, 5e-3) << "a = " << a << ", b = " << b << ", B = " << B;
+    std::cout << "interface path a = " << a << ", b = " << b << ": B = " << B << ", onset / closed form = " << p.onset / s0
+              << ", work / (G_BK A) = " << p.work / (Gc * A) << "\n";
   }
 }
 

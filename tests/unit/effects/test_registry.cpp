@@ -32,7 +32,7 @@ TEST(Registry, KnowsTheFourEffects) {
 TEST(Registry, UnknownEffectListsKnownAndSuggests) {
   const std::string m = error_of([] { parse_effects("[effects.norton_crep]\n", "scene.toml"); });
   EXPECT_NE(m.find("scene.toml:1: unknown effect 'norton_crep'; did you mean 'norton_creep'?"), std::string::npos) << m;
-  EXPECT_NE(m.find("known effects: norton_creep, temperature_dependent_elasticity, tgo_growth, tgo_growth_strain, thermal_expansion"),
+  EXPECT_NE(m.find("known effects: bond_failure, norton_creep, temperature_dependent_elasticity, tgo_growth, tgo_growth_strain, thermal_expansion"),
             std::string::npos) << m;
 }
 
