@@ -4,6 +4,9 @@
 # `ctest -L long` the checks that take seconds each (large packings, long creep histories, thread
 # counts at 45,000 discs). A test goes here when it takes more than about 4 s alone on one core.
 set(tbc_long_tests
+  effects.BondFailure.BarUnderForceBeyondItsStrengthStopsWithAMessage
+  effects.BondFailure.CrackedBarResumesBitForBit
+  effects.BondFailure.EnergyToPullARandomBarApartIsGcTimesTheBrokenSectionsAtTwoDiscSizes
   effects.Checkpoint.DynamicRelaxationRouteMatchesImplicitAndResumes
   effects.Checkpoint.DynamicRelaxationRouteWithCreepMatchesImplicit
   effects.CreepPatchTest.BendingIsNotAPatchTest

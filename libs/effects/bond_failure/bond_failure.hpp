@@ -81,6 +81,10 @@ class BondFailure : public Effect {
   void bond_frame_fields(const EffectContext& ctx, std::map<std::string, std::vector<double>>& out) const override;
   /// Broken bonds per layer and interface ("broken bonds: TC 3, TGO_TC 12").
   std::string frame_note(const EffectContext& ctx) const override;
+  /// "broken_bonds": broken_counts().
+  void frame_counts(const EffectContext& ctx, std::map<std::string, std::map<std::string, std::size_t>>& out) const override {
+    out["broken_bonds"] = broken_counts(ctx);
+  }
   void save(Archive& a, const std::string& prefix) const override;
   void restore(EffectContext& ctx, const Archive& a, const std::string& prefix) override;
   std::vector<std::string> describe() const override;

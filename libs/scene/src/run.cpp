@@ -404,6 +404,7 @@ nlohmann::json run_scene_with_effects(const Scene& scene, const RunOptions& run,
     opt.relaxation_tolerance = scene.tolerance;
     opt.relaxation_max_steps = scene.max_steps;
   }
+  nlohmann::json frame_counts = nlohmann::json::array();  // per frame written by this process
   opt.on_output = [&](const TimeLoopFrame& fr) {
     auto fields = frame_fields(*fr.u, *fr.stress);
     add_effect_fields(fr, fields);  // creep strain; szz and von Mises with it in plane strain
@@ -422,6 +423,15 @@ nlohmann::json run_scene_with_effects(const Scene& scene, const RunOptions& run,
     std::ostringstream os;
     os << "t = " << fr.time << " s, T = " << fr.temperature << " degC, output " << k + 1 << "/" << nt;
     if (const std::string note = effect_frame_notes(fr); !note.empty()) os << ", " << note;
+    {  // the effects' counts per frame (broken bonds per layer and interface) for the summary
+      std::map<std::string, std::map<std::string, std::size_t>> counts;
+      for (const auto& e : *fr.effects) e->frame_counts(*fr.context, counts);
+      if (!counts.empty()) {
+        nlohmann::json c = counts;
+        c["time"] = fr.time;
+        frame_counts.push_back(std::move(c));
+      }
+    }
     eta.frame_written(k, wall_clock.seconds(), process_cpu_seconds());
     if (const auto rest = eta.remaining()) os << ", ETA " << std::lround(*rest) << " s";
     log_info(os.str());
@@ -459,6 +469,7 @@ nlohmann::json run_scene_with_effects(const Scene& scene, const RunOptions& run,
   j["steps"] = report.steps;
   j["frames"] = nt;
   if (run.resume) j["resumed_from"] = run.resume->source;
+  if (!frame_counts.empty()) j["frame_counts"] = std::move(frame_counts);
   return j;
 }
 

@@ -228,6 +228,9 @@ class Effect {
   virtual void bond_frame_fields(const EffectContext&, std::map<std::string, std::vector<double>>& /*out*/) const {}
   /// One line on the state for the log of an output frame ("" for none).
   virtual std::string frame_note(const EffectContext&) const { return ""; }
+  /// Counts of the state for the summary of an output frame (group -> name -> count, e.g.
+  /// "broken_bonds" -> {"TC": 12, "TGO_TC": 3}); none by default.
+  virtual void frame_counts(const EffectContext&, std::map<std::string, std::map<std::string, std::size_t>>& /*out*/) const {}
   /// Per-particle fields this effect adds to every output frame (name -> values; docs/formats.md).
   virtual void frame_fields(const EffectContext&, std::map<std::string, std::vector<double>>& /*out*/) const {}
   /// kHookRate: what entry i of the state is, for messages ("particle 12, creep strain xy").
