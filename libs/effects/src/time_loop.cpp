@@ -654,6 +654,11 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
   // that broke. NumericalError when a fragment comes loose or the cascade does not settle.
   constexpr std::size_t kMaxCascade = 500;
   std::size_t cascade_solves = 0, unstable_notes = 0;
+  if (rs && !on_damage.empty()) {
+    const auto& dc = rs->ints("loop/damage_counts");
+    if (dc.size() != 2) throw IoError(rs->source + ": loop/damage_counts: expected 2 values");
+    cascade_solves = std::size_t(dc[0]), unstable_notes = std::size_t(dc[1]);
+  }
   auto cascade = [&](double time, std::size_t bound) {
     std::size_t broke = 0;
     for (std::size_t it = 0;; ++it) {
@@ -703,7 +708,10 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
     save_context(ctx, lat, a);
     eq.save(a);
     a.put("loop/state", {t, dt_try, h_min, h_max, wall_before + clock.seconds()});
-    if (!on_damage.empty()) a.put("loop/damage_step", dt_damage);
+    if (!on_damage.empty()) {
+      a.put("loop/damage_step", dt_damage);
+      a.put_ints("loop/damage_counts", {std::int64_t(cascade_solves), std::int64_t(unstable_notes)});
+    }
     a.put_ints("loop/position", {std::int64_t(next_out), std::int64_t(steps_here)});
     save_report(rep, a);
     opt.on_checkpoint(a);
