@@ -42,17 +42,19 @@ std::string lower(std::string s) {
 }  // namespace
 
 BondCriterion bond_criterion(const BondStrength& s, const BondLoading& l) {
-  const double tn = std::max(l.sigma + l.bending, 0.0);
   BondCriterion c;
-  if (s.interface) {
+  if (s.interface) {  // the tractions of opening and sliding: N / A and V / A
+    const double tn = std::max(l.sigma, 0.0);
     c.lambda = std::hypot(tn / s.tensile, l.tau / s.shear);
     const double q = tn * tn + l.tau * l.tau;
     const double B = q > 0 ? l.tau * l.tau / q : 0.0;
     c.G_c = s.G_I + (s.G_II - s.G_I) * std::pow(B, s.bk_eta);
     return c;
   }
-  const double lt = tn / s.tensile;
-  const double S = s.shear - s.friction * l.sigma;  // Mohr-Coulomb: compression raises it
+  const double lt = std::max(l.sigma + l.bending, 0.0) / s.tensile;  // the fibre in most tension
+  // Mohr-Coulomb with the tension cut-off: compression raises the shear strength, tension lowers
+  // it down to c - mu s_t (> 0, checked at init) where the tensile criterion takes over.
+  const double S = s.shear - s.friction * std::min(l.sigma, s.tensile);
   const double ls = l.tau > 0 ? (S > 0 ? l.tau / S : std::numeric_limits<double>::infinity()) : 0.0;
   c.lambda = std::max(lt, ls);
   c.G_c = lt >= ls ? s.G_I : s.G_II;
@@ -150,6 +152,10 @@ void BondFailure::init(EffectContext& ctx) {
     BondStrength b;
     b.friction = params_.number("friction_coefficient");
     fill(b, m.fracture(), n, "[layers." + n + ".fracture]");
+    if (!(b.shear - b.friction * b.tensile > 0))
+      throw InputError(where + "layer " + n + ": the Mohr-Coulomb shear strength c - mu s_t = " + std::to_string(b.shear) + " - " +
+                       std::to_string(b.friction) + " x " + std::to_string(b.tensile) +
+                       " Pa must be > 0 at the tensile strength (lower friction_coefficient or raise the shear strength)");
     layer_[std::uint8_t(m.label())] = b;
   }
   for (const auto& n : interface_names_) {

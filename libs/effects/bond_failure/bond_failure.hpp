@@ -6,11 +6,12 @@
 //   sigma = N / A (tension > 0),  sigma_b = max(|M_i|, |M_j|) (h / 2) / I,  tau = |V| / A,
 //   W = the beam's elastic energy.
 // Inside a layer (strength s_t, cohesion c, friction coefficient mu = tan(phi)):
-//   lambda = max( <sigma + sigma_b> / s_t,  tau / (c - mu sigma) ),  G_c = G_Ic or G_IIc (the
-//   criterion that governs);
-// across an interface (normal strength N0, shear strength S0; quadratic onset, Benzeggagh-Kenane):
-//   lambda = sqrt( (<sigma + sigma_b> / N0)^2 + (tau / S0)^2 ),
-//   G_c = G_Ic + (G_IIc - G_Ic) B^eta,  B = tau^2 / (<sigma + sigma_b>^2 + tau^2);
+//   lambda = max( <sigma + sigma_b> / s_t,  tau / (c - mu min(sigma, s_t)) ),  G_c = G_Ic or G_IIc
+//   (the criterion that governs; c - mu s_t > 0 is required: the tension cut-off);
+// across an interface (normal strength N0, shear strength S0; quadratic onset, Benzeggagh-Kenane)
+// on the tractions of opening and sliding, sigma and tau:
+//   lambda = sqrt( (<sigma> / N0)^2 + (tau / S0)^2 ),
+//   G_c = G_Ic + (G_IIc - G_Ic) B^eta,  B = tau^2 / (<sigma>^2 + tau^2);
 // <x> = max(x, 0): pure compression never damages. Onset at lambda = 1, where the bond's energy
 // is W0 = W / lambda^2; from then on kappa = the history maximum of sqrt(W+ / W0) (W+: W with the
 // axial part in tension only), and D = kappa_f (kappa - 1) / (kappa (kappa_f - 1)), kappa_f =

@@ -745,6 +745,10 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
       auto b = std::upper_bound(breaks.begin(), breaks.end(), t * (1 + 1e-14) + 1e-12);
       if (b != breaks.end()) t_end = std::min(t_end, *b);
       double dt = std::min({t_end - t, opt.max_increment, dt_damage});
+      if (!on_damage.empty()) {  // damage is path-dependent: resolve the temperature history as creep does
+        const double dT = std::abs(history(t + dt) - history(t));  // T is linear up to t_end
+        if (dT > opt.max_temperature_step) dt *= opt.max_temperature_step / dT;
+      }
       double err = 0;
       // Rate states that cannot change over this increment (T linear in it: both ends) are skipped.
       bool rate_now = false;

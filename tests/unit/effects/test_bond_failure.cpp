@@ -5,7 +5,8 @@
 //   (within 1 %), for two disc sizes (crack band: objective in the bond length);
 // - one interface beam on a proportional mixed-mode path (prescribed ends): onset where
 //   (<t_n>/N0)^2 + (t_s/S0)^2 = 1 (within the path step, 1e-3), and the work until broken equals
-//   the Benzeggagh-Kenane G_c of the mode mix times the section (within 0.5 %); pure compression
+//   the Benzeggagh-Kenane G_c of the mode mix times the section (within 0.5 %), at B = 0, 0.5,
+//   0.86 and 1; pure compression
 //   never damages; Mohr-Coulomb: compression raises the shear strength by mu |sigma|;
 // - a random 2D bar in tension with cracks: checkpoint and resume bit for bit, and under force
 //   control (everything breaks) a clear message, no NaN;
@@ -168,13 +169,13 @@ TEST(BondFailure, MixedModeOnsetIsQuadraticAndTheEnergyIsBenzeggaghKenane) {
   const double N0 = 40e6, S0 = 60e6, GI = 2.0, GII = 6.0, eta = 1.7;
   const std::string keys = "tgo_tc_tensile_strength = 40e6\ntgo_tc_shear_strength = 60e6\ntgo_tc_g_ic = 2\ntgo_tc_g_iic = 6\n"
                            "bk_exponent = 1.7\ndamage_tolerance = 1e-6\n";
-  for (const auto& [a, b] : {std::pair{1.0, 0.0}, std::pair{1.0, 0.5}, std::pair{0.3, 1.0}}) {
+  for (const auto& [a, b] : {std::pair{1.0, 0.0}, std::pair{1.0, 4.0}, std::pair{0.1, 1.0}, std::pair{0.0, 1.0}}) {
     auto ib = interface_bond(keys);
     const BeamBond& bond = ib->lat.bonds[0];
     const double L = bond.length0, A = bond.section.A, I = bond.section.I, h = std::sqrt(12 * I / A);
     // Closed forms of the beam with both end rotations held at zero (docs/beam_model.md):
-    // sigma = E a s / L, bending at the ends 3 E h b s / L^2, tau = E h^2 b s / L^3.
-    const double tn = kE * a / L + 3 * kE * h * b / (L * L), ts = kE * h * h * b / (L * L * L);  // per unit s
+    // sigma = N / A = E a s / L, tau = V / A = 12 E I b s / (L^3 A) = E h^2 b s / L^3.
+    const double tn = kE * a / L, ts = kE * h * h * b / (L * L * L);  // per unit s
     const double s0 = 1.0 / std::hypot(tn / N0, ts / S0);
     const double B = ts * ts / (tn * tn + ts * ts);
     const double Gc = GI + (GII - GI) * std::pow(B, eta);
@@ -363,6 +364,14 @@ TEST(BondFailure, SceneKeysAreChecked) {
   EXPECT_THROW(fx->init(ctx), InputError);
   fx = make_effect("bond_failure", "interfaces = \"TC_TGO\"", "s.toml");
   EXPECT_THROW(fx->init(ctx), InputError);
+  // Mohr-Coulomb with its tension cut-off needs c - mu s_t > 0.
+  fx = make_effect("bond_failure", "layers = \"TC\"\ninterfaces = \"\"\ntc_shear_strength = 1e6\ntc_tensile_strength = 3e6", "s.toml");
+  try {
+    fx->init(ctx);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("must be > 0 at the tensile strength"), std::string::npos) << e.what();
+  }
   // The default (TC, TGO, BC_TGO, TGO_TC) finds all its data in the materials file.
   fx = make_effect("bond_failure", "", "s.toml");
   EXPECT_NO_THROW(fx->init(ctx));

@@ -76,7 +76,8 @@ struct TimeLoopOptions {
   /// Largest increment without rate states [s] (increments end at the temperature table points
   /// and output times anyway); also caps rate steps.
   double max_increment = std::numeric_limits<double>::infinity();
-  /// Largest temperature change [degC] of an increment in which a rate state is active. The error
+  /// Largest temperature change [degC] of an increment in which a rate state is active (and of
+  /// every increment when a damage effect is present: damage is path-dependent). The error
   /// estimate sees the rates at the two ends of a step only: a step across a whole cooling ramp
   /// starts relaxed (rate 0) and ends below the creep onset (rate 0), and would pass unseen.
   double max_temperature_step = 25;
