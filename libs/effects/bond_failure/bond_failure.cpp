@@ -229,13 +229,13 @@ DamageUpdate BondFailure::update_damage(EffectContext& ctx) {
   return r;
 }
 
-std::map<std::string, std::size_t> BondFailure::broken_counts(const EffectContext& ctx) const {
+std::map<std::string, std::size_t> BondFailure::broken_counts(const EffectContext& ctx, double threshold) const {
   const Lattice& lat = *ctx.lattice;
   std::map<std::string, std::size_t> n;
   for (const auto& x : layer_names_) n[x] = 0;
   for (const auto& x : interface_names_) n[x] = 0;
   for (std::size_t k = 0; k < lat.bonds.size(); ++k) {
-    if (damage_[k] < 1.0) continue;
+    if (threshold >= 1.0 ? damage_[k] < 1.0 : !(damage_[k] > threshold)) continue;
     const std::uint8_t li = lat.layer[std::size_t(lat.bonds[k].i)], lj = lat.layer[std::size_t(lat.bonds[k].j)];
     const std::string name = li == lj ? std::string(layer_name(li))
                                       : std::string(layer_name(std::min(li, lj))) + "_" + layer_name(std::max(li, lj));

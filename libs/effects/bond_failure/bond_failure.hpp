@@ -82,9 +82,10 @@ class BondFailure : public Effect {
   void bond_frame_fields(const EffectContext& ctx, std::map<std::string, std::vector<double>>& out) const override;
   /// Broken bonds per layer and interface ("broken bonds: TC 3, TGO_TC 12").
   std::string frame_note(const EffectContext& ctx) const override;
-  /// "broken_bonds": broken_counts().
+  /// "broken_bonds" and "damaged_bonds" (D > 0): broken_counts().
   void frame_counts(const EffectContext& ctx, std::map<std::string, std::map<std::string, std::size_t>>& out) const override {
     out["broken_bonds"] = broken_counts(ctx);
+    out["damaged_bonds"] = broken_counts(ctx, 0.0);
   }
   void save(Archive& a, const std::string& prefix) const override;
   void restore(EffectContext& ctx, const Archive& a, const std::string& prefix) override;
@@ -94,8 +95,9 @@ class BondFailure : public Effect {
   double damage(std::size_t k) const { return damage_[k]; }
   /// kappa_f of bond k (0 before onset).
   double kappa_final(std::size_t k) const { return kappa_f_[k]; }
-  /// Broken bonds per region name (layers and interfaces that can fail).
-  std::map<std::string, std::size_t> broken_counts(const EffectContext& ctx) const;
+  /// Broken bonds (D = 1) per region name (layers and interfaces that can fail); with
+  /// `threshold` = 0: damaged bonds (D > 0).
+  std::map<std::string, std::size_t> broken_counts(const EffectContext& ctx, double threshold = 1.0) const;
   /// Bonds that broke at onset because kappa_f <= 1 (too long for their G_c).
   std::size_t snapped() const { return snapped_; }
   /// The strength data of a bond between layers li and lj, or nullptr when it cannot fail.
