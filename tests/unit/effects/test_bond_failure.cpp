@@ -153,7 +153,7 @@ PathResult walk(InterfaceBond& ib, double a, double b, double ds, double s_max) 
     ib.fx->update_damage(ib.ctx);
     if (p.onset < 0 && f.damage(0) > 0) p.onset = s;
     const BondForces bf = beam_forces_linear(ib.lat.bonds[0], &ib.u[0], &ib.u[3]);
-    // The force on the end by the beam is bf[3..4]; the work of the agent that moves it is -bf . du.
+    // The force on the end by the beam is bf[3..4]; the work of the load that moves it is -bf . du.
     p.work += -0.5 * ((bf[3] + fprev[0]) * a + (bf[4] + fprev[1]) * b) * ds;
     fprev[0] = bf[3], fprev[1] = bf[4];
     if (f.damage(0) >= 1.0) {
