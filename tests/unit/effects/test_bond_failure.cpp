@@ -300,6 +300,59 @@ TEST(BondFailure, EnergyToPullARandomBarApartIsGcTimesTheBrokenSectionsAtTwoDisc
   }
 }
 
+TEST(BondFailure, BilayerPulledAcrossAWeakInterfaceDebondsAlongIt) {
+  // BC below, TC above a flat interface (random packing), the top pulled up, the bottom on
+  // symmetry: with layers 20 x stronger than the interface, every broken bond crosses the
+  // interface, at least 90 % of the interface bonds break, and the pulling force falls below 1 %
+  // of its peak (the layers are apart).
+  const Packing pk = test::rectangle_packing(12e-6, 12e-6, 400, 3, 6e-6);
+  const std::map<std::uint8_t, MicroMaterial> micro = {{kBondCoat, {kE, 0.5, 1.0}}, {kTopCoat, {kE, 0.5, 1.0}}};
+  Lattice lat = build_lattice(pk, micro);
+  MaterialSet mats;
+  mats.add(test::constant_layer("BC", kBondCoat, kE, 0.2, 0.0));
+  mats.add(test::constant_layer("TC", kTopCoat, kE, 0.2, 0.0));
+  mats.source = "test materials";
+  const DofMap map = make_dof_map(lat, {{BcKind::kSymmetry, "left", {}, {}, {}, {}}, {BcKind::kSymmetry, "bottom", {}, {}, {}, {}},
+                                        {BcKind::kPrescribed, "top", {}, {}, 0.1e-6, {}}});
+  MechanicalLoad load;
+  load.f_unit.assign(lat.dofs(), 0.0);
+  load.factor = [](double t) { return t; };
+  auto fx = parse_effects("[effects.bond_failure]\nlayers = \"BC,TC\"\ninterfaces = \"BC_TC\"\n"
+                          "bc_tensile_strength = 1e9\nbc_shear_strength = 1e9\nbc_g_ic = 40\nbc_g_iic = 40\n"
+                          "tc_tensile_strength = 1e9\ntc_shear_strength = 1e9\ntc_g_ic = 40\ntc_g_iic = 40\n"
+                          "bc_tc_tensile_strength = 50e6\nbc_tc_shear_strength = 50e6\nbc_tc_g_ic = 1\nbc_tc_g_iic = 2\n",
+                          "bilayer.toml");
+  TimeLoopOptions opt;
+  for (int k = 0; k <= 40; ++k) opt.output_times.push_back(k / 40.0);
+  double peak = 0, last = 0;
+  opt.on_output = [&](const TimeLoopFrame& f) {
+    double reaction = 0;  // on the top set, from the bonds' end forces
+    std::vector<std::uint8_t> top(lat.particles(), 0);
+    for (auto p : lat.sets.at("top")) top[std::size_t(p)] = 1;
+    for (std::size_t k = 0; k < lat.bonds.size(); ++k) {
+      if (top[std::size_t(lat.bonds[k].i)]) reaction -= (*f.bond_forces)[k][1];
+      if (lat.bonds[k].mirror < 0 && top[std::size_t(lat.bonds[k].j)]) reaction -= (*f.bond_forces)[k][4];
+    }
+    peak = std::max(peak, reaction);
+    last = reaction;
+  };
+  run_time_loop(lat, map, mats, micro, load, TemperatureHistory::constant(25), fx, opt);
+  const auto& bf = static_cast<const BondFailure&>(*fx[0]);
+  std::size_t interface = 0, broken_interface = 0, broken_layers = 0;
+  for (std::size_t k = 0; k < lat.bonds.size(); ++k) {
+    const bool across = lat.layer[std::size_t(lat.bonds[k].i)] != lat.layer[std::size_t(lat.bonds[k].j)];
+    interface += across;
+    if (bf.damage(k) >= 1.0) (across ? broken_interface : broken_layers) += 1;
+  }
+  std::cout << "bilayer: " << broken_interface << " of " << interface << " interface bonds broken, " << broken_layers
+            << " layer bonds; force peak " << peak << " N, last " << last << " N\n";
+  ASSERT_GT(interface, 10u);
+  EXPECT_EQ(broken_layers, 0u);
+  EXPECT_GE(double(broken_interface), 0.9 * double(interface));
+  EXPECT_GT(peak, 0.0);
+  EXPECT_LT(std::abs(last), 0.01 * peak);
+}
+
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
