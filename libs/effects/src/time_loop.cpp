@@ -532,6 +532,10 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
   std::size_t next_out = 0, steps_here = 0;
   double h_min = std::numeric_limits<double>::infinity(), h_max = 0;
   double dt_try = opt.first_step;
+  if (!on_damage.empty() && opt.equilibrium == EquilibriumRoute::kDynamicRelaxation)
+    throw InputError("effect " + on_damage[0]->name() + " needs the implicit route ([solver] type = \"implicit\"): "
+                     "dynamic relaxation does not settle in reasonable time once broken bonds hold discs by their "
+                     "residual stiffness");
   // Damage: the largest increment while bonds break (halved when more than the bound break in
   // one increment, doubled back after an increment within it).
   double dt_damage = std::numeric_limits<double>::infinity();

@@ -399,6 +399,12 @@ nlohmann::json run_scene_with_effects(const Scene& scene, const RunOptions& run,
   opt.particle_areas = zhou_areas(scene, lat);  // the scene's stress_volume
   opt.integrator = scene.creep_integrator == "heun" ? CreepIntegrator::kHeun : CreepIntegrator::kRungeKuttaChebyshev;
   opt.resume = run.resume;
+  if (scene.solver == "explicit")
+    for (const auto& e : effects)
+      if (e->hooks() & kHookDamage)
+        throw InputError(scene.file.string() + ": [solver] type = \"explicit\": effect " + e->name() +
+                         " needs the implicit route (type = \"implicit\"); dynamic relaxation does not settle in "
+                         "reasonable time once broken bonds hold discs by their residual stiffness");
   if (scene.solver == "explicit") {  // each increment by dynamic relaxation from the last equilibrium
     opt.equilibrium = EquilibriumRoute::kDynamicRelaxation;
     opt.relaxation_tolerance = scene.tolerance;

@@ -397,6 +397,15 @@ TEST(BondFailure, BarUnderForceBeyondItsStrengthStopsWithAMessage) {
   }
 }
 
+TEST(BondFailure, DynamicRelaxationRouteIsRefused) {
+  try {
+    pull_bar([](TimeLoopOptions& o) { o.equilibrium = EquilibriumRoute::kDynamicRelaxation; });
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("needs the implicit route"), std::string::npos) << e.what();
+  }
+}
+
 TEST(BondFailure, SceneKeysAreChecked) {
   EXPECT_THROW(parse_effects("[effects.bond_failure]\nfriction_coefficient = -1\n", "s.toml"), InputError);
   EXPECT_THROW(parse_effects("[effects.bond_failure]\ntc_tensil_strength = 1\n", "s.toml"), InputError);
