@@ -422,20 +422,45 @@ nlohmann::json run_scene_with_effects(const Scene& scene, const RunOptions& run,
   opt.particle_areas = zhou_areas(scene, lat);  // the scene's stress_volume
   opt.integrator = scene.creep_integrator == "heun" ? CreepIntegrator::kHeun : CreepIntegrator::kRungeKuttaChebyshev;
   opt.resume = run.resume;
+  if (scene.solver == "explicit")
+    for (const auto& e : effects)
+      if (e->hooks() & kHookDamage)
+        throw InputError(scene.file.string() + ": [solver] type = \"explicit\": effect " + e->name() +
+                         " needs the implicit route (type = \"implicit\"); dynamic relaxation does not settle in "
+                         "reasonable time once broken bonds hold discs by their residual stiffness");
   if (scene.solver == "explicit") {  // each increment by dynamic relaxation from the last equilibrium
     opt.equilibrium = EquilibriumRoute::kDynamicRelaxation;
     opt.relaxation_tolerance = scene.tolerance;
     opt.relaxation_max_steps = scene.max_steps;
   }
+  nlohmann::json frame_counts = nlohmann::json::array();  // per frame written by this process
   opt.on_output = [&](const TimeLoopFrame& fr) {
     auto fields = frame_fields(*fr.u, *fr.stress);
     add_effect_fields(fr, fields);  // creep strain; szz and von Mises with it in plane strain
     probes.record(fr.time, fields, lat.layer, fr.temperature);
+    auto bond_fields = frame_bond_fields(scene, lat, *fr.bond_forces, packing_bonds);
+    {  // bond_damage, bond_broken (bond_failure): the packing's bonds, mirror bonds left out
+      std::map<std::string, std::vector<double>> damage;
+      add_effect_bond_fields(fr, damage);
+      for (auto& [name, v] : damage) {
+        v.resize(packing_bonds);
+        bond_fields[name] = std::move(v);
+      }
+    }
     out.write_frame({fr.time, load.factor(fr.time), fr.temperature}, std::move(fields),
-                    lat.layer != initial_layer ? lat.layer : std::vector<std::uint8_t>{},
-                    frame_bond_fields(scene, lat, *fr.bond_forces, packing_bonds));
+                    lat.layer != initial_layer ? lat.layer : std::vector<std::uint8_t>{}, bond_fields);
     std::ostringstream os;
     os << "t = " << fr.time << " s, T = " << fr.temperature << " degC, output " << k + 1 << "/" << nt;
+    if (const std::string note = effect_frame_notes(fr); !note.empty()) os << ", " << note;
+    {  // the effects' counts per frame (broken bonds per layer and interface) for the summary
+      std::map<std::string, std::map<std::string, std::size_t>> counts;
+      for (const auto& e : *fr.effects) e->frame_counts(*fr.context, counts);
+      if (!counts.empty()) {
+        nlohmann::json c = counts;
+        c["time"] = fr.time;
+        frame_counts.push_back(std::move(c));
+      }
+    }
     eta.frame_written(k, wall_clock.seconds(), process_cpu_seconds());
     if (const auto rest = eta.remaining()) os << ", ETA " << std::lround(*rest) << " s";
     log_info(os.str());
@@ -473,6 +498,7 @@ nlohmann::json run_scene_with_effects(const Scene& scene, const RunOptions& run,
   j["steps"] = report.steps;
   j["frames"] = nt;
   if (run.resume) j["resumed_from"] = run.resume->source;
+  if (!frame_counts.empty()) j["frame_counts"] = std::move(frame_counts);
   return j;
 }
 

@@ -41,6 +41,13 @@ struct TimeLoopFrame {
 /// szz (out_of_plane_stress) and von_mises with szz: merged into `fields`.
 void add_effect_fields(const TimeLoopFrame& frame, std::map<std::string, std::vector<double>>& fields);
 
+/// The effects' per-bond output fields of a frame (Effect::bond_frame_fields: bond_damage,
+/// bond_broken), one value per bond of the lattice, merged into `fields`.
+void add_effect_bond_fields(const TimeLoopFrame& frame, std::map<std::string, std::vector<double>>& fields);
+
+/// The effects' lines on the state for the log of a frame (Effect::frame_note), "; "-joined.
+std::string effect_frame_notes(const TimeLoopFrame& frame);
+
 /// How rate states (creep) advance: Runge-Kutta-Chebyshev (stable for any step: its stages grow
 /// with the step over the relaxation time) or Heun (steps below the effects' stable_step).
 enum class CreepIntegrator { kRungeKuttaChebyshev, kHeun };
@@ -69,7 +76,8 @@ struct TimeLoopOptions {
   /// Largest increment without rate states [s] (increments end at the temperature table points
   /// and output times anyway); also caps rate steps.
   double max_increment = std::numeric_limits<double>::infinity();
-  /// Largest temperature change [degC] of an increment in which a rate state is active. The error
+  /// Largest temperature change [degC] of an increment in which a rate state is active (and of
+  /// every increment when a damage effect is present: damage is path-dependent). The error
   /// estimate sees the rates at the two ends of a step only: a step across a whole cooling ramp
   /// starts relaxed (rate 0) and ends below the creep onset (rate 0), and would pass unseen.
   double max_temperature_step = 25;
