@@ -17,6 +17,7 @@
 //   pack --reference-cell --particles 45000 --seed 1 -o cell.h5 --vtp cell.vtp --summary cell.json
 //   pack --mask labels.png --pixel-size 5e-8 --particles 20000 -o sem.h5
 //   pack --reference-cell --particles 45000 --grading 3,1e-6 -o graded.h5 --summary graded.json
+//   pack --mask-meta labels.json --particles 20000 --grading 2,1e-6 -o sem_graded.h5
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <optional>
@@ -161,7 +162,8 @@ int pack_main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--grading", a.grading,
                  "RATIO[,WIDTH]: discs RATIO times finer at the interfaces than far from them, blending over WIDTH m "
-                 "(default 1e-6) of distance; same count (--particles); analytic interfaces only (--reference-cell, --interface)");
+                 "(default 1e-6) of distance; same count (--particles); interfaces between two materials (--reference-cell, "
+                 "--interface, or a mask's BC/TGO, TGO/TC, BC/TC pixel edges; pores are not interfaces)");
   app.add_option("-o,--output", a.output, "packing file (HDF5)")->required();
   app.add_option("--vtp", a.vtp, "ParaView view of particles and bonds (.vtp)");
   app.add_option("--summary", a.summary, "summary JSON for scripts");
@@ -187,10 +189,8 @@ int pack_main(int argc, char** argv) {
   if (app.count("--grading")) {
     grading = tbc::parse_grading(a.grading, "--grading");
     if (app.count("--mean-radius")) throw tbc::InputError("--grading needs --particles N (the count is kept; the far-field radius follows), not --mean-radius");
-    if (!a.mask.empty() || !a.mask_meta.empty())
-      throw tbc::InputError("--grading: graded packings of a label mask are not supported yet; expected --reference-cell or --interface/--layers");
-    if (!a.reference_cell && a.interfaces.empty())
-      throw tbc::InputError("--grading: a rectangle has no interface to grade towards; expected --reference-cell or --interface/--layers");
+    if (!a.reference_cell && a.interfaces.empty() && a.mask.empty() && a.mask_meta.empty())
+      throw tbc::InputError("--grading: a rectangle has no interface to grade towards; expected --reference-cell, --interface/--layers or --mask/--mask-meta");
   }
 
   // Every input and output known before the packing starts: collisions and unwritable folders

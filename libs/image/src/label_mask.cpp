@@ -109,6 +109,41 @@ fs::path label_mask_path_from_metadata(const fs::path& json_path) {
   return mask;
 }
 
+InterfaceDistanceField interface_distance_field(const LabelMask& mask) {
+  const cv::Mat& l = mask.labels;
+  InterfaceDistanceField f;
+  f.pixel_size = mask.pixel_size;
+  f.rows = l.rows;
+  // Grid of half the pixel spacing: (2r, 2c) a pixel centre, (2r, 2c + 1) the midpoint of the edge
+  // between pixels (r, c) and (r, c + 1), (2r + 1, 2c) that between (r, c) and (r + 1, c). Zero
+  // marks an interface edge's midpoint (distanceTransform measures to the nearest zero).
+  cv::Mat seeds(2 * l.rows - 1, 2 * l.cols - 1, CV_8UC1, cv::Scalar(255));
+  auto differ = [](std::uint8_t a, std::uint8_t b) { return a != kPore && b != kPore && a != b; };
+  for (int r = 0; r < l.rows; ++r) {
+    const auto* row = l.ptr<std::uint8_t>(r);
+    const auto* below = r + 1 < l.rows ? l.ptr<std::uint8_t>(r + 1) : nullptr;
+    for (int c = 0; c < l.cols; ++c) {
+      if (c + 1 < l.cols && differ(row[c], row[c + 1])) seeds.at<std::uint8_t>(2 * r, 2 * c + 1) = 0, ++f.interfaces;
+      if (below && differ(row[c], below[c])) seeds.at<std::uint8_t>(2 * r + 1, 2 * c) = 0, ++f.interfaces;
+    }
+  }
+  if (f.interfaces == 0) return f;
+  cv::distanceTransform(seeds, f.distance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  f.distance *= 0.5 * mask.pixel_size;  // grid steps of half a pixel -> metres
+  return f;
+}
+
+double InterfaceDistanceField::at(double x, double y) const {
+  // Grid coordinates: column u = 2 (x / p - 1/2), row from the top v = 2 (rows - 1/2 - y / p).
+  const double u = std::clamp(2 * (x / pixel_size - 0.5), 0.0, double(distance.cols - 1));
+  const double v = std::clamp(2 * (rows - 0.5 - y / pixel_size), 0.0, double(distance.rows - 1));
+  const int c0 = std::min(int(u), distance.cols - 2), r0 = std::min(int(v), distance.rows - 2);
+  const double a = u - c0, b = v - r0;
+  const float* top = distance.ptr<float>(r0);
+  const float* bottom = distance.ptr<float>(r0 + 1);
+  return (1 - b) * ((1 - a) * top[c0] + a * top[c0 + 1]) + b * ((1 - a) * bottom[c0] + a * bottom[c0 + 1]);
+}
+
 LabelMask read_label_mask_from_metadata(const fs::path& json_path) {
   const fs::path mask = label_mask_path_from_metadata(json_path);
   return read_label_mask(mask, pixel_size_from_json(json_path));

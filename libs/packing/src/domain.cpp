@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <numbers>
 #include <sstream>
 
@@ -13,7 +14,7 @@ namespace tbc {
 double Domain::label_purity(double, double, double, std::uint8_t) const { return 1.0; }
 
 double Domain::interface_distance(double, double, double) const {
-  throw InputError(info().kind + " domain: the distance to its interfaces is not known (analytic interface curves only)");
+  throw InputError(info().kind + " domain: the distance to its interfaces is not known (interface curves or a label mask with two materials only)");
 }
 
 namespace {
@@ -115,6 +116,16 @@ class MaskDomain final : public Domain {
       }
     return inside ? double(same) / inside : 1.0;
   }
+  /// True where two different materials touch somewhere in the mask (the field is built on the
+  /// first call, so that a uniform packing never pays for it).
+  bool has_interface_distance() const override { return field().interfaces > 0; }
+  double interface_distance(double x, double y, double) const override {
+    const auto& f = field();
+    if (f.interfaces == 0)
+      throw InputError(m_.source + ": no two different materials touch in this mask (BC/TGO, TGO/TC or BC/TC pixels side "
+                       "by side): it has no interface to measure a distance to");
+    return f.at(x, y);
+  }
   DomainInfo info() const override {
     std::ostringstream d;
     d << "mask " << m_.source << " (" << m_.width() << " x " << m_.height() << " px, pixel " << m_.pixel_size << " m)";
@@ -122,7 +133,13 @@ class MaskDomain final : public Domain {
   }
 
  private:
+  const InterfaceDistanceField& field() const {
+    std::call_once(field_once_, [this] { field_ = interface_distance_field(m_); });
+    return field_;
+  }
   LabelMask m_;
+  mutable std::once_flag field_once_;
+  mutable InterfaceDistanceField field_;
 };
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <sstream>
 
 #include "tbc/core/errors.hpp"
@@ -200,6 +201,22 @@ void check_pack_request(const Domain& domain, const PackOptions& o, double mater
   }
 }
 
+/// Share of a graded packing's discs whose centres land on material: the number density is
+/// proportional to 1 / g^2 (g the size field), summed over a 512 x 512 grid of the box.
+double graded_disc_share(const Domain& domain, const std::function<double(double, double)>& size_field) {
+  constexpr int kGrid = 512;
+  double on_material = 0, all = 0;
+  for (int a = 0; a < kGrid; ++a)
+    for (int b = 0; b < kGrid; ++b) {
+      const double x = (a + 0.5) * domain.width() / kGrid, y = (b + 0.5) * domain.height() / kGrid;
+      const double g = size_field(x, y), density = 1 / (g * g);
+      all += density;
+      if (domain.label_at(x, y) != kPore) on_material += density;
+    }
+  if (!(on_material > 0)) throw InputError(domain.info().description + ": no material under a 512 x 512 grid of the box");
+  return on_material / all;
+}
+
 }  // namespace
 
 Packing make_packing(const Domain& domain, const PackOptions& options, GradingReport* grading_report) {
@@ -210,11 +227,16 @@ Packing make_packing(const Domain& domain, const PackOptions& options, GradingRe
   const Grading& grading = options.grading;
   const bool graded = grading.enabled();
   if (graded && !domain.has_interface_distance())
-    throw InputError("a graded packing needs interfaces known analytically (the reference cell or interface curves); a " +
-                     domain.info().kind + " domain is not supported");
-  RcpOptions rcp = options.rcp;
-  if (rcp.particles > 0) rcp.particles = std::max<std::int64_t>(1, std::llround(rcp.particles / material_share));
+    throw InputError(domain.info().description +
+                     ": no interface to grade towards (--grading); a graded packing needs two different materials side "
+                     "by side (BC/TGO, TGO/TC or BC/TC; pores and the domain edges are not interfaces): the reference "
+                     "cell, interface curves, or a label mask holding at least two materials that touch");
   auto size_field = [&](double x, double y) { return grading.size_at(domain.interface_distance(x, y, grading.width)); };
+  RcpOptions rcp = options.rcp;
+  // The box holds the count over the share of the discs that land on material: the area share for a
+  // uniform packing; for a graded one with pores, the share of the number density 1 / g^2.
+  const double disc_share = graded && material_share < 1 ? graded_disc_share(domain, size_field) : material_share;
+  if (rcp.particles > 0) rcp.particles = std::max<std::int64_t>(1, std::llround(rcp.particles / disc_share));
   if (graded) rcp.size_field = size_field;
   DiscSet discs = random_close_packing(domain.width(), domain.height(), rcp);
   // The local mean radius of each disc, which sets its edge band: on a graded packing a band of

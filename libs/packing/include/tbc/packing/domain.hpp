@@ -23,7 +23,8 @@ class Domain {
   virtual double material_area() const = 0;
   /// Share of the disc (x, y, r) carrying `label` (1 for uniform regions).
   virtual double label_purity(double x, double y, double r, std::uint8_t label) const;
-  /// Whether interface_distance is known (analytic interface curves).
+  /// Whether interface_distance is known: interface curves, or a label mask where two different
+  /// materials touch (pores and the domain edges are not interfaces).
   virtual bool has_interface_distance() const { return false; }
   /// Distance [m] from (x, y) to the nearest interface where it is below `reach`; otherwise some
   /// value >= reach. Only where has_interface_distance(); InputError otherwise.
@@ -56,7 +57,8 @@ std::unique_ptr<Domain> make_layered_domain(double width, double height, std::ve
 /// TGO 5 um thick, TC above).
 std::unique_ptr<Domain> make_reference_cell_domain();
 
-/// A label mask; width and height from its pixel size.
+/// A label mask; width and height from its pixel size. Its interface distance is the mask's
+/// InterfaceDistanceField (tbc/image/label_mask.hpp: within half a pixel), built on first use.
 std::unique_ptr<Domain> make_mask_domain(LabelMask mask);
 
 /// Parses "Y0:AMPLITUDE:WAVELENGTH[:PHASE]" (metres, radians); InputError naming `flag` on error.

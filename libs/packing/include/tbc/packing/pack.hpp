@@ -28,7 +28,7 @@ Grading parse_grading(const std::string& text, const std::string& flag);
 struct PackOptions {
   RcpOptions rcp;              ///< particles = discs wanted on material (pores excluded)
   BondNetworkOptions bonds;
-  Grading grading;             ///< needs a domain with analytic interfaces (has_interface_distance)
+  Grading grading;             ///< needs a domain with interfaces (has_interface_distance: curves or a two-material mask)
 };
 
 /// Figures of one zone of a graded packing (by distance from the nearest interface).
@@ -48,7 +48,8 @@ struct GradingReport {
   std::vector<ZoneQuality> zones;
 };
 
-/// Packs the domain's bounding box, drops discs whose centre lies in a pore, bonds the rest,
+/// Packs the domain's bounding box (graded with pores: the box count scaled by the share of the
+/// 1 / g^2 number density on material, so that the count on material stays), drops discs whose centre lies in a pore, bonds the rest,
 /// keeps the largest bonded component, tags the boundary sets and computes the quality figures
 /// (per zone into `grading_report` when graded and given). Throws InputError for impossible inputs.
 Packing make_packing(const Domain& domain, const PackOptions& options, GradingReport* grading_report = nullptr);
