@@ -10,6 +10,7 @@
 #include "tbc/core/errors.hpp"
 #include "tbc/image/image_file.hpp"
 #include "tbc/core/packing.hpp"
+#include "tbc/core/resources.hpp"
 
 namespace tbc {
 namespace fs = std::filesystem;
@@ -114,22 +115,56 @@ InterfaceDistanceField interface_distance_field(const LabelMask& mask) {
   InterfaceDistanceField f;
   f.pixel_size = mask.pixel_size;
   f.rows = l.rows;
-  // Grid of half the pixel spacing: (2r, 2c) a pixel centre, (2r, 2c + 1) the midpoint of the edge
-  // between pixels (r, c) and (r, c + 1), (2r + 1, 2c) that between (r, c) and (r + 1, c). Zero
-  // marks an interface edge's midpoint (distanceTransform measures to the nearest zero).
-  cv::Mat seeds(2 * l.rows - 1, 2 * l.cols - 1, CV_8UC1, cv::Scalar(255));
-  auto differ = [](std::uint8_t a, std::uint8_t b) { return a != kPore && b != kPore && a != b; };
-  for (int r = 0; r < l.rows; ++r) {
-    const auto* row = l.ptr<std::uint8_t>(r);
-    const auto* below = r + 1 < l.rows ? l.ptr<std::uint8_t>(r + 1) : nullptr;
-    for (int c = 0; c < l.cols; ++c) {
-      if (c + 1 < l.cols && differ(row[c], row[c + 1])) seeds.at<std::uint8_t>(2 * r, 2 * c + 1) = 0, ++f.interfaces;
-      if (below && differ(row[c], below[c])) seeds.at<std::uint8_t>(2 * r + 1, 2 * c) = 0, ++f.interfaces;
-    }
+  // The interface as a marching-squares contour through the pixel centres: it crosses the segment
+  // between two 4-adjacent centres of different materials at its midpoint, and in each square of
+  // four centres it joins the two crossings (a junction of three or four joins each crossing to the
+  // square's middle). Drawn on a grid of a quarter pixel, where every such piece (along an axis or
+  // at 45 degrees) falls on grid points; (4r, 4c) is the centre of pixel (r, c).
+  constexpr int kFine = 4;
+  const int gr = kFine * (l.rows - 1) + 1, gc = kFine * (l.cols - 1) + 1;
+  {
+    const double bytes = 5.0 * gr * gc + 4.0 * l.rows * l.cols * 4;
+    require_memory(bytes, mask.source + ": the interface distance field (" + std::to_string(l.cols) + " x " +
+                              std::to_string(l.rows) + " px)",
+                   "crop or downsample the mask");
   }
+  cv::Mat seeds(gr, gc, CV_8UC1, cv::Scalar(255));  // zero on the contour (distanceTransform's targets)
+  auto differ = [](std::uint8_t a, std::uint8_t b) { return a != kPore && b != kPore && a != b; };
+  auto draw = [&](int r0, int c0, int r1, int c1) {  // axis or 45-degree piece, grid coordinates
+    const int n = std::max(std::abs(r1 - r0), std::abs(c1 - c0));
+    for (int k = 0; k <= n; ++k) seeds.at<std::uint8_t>(r0 + (n ? (r1 - r0) * k / n : 0), c0 + (n ? (c1 - c0) * k / n : 0)) = 0;
+  };
+  for (int r = 0; r < l.rows; ++r)
+    for (int c = 0; c < l.cols; ++c) {
+      if (c + 1 < l.cols && differ(l.at<std::uint8_t>(r, c), l.at<std::uint8_t>(r, c + 1))) ++f.interfaces;
+      if (r + 1 < l.rows && differ(l.at<std::uint8_t>(r, c), l.at<std::uint8_t>(r + 1, c))) ++f.interfaces;
+    }
   if (f.interfaces == 0) return f;
-  cv::distanceTransform(seeds, f.distance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
-  f.distance *= 0.5 * mask.pixel_size;  // grid steps of half a pixel -> metres
+  for (int r = 0; r + 1 < l.rows; ++r)
+    for (int c = 0; c + 1 < l.cols; ++c) {
+      const std::uint8_t a = l.at<std::uint8_t>(r, c), b = l.at<std::uint8_t>(r, c + 1), d = l.at<std::uint8_t>(r + 1, c),
+                         e = l.at<std::uint8_t>(r + 1, c + 1);
+      // Crossings on the square's sides (top, right, bottom, left) in grid coordinates.
+      const int R = kFine * r, C = kFine * c, h = kFine / 2;
+      const int pr[4] = {R, R + h, R + kFine, R + h}, pc[4] = {C + h, C + kFine, C + h, C};
+      const bool cut[4] = {differ(a, b), differ(b, e), differ(d, e), differ(a, d)};
+      int on[4], n = 0;
+      for (int k = 0; k < 4; ++k)
+        if (cut[k]) on[n++] = k;
+      if (n == 1) draw(pr[on[0]], pc[on[0]], pr[on[0]], pc[on[0]]);  // the interface ends at a pore
+      if (n == 2) draw(pr[on[0]], pc[on[0]], pr[on[1]], pc[on[1]]);
+      if (n > 2)
+        for (int k = 0; k < n; ++k) draw(pr[on[k]], pc[on[k]], R + h, C + h);
+    }
+  // A crossing at the image edge has one square only, which drew it; a lone crossing between two
+  // rows of one column (1-pixel-wide masks) cannot occur: masks are at least 2 x 2.
+  cv::Mat fine;
+  cv::distanceTransform(seeds, fine, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  // Kept on the half-pixel grid (every other fine point): 16 bytes per mask pixel.
+  f.distance.create(2 * l.rows - 1, 2 * l.cols - 1, CV_32FC1);
+  const float to_metres = float(mask.pixel_size / kFine);
+  for (int r = 0; r < f.distance.rows; ++r)
+    for (int c = 0; c < f.distance.cols; ++c) f.distance.at<float>(r, c) = fine.at<float>(2 * r, 2 * c) * to_metres;
   return f;
 }
 

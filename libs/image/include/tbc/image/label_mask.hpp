@@ -39,10 +39,12 @@ LabelMask read_label_mask_from_metadata(const std::filesystem::path& json_path);
 ///
 /// The interface is the staircase of pixel edges between two 4-adjacent pixels of different
 /// materials; the field holds the exact Euclidean distance (cv::distanceTransform, DIST_L2,
-/// DIST_MASK_PRECISE) to the nearest midpoint of such an edge, on a grid of half the pixel
-/// spacing (pixel centres, edge midpoints and pixel corners). The staircase is all a mask knows
-/// of the boundary: against the smooth curve the labels were drawn from, the field is within half
-/// a pixel (tests/unit/image/test_interface_distance.cpp). Memory: 16 bytes per mask pixel.
+/// DIST_MASK_PRECISE) to that staircase sampled every half pixel (each edge's ends and midpoint),
+/// on a grid of half the pixel spacing (pixel centres, edge midpoints and pixel corners), and is
+/// bilinear between. The staircase is all a mask knows of the boundary: against the smooth curve
+/// the labels were drawn from (each pixel labelled by its centre), the field is within half a
+/// pixel, no better (tests/unit/image/test_interface_distance.cpp). Memory: 16 bytes per mask
+/// pixel (20 while it is built).
 struct InterfaceDistanceField {
   cv::Mat distance;          ///< CV_32FC1, (2 rows - 1) x (2 cols - 1) [m]; empty when interfaces == 0
   double pixel_size = 0;     ///< of the mask [m]
