@@ -13,8 +13,10 @@
 # `make` (all) runs sem and reference-cell.
 #
 # Variables:
-#   GRADING   reference-cell only: pack --grading RATIO[,WIDTH] (discs RATIO times finer at the interfaces,
-#             blending to the far-field size over WIDTH m); empty (default): the uniform packing
+#   GRADING   pack --grading RATIO[,WIDTH] (discs RATIO times finer at the interfaces, blending to the
+#             far-field size over WIDTH m; docs/graded_packing.md), both entries: the reference cell's
+#             analytic interfaces, the SEM mask's BC/TGO, TGO/TC and BC/TC pixel edges (pores are not
+#             interfaces); empty (default): the uniform packing. make sem GRADING=2,1e-6
 #   PARTICLES (45000), SEED (1), EDGES (cut | walls: pack --edges), OUT (output folder name;
 #   defaults sem and reference-cell), BIN (the tools), IMAGE and PIXEL_SIZE (sem entry)
 #   EFFECTS   comma list (docs/effects.md), default all four; EFFECTS=thermal_expansion is the
@@ -84,7 +86,8 @@ ifneq ($(OUT),)
     CELL_DIR := out/$(OUT)
   endif
 endif
-FEM_DIR    := $(if $(OUT),out/$(OUT),out/fem-compare)
+# (fem-compare only: with `make sem OUT=x` its packing rule would take out/x/packing.h5 from the SEM rule.)
+FEM_DIR    := $(if $(and $(OUT),$(filter fem-compare,$(MAKECMDGOALS))),out/$(OUT),out/fem-compare)
 ALL_PROBES := P1,P2,P3,P4,P5,P6
 TC_PROBES  := P5,P6
 ROOT       := $(abspath ../..)
@@ -105,7 +108,7 @@ $(SEM_DIR)/labels.png: $(IMAGE) $(BIN)/sem2mesh
 	@$(call run,$(BIN)/sem2mesh $(IMAGE) --pixel-size $(PIXEL_SIZE) -o $@,$(@D)/log.sem2mesh)
 
 $(SEM_DIR)/packing.h5: $(SEM_DIR)/labels.png $(BIN)/pack
-	@$(call run,$(BIN)/pack --mask-meta $(SEM_DIR)/labels.json --particles $(PARTICLES) --seed $(SEED) --edges $(EDGES) -o $@ \
+	@$(call run,$(BIN)/pack --mask-meta $(SEM_DIR)/labels.json --particles $(PARTICLES) --seed $(SEED) --edges $(EDGES) $(if $(GRADING),--grading $(GRADING),) -o $@ \
 	  --vtp $(@D)/packing.vtp --summary $(@D)/pack.json,$(@D)/log.pack)
 
 $(sort $(CELL_DIR)/packing.h5 $(FEM_DIR)/packing.h5): $(BIN)/pack

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -302,4 +303,52 @@ TEST(Grading, ReferenceCellNearAndFarRadii) {
   EXPECT_GT(near.coordination, 4.3);
   EXPECT_NEAR(report.zones[1].coordination, 4.6, 0.15);
   EXPECT_NEAR(far.coordination, 4.6, 0.15);
+}
+
+namespace {
+// The reference cell drawn as a label mask, each pixel labelled by its centre.
+tbc::LabelMask reference_cell_mask(double pixel) {
+  const auto cell = tbc::make_reference_cell_domain();
+  const int cols = int(std::lround(cell->width() / pixel)), rows = int(std::lround(cell->height() / pixel));
+  tbc::LabelMask m{cv::Mat(rows, cols, CV_8UC1), pixel, "reference cell drawn"};
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) m.labels.at<std::uint8_t>(r, c) = cell->label_at((c + 0.5) * pixel, (rows - 0.5 - r) * pixel);
+  return m;
+}
+}  // namespace
+
+// A graded packing of a label mask: the reference cell drawn at 50 nm pixels and graded 3 over
+// 1 um keeps the count, meets the analytic grading's bounds (near zone within 5 % of r_far / 3, far
+// zone within 2 % of r_far, zone fractions within 0.02 of 0.85) and gives the zone radii of the
+// analytic cell graded alike within 3 % (the mask's distance is within half a pixel, 25 nm, of the
+// analytic one: the near zone is 100 nm wide).
+TEST(Grading, MaskLikeAnalyticCell) {
+  constexpr std::int64_t n = 8000;
+  tbc::PackOptions o;
+  o.rcp.particles = n;
+  o.rcp.seed = 3;
+  o.grading = tbc::parse_grading("3,1e-6", "--grading");
+  const auto mask_domain = tbc::make_mask_domain(reference_cell_mask(5e-8));
+  ASSERT_TRUE(mask_domain->has_interface_distance());
+  tbc::GradingReport mask, cell;
+  const Packing p = tbc::make_packing(*mask_domain, o, &mask);
+  const Packing q = tbc::make_packing(*tbc::make_reference_cell_domain(), o, &cell);
+  EXPECT_EQ(p.particles(), std::size_t(n));
+  expect_quality(p);
+  ASSERT_EQ(mask.zones.size(), 3u);
+  const auto& near = mask.zones[0];
+  const auto& far = mask.zones[2];
+  ASSERT_GT(near.particles, 500);
+  ASSERT_GT(far.particles, 1000);
+  EXPECT_NEAR(near.mean_radius, mask.far_radius / 3, 0.05 * mask.far_radius / 3);
+  EXPECT_NEAR(far.mean_radius, mask.far_radius, 0.02 * mask.far_radius);
+  EXPECT_NEAR(near.mean_radius, near.target_mean_radius, 0.02 * near.target_mean_radius);
+  for (const auto& z : mask.zones) EXPECT_NEAR(z.packing_fraction, 0.85, 0.02) << z.name;
+  EXPECT_NEAR(mask.far_radius, cell.far_radius, 0.02 * cell.far_radius);
+  for (int z = 0; z < 3; ++z) {
+    std::printf("%s: mask %lld discs, r %.4g m; analytic %lld discs, r %.4g m\n", mask.zones[z].name.c_str(),
+                (long long)mask.zones[z].particles, mask.zones[z].mean_radius, (long long)cell.zones[z].particles,
+                cell.zones[z].mean_radius);
+    EXPECT_NEAR(mask.zones[z].mean_radius, cell.zones[z].mean_radius, 0.03 * cell.zones[z].mean_radius) << mask.zones[z].name;
+  }
 }
