@@ -352,3 +352,30 @@ TEST(Grading, MaskLikeAnalyticCell) {
     EXPECT_NEAR(mask.zones[z].mean_radius, cell.zones[z].mean_radius, 0.03 * cell.zones[z].mean_radius) << mask.zones[z].name;
   }
 }
+
+// Graded with a pore far from the interface: the box is packed for the share of the number density
+// (1 / g^2) on material, not of the area, so the discs on material come to the count. A 2 um pore
+// in the top layer (13 % of the area, all far field) would otherwise add 4.5 % to the count (3,134
+// discs against 2,996 here, seed 2; measured on the SEM mask data/sem/synthetic_tbc.png at 20,000 discs: 20,155 by the area share,
+// 20,000 by the density's).
+TEST(Grading, MaskWithPoreKeepsTheCount) {
+  constexpr double pixel = 5e-8;
+  tbc::LabelMask m{cv::Mat(200, 200, CV_8UC1), pixel, "pore drawn"};
+  for (int r = 0; r < 200; ++r)
+    for (int c = 0; c < 200; ++c) {
+      const double x = (c + 0.5) * pixel, y = (199.5 - r) * pixel;
+      m.labels.at<std::uint8_t>(r, c) = std::hypot(x - 5e-6, y - 8e-6) < 2e-6 ? tbc::kPore : y < 4e-6 ? tbc::kBondCoat : tbc::kTopCoat;
+    }
+  constexpr std::int64_t n = 3000;
+  tbc::PackOptions o;
+  o.rcp.particles = n;
+  o.rcp.seed = 2;
+  o.grading = tbc::parse_grading("3,1e-6", "--grading");
+  tbc::GradingReport report;
+  const Packing p = tbc::make_packing(*tbc::make_mask_domain(m), o, &report);
+  for (std::size_t k = 0; k < p.particles(); ++k) ASSERT_NE(p.layer[k], tbc::kPore);
+  std::printf("%zu discs on material for %lld asked\n", p.particles(), (long long)n);
+  EXPECT_NEAR(double(p.particles()), double(n), 0.01 * n);
+  EXPECT_NEAR(report.zones[0].mean_radius, report.far_radius / 3, 0.05 * report.far_radius / 3);
+  EXPECT_NEAR(report.zones[2].mean_radius, report.far_radius, 0.02 * report.far_radius);
+}
