@@ -84,7 +84,7 @@ set_tests_properties(pipeline.tbc.reference_cell_small PROPERTIES LABELS pipelin
                      RESOURCE_LOCK pipelines_tbc_out)
 
 # fem-compare reduced (tests/pipeline/tbc_fem_table.sh: 2000 discs, elastic, both planes, against a
-# coarse FEM run here): the table of post fem-table and the top-coat probes within 10 %.
+# coarse FEM run here): the table of post fem-table and the top-coat probes within 5 %.
 add_test(NAME pipeline.tbc.fem_table_small
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/tbc_fem_table.sh ${PROJECT_SOURCE_DIR}
                  ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${CMAKE_CURRENT_BINARY_DIR}/fem_table_small)

@@ -16,7 +16,8 @@
 #   GRADING   pack --grading RATIO[,WIDTH] (discs RATIO times finer at the interfaces, blending to the
 #             far-field size over WIDTH m; docs/graded_packing.md), both entries: the reference cell's
 #             analytic interfaces, the SEM mask's BC/TGO, TGO/TC and BC/TC pixel edges (pores are not
-#             interfaces); empty (default): the uniform packing. make sem GRADING=2,1e-6
+#             interfaces). Default 2,1e-6 (twice finer at the interfaces, over 1 um: the FEM table of
+#             docs/accuracy.md); GRADING= (empty) the uniform packing
 #   PARTICLES (45000), SEED (1), EDGES (cut | walls: pack --edges), OUT (output folder name;
 #   defaults sem and reference-cell), BIN (the tools), IMAGE and PIXEL_SIZE (sem entry)
 #   EFFECTS   comma list (docs/effects.md), default all four; EFFECTS=thermal_expansion is the
@@ -30,8 +31,11 @@
 #   DWELL     dwell [s] (36000 = the reference cycle); PROBE_RADIUS [m] (2.5e-7; at least 2.5 mean disc radii); PROBE_FIT_RADIUS [m] (the
 #             fit that recovers the probe values; empty: three probe radii, at least eight disc radii); STEP_TOLERANCE
 #             (1e-2, the time loop's error per creep step); HEAT_FRAMES (10 per ramp), DWELL_FRAMES (20)
-#   CREEP_STRESS zhou (default, the paper's per-particle stress) | halo (the creep-accuracy
-#             configuration: halo-smoothed stress on Laguerre cells, docs/effects.md)
+#   CREEP_STRESS halo (default: the creep law reads the halo-smoothed stress on Laguerre cells,
+#             docs/effects.md) | zhou (the paper's: each particle's own Zhou stress)
+#   CREEP_ROTATION compatible (default: the beams' stress-free end rotations follow the creep strain's
+#             rotation, docs/effects.md) | none (the paper's eq. 8). The paper's creep model:
+#             CREEP_STRESS=zhou CREEP_ROTATION=none; with GRADING= the paper's set-up as a whole
 #   CREEP_CALIBRATION none (default) | uniform_states (norton_creep stress_calibration: each
 #             particle's reading corrected on uniform states of its own layer, docs/effects.md)
 #   FEM_CASES fem-compare's configurations, KIND-PLANE with KIND elastic | creep and PLANE stress | strain
@@ -51,7 +55,7 @@ BIN        ?= ../../build/bin
 PARTICLES  ?= 45000
 SEED       ?= 1
 EDGES      ?= cut
-GRADING    ?=
+GRADING    ?= 2,1e-6
 IMAGE      ?= ../../data/sem/synthetic_tbc.png
 PIXEL_SIZE ?= 5e-8
 OUT        ?=
@@ -65,9 +69,9 @@ CYCLES     ?= 1
 PROBE_RADIUS   ?= 2.5e-7
 PROBE_FIT_RADIUS ?=
 STEP_TOLERANCE ?= 1e-2
-CREEP_STRESS ?= zhou
+CREEP_STRESS ?= halo
 CREEP_CALIBRATION ?= none
-CREEP_ROTATION ?= none
+CREEP_ROTATION ?= compatible
 HEAT_FRAMES    ?= 10
 DWELL_FRAMES   ?= 20
 FEM_CASES  ?= elastic-stress creep-stress elastic-strain creep-strain
@@ -177,9 +181,10 @@ $(FEM_DIR)/%/packing.h5: $(FEM_DIR)/packing.h5
 $(FEM_DIR)/%/scene.toml: $(FEM_DIR)/%/packing.h5 FORCE
 	@$(SCENE_ENV) EFFECTS=$(call fem_effects,$*) PLANE=$(call fem_plane,$*) DIR=$(@D) GEOMETRY=reference-cell \
 	  NAME=$(notdir $(FEM_DIR))/$* bash make_scene.sh
-# The FEM of one kind and plane (pipelines/fem), when its probes are missing.
+# The FEM of one kind and plane (pipelines/fem), when its probes are missing; none of this
+# Makefile's command-line variables pass down (GRADING and OUT mean other things there).
 $(FEM_OUT)/%/fem_probes.json:
-	$(MAKE) -C ../fem $(firstword $(subst -, ,$*)) PLANE=$(if $(findstring -strain,$*),strain,stress) OUT=$(abspath $(FEM_OUT)) \
+	env -u MAKEFLAGS -u MFLAGS -u GRADING -u OUT -u SIZE $(MAKE) -C ../fem $(firstword $(subst -, ,$*)) PLANE=$(if $(findstring -strain,$*),strain,stress) OUT=$(abspath $(FEM_OUT)) \
 	  $(if $(FEM_SIZE),SIZE=$(FEM_SIZE),)
 .SECONDEXPANSION:
 $(FEM_DIR)/%/report.json: $(FEM_DIR)/%/post.json $$(call fem_probes,$$*)

@@ -19,7 +19,7 @@
 #               and stress_volume = "laguerre_load_centres")
 #   CREEP_CALIBRATION none (default) | uniform_states: norton_creep stress_calibration (each
 #               particle's reading corrected on uniform states of its own layer, docs/effects.md)
-#   CREEP_ROTATION none (default) | compatible: norton_creep eigen_rotation (the beams' stress-free
+#   CREEP_ROTATION compatible (default) | none (the paper's): norton_creep eigen_rotation (the beams' stress-free
 #               end rotations follow the creep strain's compatible rotation, docs/effects.md)
 #   ROOT        the repository root;  NAME, PARTICLES, SEED, EDGES, GRADING (copied into run.json)
 # Output: DIR/scene.toml (rewritten only when it changes, so an unchanged scene does not rerun
@@ -30,8 +30,8 @@ set -euo pipefail
 EFFECTS=${EFFECTS-thermal_expansion,temperature_dependent_elasticity,norton_creep,tgo_growth}
 PLANE=${PLANE:-stress} SOLVER=${SOLVER:-implicit} SYMMETRY=${SYMMETRY:-mirror} RIGHT=${RIGHT:-mirror_coupled}
 DWELL=${DWELL:-36000} PROBE_RADIUS=${PROBE_RADIUS:-2.5e-7} STEP_TOLERANCE=${STEP_TOLERANCE:-1e-2}
-HEAT_FRAMES=${HEAT_FRAMES:-10} DWELL_FRAMES=${DWELL_FRAMES:-20} CREEP_STRESS=${CREEP_STRESS:-zhou}
-CREEP_CALIBRATION=${CREEP_CALIBRATION:-none} CREEP_ROTATION=${CREEP_ROTATION:-none} CYCLES=${CYCLES:-1}
+HEAT_FRAMES=${HEAT_FRAMES:-10} DWELL_FRAMES=${DWELL_FRAMES:-20} CREEP_STRESS=${CREEP_STRESS:-halo}
+CREEP_CALIBRATION=${CREEP_CALIBRATION:-none} CREEP_ROTATION=${CREEP_ROTATION:-compatible} CYCLES=${CYCLES:-1}
 die() { echo "make_scene.sh: $*" >&2; exit 2; }
 
 case $PLANE in stress | strain) ;; *) die "PLANE=$PLANE: expected stress or strain" ;; esac
