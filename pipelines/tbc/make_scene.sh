@@ -138,9 +138,11 @@ sed -e "s|@PACKING@|packing.h5|" -e "s|@CALIBRATION@|$(rel "$ROOT/data/calibrati
   for e in "${effects[@]}"; do
     [[ -z $e ]] && continue
     echo "[effects.$e]"
-    if [[ $e == norton_creep && $CREEP_STRESS == halo ]]; then echo 'stress_smoothing = "halo"'; fi
+    if [[ $e == norton_creep ]]; then
+      [[ $CREEP_STRESS == halo ]] && echo 'stress_smoothing = "halo"' || echo 'stress_smoothing = "none"  # CREEP_STRESS=zhou: the paper'"'"'s'
+    fi
     if [[ $e == norton_creep && $CREEP_CALIBRATION != none ]]; then echo "stress_calibration = \"$CREEP_CALIBRATION\""; fi
-    if [[ $e == norton_creep && $CREEP_ROTATION != none ]]; then echo "eigen_rotation = \"$CREEP_ROTATION\""; fi
+    if [[ $e == norton_creep ]]; then echo "eigen_rotation = \"$CREEP_ROTATION\""; fi
   done
   echo
   echo "# Probes: the mean over the particles of the layer within the radius (docs/formats.md)"

@@ -60,7 +60,7 @@ std::vector<ParamSpec> NortonCreep::schema() {
   s[4].type = ParamType::kString;
   s[4].unit = "-";
   s[4].choices = {"none", "halo"};
-  s[4].default_string = "none";
+  s[4].default_string = "halo";
   s[4].doc = "none: each particle creeps with its own Zhou stress; halo: rate = S g(S sigma), S a symmetric "
              "mean over the same-layer particles within halo_radius";
   s[5].key = "halo_radius";
@@ -80,7 +80,7 @@ std::vector<ParamSpec> NortonCreep::schema() {
   s[7].type = ParamType::kString;
   s[7].unit = "-";
   s[7].choices = {"none", "compatible"};
-  s[7].default_string = "none";
+  s[7].default_string = "compatible";
   s[7].doc = "none: the creep strain enters the beams as displacements only (paper eq. 8); compatible: the beams' "
              "stress-free end rotations also follow the rotation of the creep strain field, so that a creep "
              "curvature is stress-free";

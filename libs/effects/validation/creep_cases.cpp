@@ -310,6 +310,17 @@ CreepCaseOptions calibrated_options(int particles) {
   return o;
 }
 
+CreepCaseOptions scene_default_options(int particles) {
+  CreepCaseOptions o;
+  o.particles = particles;
+  o.stress_smoothing = "halo";
+  o.halo_radius = 4;
+  o.eigen_rotation = "compatible";
+  o.centred_loads = true;
+  o.mirror_ends = true;
+  return o;
+}
+
 CreepCaseOptions default_model_options(int particles) {
   CreepCaseOptions o = halo_cells_options(particles);
   o.eigen_rotation = "compatible";

@@ -109,11 +109,16 @@ struct CreepCaseResult {
 /// held ends as mirror lines, and the relaxation bar's E_mu set for the modulus E between them.
 CreepCaseOptions calibrated_options(int particles = 1000);
 
-/// The default creep model of a scene's norton_creep in the validation cases' set-up: the halo
-/// cells above with the compatible eigen-rotation (norton_creep eigen_rotation = "compatible"),
-/// end loads centred on their sides and the held ends as mirror lines; E_mu the interior
-/// calibration's in every case (no constant set on the case it is tested on).
+/// The main job's creep law in the validation cases' set-up: the halo cells above with the
+/// compatible eigen-rotation (norton_creep eigen_rotation = "compatible"), end loads centred on
+/// their sides and the held ends as mirror lines; E_mu the interior calibration's in every case (no
+/// constant set on the case it is tested on).
 CreepCaseOptions default_model_options(int particles = 4000);
+
+/// What a bare [effects.norton_creep] gets, in the validation cases' set-up: the halo-smoothed
+/// stress and the compatible eigen-rotation (the effect's defaults) on the scene's default
+/// particle volume (packing fraction), end loads centred on their sides, held ends as mirror lines.
+CreepCaseOptions scene_default_options(int particles = 4000);
 
 /// Case 1, tensile creep of BC at 1100 degC for 10 h: load "constant", "linear" or "cyclic"
 /// (paper 2.2.1), Norton exponent n (1: the paper's BC; 3, 5: B chosen for 2 % at 10 h).

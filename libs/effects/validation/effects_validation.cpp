@@ -4,7 +4,8 @@
 //                                         # (+ bending, bending_n3) with the patch-test configuration;
 //                                         # calibrated_4000, paper_model(_other_stress_volume),
 //                                         # halo_cells_1000/4000: the errors of the other configurations
-//   effects_validation study CASE [preset=default|halo_cells|calibrated|default_model] [key=value ...]
+//   effects_validation study CASE [preset=default|halo_cells|calibrated|default_model|scene_default] [key=value ...]
+//                                         # default: the paper's law; scene_default: a bare [effects.norton_creep]
 //   effects_validation thermal OUT.json   # free_expansion_rel_error, clamped_stress_rel_error, bimetal_rel_error
 // Called by pipelines/validation/effects.mk until `simulate` runs the same scenes.
 #include <cstdio>
@@ -90,9 +91,10 @@ int study(int argc, char** argv) {
     if (key == "preset") {  // first: the other keys change the preset
       if (k != 3) throw tbc::InputError("study: preset=" + v + " must be the first key (it sets all the others)");
       if (v == "calibrated") o = calibrated_options(o.particles);
+      else if (v == "scene_default") o = scene_default_options(o.particles);
       else if (v == "halo_cells") o = halo_cells_options(o.particles);
       else if (v == "default_model") o = default_model_options(o.particles);
-      else if (v != "default") throw tbc::InputError("study: preset must be default, halo_cells, calibrated or default_model, got '" + v + "'");
+      else if (v != "default") throw tbc::InputError("study: preset must be default (the paper's law), halo_cells, calibrated, default_model or scene_default, got '" + v + "'");
     } else if (key == "particles") o.particles = std::stoi(v);
     else if (key == "seed") o.seed = std::stoull(v);
     else if (key == "edges") o.edges = v == "cut" ? tbc::PackingEdges::kPeriodicCut : tbc::PackingEdges::kWalls;
@@ -215,19 +217,24 @@ int body(int argc, char** argv) {
   json out;
   if (what == "creep") {
     using namespace tbc::validation;
-    // Top level: the patch-test configuration at 1000 discs, the model issue 4's criteria are
-    // met with (docs/effects.md, "Patch test of the creep law"); its configuration in
-    // "configuration", the same at 4000 discs in "calibrated_4000".
-    const CreepCaseOptions cal = calibrated_options(1000);
-    out = creep_cases(cal);
-    out["configuration"] = describe(cal);
+    // Top level: what a bare [effects.norton_creep] gets (the halo law with the compatible
+    // eigen-rotation) at 4000 discs, with its histories; the other configurations below it.
+    const CreepCaseOptions def = scene_default_options(4000);
+    out = creep_cases(def);
+    out["configuration"] = describe(def);
+    out["configuration"]["name"] = "scene default (a bare [effects.norton_creep])";
     for (auto& [k, v] : out.items())
       if (v.contains("max_rel_error"))
         tbc::log_info(k + ": max_rel_error " + std::to_string(v["max_rel_error"].get<double>()) + ", " +
                       std::to_string(v["creep_steps"].get<std::size_t>()) + " steps");
-    const CreepCaseOptions cal4k = calibrated_options(4000);
-    out["calibrated_4000"] = {{"configuration", describe(cal4k)}, {"cases", error_summary(creep_cases(cal4k))}};
-    // The paper's model (the default: each particle creeps with its own Zhou stress), with both
+    const CreepCaseOptions main_job = default_model_options(4000);
+    out["main_job_4000"] = {{"configuration", describe(main_job)}, {"cases", error_summary(creep_cases(main_job))}};
+    // The patch-test configuration (docs/effects.md, "Patch test of the creep law").
+    for (int particles : {1000, 4000}) {
+      const CreepCaseOptions cal = calibrated_options(particles);
+      out["calibrated_" + std::to_string(particles)] = {{"configuration", describe(cal)}, {"cases", error_summary(creep_cases(cal))}};
+    }
+    // The paper's model (each particle creeps with its own Zhou stress), with both
     // particle areas of Zhou's stress (tbc/lattice/stress.hpp).
     CreepCaseOptions o;
     const json paper = creep_cases(o);

@@ -14,6 +14,9 @@
 #include "validation/creep_cases.hpp"
 
 namespace {
+// The whole-body identity below is derived for the paper's law (each particle creeps with its own
+// Zhou stress, no eigen-rotation), which a scene states with these keys.
+const char* const kPerParticleLaw = "stress_smoothing = \"none\"\neigen_rotation = \"none\"";
 using namespace tbc;
 
 void record(const validation::CreepCaseResult& r) {
@@ -337,7 +340,7 @@ TEST(NortonCreep, TenHourDwellInOneIntervalIsSplitAndReported) {
   MechanicalLoad load;
   load.f_unit = external_forces(s.lat, {{"right", 5e6 * 1e-5, 0, false}});  // 5 MPa
   std::vector<std::unique_ptr<Effect>> fx;
-  fx.push_back(make_effect("norton_creep", ""));
+  fx.push_back(make_effect("norton_creep", kPerParticleLaw));
   TimeLoopOptions opt;
   opt.integrator = integrator;
   opt.output_times = {36000};  // one interval for the whole dwell
