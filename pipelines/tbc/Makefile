@@ -100,94 +100,141 @@ ROOT       := $(abspath ../..)
 run = $(1) 2> $(2) || { cat $(2); exit 1; }; cat $(2)
 # Seconds since the epoch, to the nanosecond.
 now = $$(date +%s.%N)
+comma := ,
 
-.PHONY: all sem reference-cell fem-compare clean FORCE
+ifneq ($(and $(OUT),$(filter fem-compare,$(MAKECMDGOALS)),$(filter reference-cell all,$(MAKECMDGOALS))),)
+  $(error OUT=$(OUT) names one run's folder: make reference-cell and fem-compare in two calls)
+endif
+
+# `make -j` safety: every file has one rule; a command that makes several files is one grouped rule
+# (&:, GNU make 4.3); every map, plot and the ParaView series is a rule of its own with its own log;
+# no phony prerequisite (the scene's variables are compared at parse time, below).
+.SECONDEXPANSION:
+.PHONY: all sem reference-cell fem-compare clean
 all: sem reference-cell
 sem: $(SEM_DIR)/report.json
 reference-cell: $(CELL_DIR)/report.json
 
-# --- geometry and packing
-$(SEM_DIR)/labels.png: $(IMAGE) $(BIN)/sem2mesh
+# The run folders of this call and, for each, its geometry, effects, plane and report name: the
+# fem-compare configurations take their effects and plane from their names (below).
+fem_kind   = $(word 1,$(subst -, ,$(1)))
+fem_plane  = $(word 2,$(subst -, ,$(1)))
+fem_effects = thermal_expansion,temperature_dependent_elasticity$(if $(filter creep,$(call fem_kind,$(1))),$(comma)norton_creep,)
+is_fem      = $(filter $(FEM_DIR)/%,$(1))
+run_effects = $(if $(call is_fem,$(1)),$(call fem_effects,$(notdir $(1))),$(EFFECTS))
+run_plane   = $(if $(call is_fem,$(1)),$(call fem_plane,$(notdir $(1))),$(PLANE))
+run_name    = $(if $(call is_fem,$(1)),$(notdir $(FEM_DIR))/$(notdir $(1)),$(notdir $(1)))
+run_geometry = $(if $(filter $(SEM_DIR),$(1)),sem,reference-cell)
+RUN_DIRS   := $(sort $(SEM_DIR) $(CELL_DIR) $(foreach c,$(FEM_CASES),$(FEM_DIR)/$(c)))
+
+# --- geometry and packing (sem2mesh and pack each write several files: grouped targets)
+$(SEM_DIR)/labels.png $(SEM_DIR)/labels.json $(SEM_DIR)/labels_interfaces.csv $(SEM_DIR)/labels_overlay.png &: $(IMAGE) $(BIN)/sem2mesh
 	@mkdir -p $(@D)
-	@$(call run,$(BIN)/sem2mesh $(IMAGE) --pixel-size $(PIXEL_SIZE) -o $@,$(@D)/log.sem2mesh)
+	@$(call run,$(BIN)/sem2mesh $(IMAGE) --pixel-size $(PIXEL_SIZE) -o $(SEM_DIR)/labels.png,$(@D)/log.sem2mesh)
 
-$(SEM_DIR)/packing.h5: $(SEM_DIR)/labels.png $(BIN)/pack
-	@$(call run,$(BIN)/pack --mask-meta $(SEM_DIR)/labels.json --particles $(PARTICLES) --seed $(SEED) --edges $(EDGES) $(if $(GRADING),--grading $(GRADING),) -o $@ \
-	  --vtp $(@D)/packing.vtp --summary $(@D)/pack.json,$(@D)/log.pack)
+$(SEM_DIR)/packing.h5 $(SEM_DIR)/packing.vtp $(SEM_DIR)/pack.json &: $(SEM_DIR)/labels.png $(BIN)/pack
+	@$(call run,$(BIN)/pack --mask-meta $(SEM_DIR)/labels.json --particles $(PARTICLES) --seed $(SEED) --edges $(EDGES) $(if $(GRADING),--grading $(GRADING),) \
+	  -o $(SEM_DIR)/packing.h5 --vtp $(SEM_DIR)/packing.vtp --summary $(SEM_DIR)/pack.json,$(@D)/log.pack)
 
-$(sort $(CELL_DIR)/packing.h5 $(FEM_DIR)/packing.h5): $(BIN)/pack
-	@mkdir -p $(@D)
-	@$(call run,$(BIN)/pack --reference-cell --particles $(PARTICLES) --seed $(SEED) --edges $(EDGES) $(if $(GRADING),--grading $(GRADING),) -o $@ \
-	  --vtp $(@D)/packing.vtp --summary $(@D)/pack.json,$(@D)/log.pack)
+# The reference cell's packing (out/reference-cell, and fem-compare's one packing of all its runs).
+define pack_cell
+$(1)/packing.h5 $(1)/packing.vtp $(1)/pack.json &: $$(BIN)/pack
+	@mkdir -p $(1)
+	@$$(call run,$$(BIN)/pack --reference-cell --particles $$(PARTICLES) --seed $$(SEED) --edges $$(EDGES) $$(if $$(GRADING),--grading $$(GRADING),) \
+	  -o $(1)/packing.h5 --vtp $(1)/packing.vtp --summary $(1)/pack.json,$(1)/log.pack)
+endef
+$(foreach d,$(sort $(CELL_DIR) $(FEM_DIR)),$(eval $(call pack_cell,$(d))))
 
-# --- scene: rewritten on every make, replaced only when its text changes (a variable changed)
-SCENE_ENV = ROOT=$(ROOT) EFFECTS=$(EFFECTS) PLANE=$(PLANE) SOLVER=$(SOLVER) SYMMETRY=$(SYMMETRY) RIGHT=$(RIGHT) \
+# --- scene: make_scene.sh writes scene.toml (replaced only when its text changes), run.json, points
+# and zoom. What it reads from this Makefile is kept in <run>/scene.env: compared here, at parse
+# time, with the variables of this call and rewritten only when they differ, so a changed variable
+# reruns the scene and an unchanged one reruns nothing. scene.toml has an empty recipe of its own:
+# make then takes its real time, and simulate reruns only when the scene's text changed.
+scene_env = ROOT=$(ROOT) EFFECTS=$(call run_effects,$(1)) PLANE=$(call run_plane,$(1)) SOLVER=$(SOLVER) SYMMETRY=$(SYMMETRY) RIGHT=$(RIGHT) \
             DWELL=$(DWELL) PROBE_RADIUS=$(PROBE_RADIUS) PROBE_FIT_RADIUS=$(PROBE_FIT_RADIUS) STEP_TOLERANCE=$(STEP_TOLERANCE) HEAT_FRAMES=$(HEAT_FRAMES) \
             DWELL_FRAMES=$(DWELL_FRAMES) PARTICLES=$(PARTICLES) SEED=$(SEED) EDGES=$(EDGES) GRADING=$(GRADING) CREEP_STRESS=$(CREEP_STRESS) \
-            CREEP_CALIBRATION=$(CREEP_CALIBRATION) CREEP_ROTATION=$(CREEP_ROTATION) CYCLES=$(CYCLES)
-$(CELL_DIR)/scene.toml: $(CELL_DIR)/packing.h5 FORCE
-	@$(SCENE_ENV) DIR=$(@D) GEOMETRY=reference-cell NAME=$(notdir $(@D)) bash make_scene.sh
-$(SEM_DIR)/scene.toml: $(SEM_DIR)/packing.h5 FORCE
-	@$(SCENE_ENV) DIR=$(@D) GEOMETRY=sem NAME=$(notdir $(@D)) bash make_scene.sh
+            CREEP_CALIBRATION=$(CREEP_CALIBRATION) CREEP_ROTATION=$(CREEP_ROTATION) CYCLES=$(CYCLES) \
+            DIR=$(1) GEOMETRY=$(call run_geometry,$(1)) NAME=$(call run_name,$(1))
+differ = $(subst $(1),,$(2))$(subst $(2),,$(1))
+$(foreach d,$(RUN_DIRS),$(if $(wildcard $(d)/scene.env),$(if $(call differ,$(strip $(file <$(d)/scene.env)),$(strip $(call scene_env,$(d)))),\
+  $(file >$(d)/scene.env,$(call scene_env,$(d))))))
+define scene
+$(1)/scene.env:
+	@mkdir -p $(1) && printf '%s\n' '$$(call scene_env,$(1))' > $$@
+$(1)/run.json $(1)/points $(1)/zoom &: $(1)/scene.env $(1)/packing.h5 $(1)/pack.json make_scene.sh $(if $(filter sem,$(call run_geometry,$(1))),$(1)/labels.json)
+	@$$(call scene_env,$(1)) bash make_scene.sh
+$(1)/scene.toml: $(1)/run.json ;
+endef
+$(foreach d,$(RUN_DIRS),$(eval $(call scene,$(d))))
 
-# --- simulate (make_scene.sh touches scene.toml only when it changed)
+# --- simulate (simulate.json beside results.h5; a new run invalidates the report)
 # A run stopped by Ctrl-C / SIGTERM (or killed) left results.checkpoint.h5: continue it, unless the
 # scene or the packing changed since (simulate refuses the resume; then the run starts afresh).
-%/results.h5: %/scene.toml %/packing.h5 $(BIN)/simulate
+%/results.h5 %/simulate.json: %/scene.toml %/packing.h5 $(BIN)/simulate
 	@echo "simulate: $*/scene.toml (log: $*/log.simulate)"
+	@rm -f $*/report.json $*/report.md
 	@if [ -f $*/results.checkpoint.h5 ] && $(BIN)/simulate --resume $*/results.checkpoint.h5 --summary $*/simulate.json 2> $*/log.simulate; then \
 	  cat $*/log.simulate; \
 	else \
-	  $(call run,$(BIN)/simulate $*/scene.toml -o $@ --summary $*/simulate.json,$*/log.simulate); \
+	  $(call run,$(BIN)/simulate $*/scene.toml -o $*/results.h5 --summary $*/simulate.json,$*/log.simulate); \
 	fi
 
-# --- post: ParaView series, maps at A..D (whole and top-coat zoom), probe histories, the report
-%/post.json: %/results.h5 $(BIN)/post
-	@rm -f $*/report.json
-	@mkdir -p $*/vtk
-	@t0=$(now); \
-	 $(call run,$(BIN)/post vtk $< --packing $*/packing.h5 -o $*/vtk/run.pvd,$*/log.post-vtk) && \
-	 for p in $$(tr ',' ' ' < $*/points); do n=$${p%%=*}; t=$${p#*=}; \
-	   $(call run,$(BIN)/post -q map $< --field sxx --frame time=$$t -o $*/sxx_$$n.png,$*/log.post-map) && \
-	   $(call run,$(BIN)/post -q map $< --field sxx --frame time=$$t --zoom $$(cat $*/zoom) -o $*/sxx_$${n}_tc.png,$*/log.post-map) || exit 1; \
-	 done && \
-	 $(call run,$(BIN)/post plot $< --probes $(ALL_PROBES) --field sxx --cycle $$(cat $*/points) -o $*/sxx_probes.png,$*/log.post-plot) && \
-	 $(call run,$(BIN)/post plot $< --probes $(TC_PROBES) --field sxx --cycle $$(cat $*/points) -o $*/sxx_probes_tc.png,$*/log.post-plot) && \
-	 { if $(BIN)/post -q plot $< --temperature --cycle $$(cat $*/points) -o $*/temperature.png 2> $*/log.post-temperature; then :; \
-	   else echo "post: no temperature plot (the run has no temperature)"; fi; } && \
-	 awk -v a=$$t0 -v b=$(now) 'BEGIN { printf "{\"seconds\": %.3f}\n", b - a }' > $@
+# --- post: one rule per product, each with its log <run>/log.post-<product> and its time in
+# <run>/post-seconds/<product>; post.json (post's time: the sum of them) once all are there.
+# The cycle points' names follow from CYCLES alone (A..D, or A1..D1, A2.. for several cycles, as
+# make_scene.sh names them), so make knows the maps without reading <run>/points; each map reads
+# its point's time from <run>/points when it runs (and fails, naming the point, if it is not there).
+POINTS := $(if $(filter 1,$(CYCLES)),A B C D,$(foreach k,$(shell seq $(CYCLES)),A$(k) B$(k) C$(k) D$(k)))
+MAPS   := $(foreach n,$(POINTS),sxx_$(n).png sxx_$(n)_tc.png)
+# $(call post_step,RUN,PRODUCT,COMMAND)
+post_step = mkdir -p $(1)/post-seconds && t0=$(now) && { $(call run,$(3),$(1)/log.post-$(2)); } && \
+            awk -v a=$$t0 -v b=$(now) 'BEGIN { printf "%.3f\n", b - a }' > $(1)/post-seconds/$(2)
+# The time of point $(2) in $(1)/points.
+point_time = $$(tr ',' '\n' < $(1)/points | sed -n 's/^$(2)=//p' | grep . || { echo "$(1)/points: no cycle point $(2)" >&2; exit 1; })
+
+%/vtk/run.pvd: %/results.h5 %/packing.h5 $(BIN)/post
+	@mkdir -p $(@D)
+	@$(call post_step,$*,vtk,$(BIN)/post vtk $< --packing $*/packing.h5 -o $@)
+define map_rules
+%/sxx_$(1).png: %/results.h5 %/points $$(BIN)/post
+	@$$(call post_step,$$*,map-$(1),$$(BIN)/post -q map $$< --field sxx --frame time=$$(call point_time,$$*,$(1)) -o $$@)
+%/sxx_$(1)_tc.png: %/results.h5 %/points %/zoom $$(BIN)/post
+	@$$(call post_step,$$*,map-$(1)_tc,$$(BIN)/post -q map $$< --field sxx --frame time=$$(call point_time,$$*,$(1)) --zoom $$$$(cat $$*/zoom) -o $$@)
+endef
+$(foreach n,$(POINTS),$(eval $(call map_rules,$(n))))
+%/sxx_probes.png: %/results.h5 %/points $(BIN)/post
+	@$(call post_step,$*,plot,$(BIN)/post plot $< --probes $(ALL_PROBES) --field sxx --cycle $$(cat $*/points) -o $@)
+%/sxx_probes_tc.png: %/results.h5 %/points $(BIN)/post
+	@$(call post_step,$*,plot_tc,$(BIN)/post plot $< --probes $(TC_PROBES) --field sxx --cycle $$(cat $*/points) -o $@)
+# A run without effects (EFFECTS=) has no temperature, and no temperature.png.
+%/temperature.png: %/results.h5 %/points $(BIN)/post
+	@$(call post_step,$*,temperature,$(BIN)/post -q plot $< --temperature --cycle $$(cat $*/points) -o $@)
+%/post.json: %/vtk/run.pvd %/sxx_probes.png %/sxx_probes_tc.png $(foreach m,$(MAPS),%/$(m)) $$(if $$(call run_effects,$$*),$$*/temperature.png)
+	@cat $*/post-seconds/* | awk '{ s += $$1 } END { printf "{\"seconds\": %.3f}\n", s }' > $@
 
 REPORT = $(BIN)/post report $(1)/results.h5 $(if $(filter $(SEM_DIR),$(1)),--stage sem2mesh=$(1)/labels.json,) \
          --stage pack=$(1)/pack.json --stage simulate=$(1)/simulate.json --stage post=$(1)/post.json \
          --run $(1)/run.json --times $$(cat $(1)/points) --title "TBC thermal cycle: $(notdir $(1))" $(2) -o $(1)/report.json
-%/report.json: %/post.json
+%/report.json %/report.md: %/post.json
 	@$(call run,$(call REPORT,$*),$*/log.post-report)
 	@echo "report: $*/report.md"
 
 # --- the finite-element reference beside ours: one packing, a run per configuration KIND-PLANE (its
 # effects and plane from the name; every other variable as given), its report with the FEM's probes
 # of the same kind and plane, then the table of all of them.
-fem_kind   = $(word 1,$(subst -, ,$(1)))
-fem_plane  = $(word 2,$(subst -, ,$(1)))
 fem_probes = $(FEM_OUT)/$(call fem_kind,$(1))$(if $(filter strain,$(call fem_plane,$(1))),-strain,)/fem_probes.json
-fem_effects = thermal_expansion,temperature_dependent_elasticity$(if $(filter creep,$(call fem_kind,$(1))),$(comma)norton_creep,)
-comma := ,
 $(foreach c,$(FEM_CASES),$(if $(and $(filter elastic creep,$(call fem_kind,$(c))),$(filter stress strain,$(call fem_plane,$(c))),$(filter 2,$(words $(subst -, ,$(c))))),,\
   $(error FEM_CASES: '$(c)': expected KIND-PLANE with KIND elastic or creep and PLANE stress or strain)))
 
 fem-compare: $(FEM_DIR)/report.json
-$(FEM_DIR)/%/packing.h5: $(FEM_DIR)/packing.h5
-	@mkdir -p $(@D) && cp $(<D)/pack.json $(@D)/pack.json && cp $< $@
-$(FEM_DIR)/%/scene.toml: $(FEM_DIR)/%/packing.h5 FORCE
-	@$(SCENE_ENV) EFFECTS=$(call fem_effects,$*) PLANE=$(call fem_plane,$*) DIR=$(@D) GEOMETRY=reference-cell \
-	  NAME=$(notdir $(FEM_DIR))/$* bash make_scene.sh
+$(FEM_DIR)/%/packing.h5 $(FEM_DIR)/%/pack.json: $(FEM_DIR)/packing.h5 $(FEM_DIR)/pack.json
+	@mkdir -p $(@D) && cp $(FEM_DIR)/pack.json $(@D)/pack.json && cp $(FEM_DIR)/packing.h5 $(@D)/packing.h5
 # The FEM of one kind and plane (pipelines/fem), when its probes are missing; none of this
 # Makefile's command-line variables pass down (GRADING and OUT mean other things there).
 $(FEM_OUT)/%/fem_probes.json:
 	env -u MAKEFLAGS -u MFLAGS -u GRADING -u OUT -u SIZE $(MAKE) -C ../fem $(firstword $(subst -, ,$*)) PLANE=$(if $(findstring -strain,$*),strain,stress) OUT=$(abspath $(FEM_OUT)) \
 	  $(if $(FEM_SIZE),SIZE=$(FEM_SIZE),)
-.SECONDEXPANSION:
-$(FEM_DIR)/%/report.json: $(FEM_DIR)/%/post.json $$(call fem_probes,$$*)
+$(FEM_DIR)/%/report.json $(FEM_DIR)/%/report.md: $(FEM_DIR)/%/post.json $$(call fem_probes,$$*)
 	@$(call run,$(call REPORT,$(FEM_DIR)/$*,--fem $(call fem_probes,$*)),$(FEM_DIR)/$*/log.post-report)
 $(FEM_DIR)/report.json $(FEM_DIR)/report.md &: $(foreach c,$(FEM_CASES),$(FEM_DIR)/$(c)/report.json) $(BIN)/post
 	@$(call run,$(BIN)/post fem-table $(foreach c,$(FEM_CASES),$(c)=$(FEM_DIR)/$(c)/report.json) -o $(FEM_DIR)/report.json,$(FEM_DIR)/log.post-fem-table)
@@ -207,7 +254,6 @@ screenshot: $(CELL_DIR)/post.json
 	  --time $$(tr ',' '\n' < $(CELL_DIR)/points | sed -n 's/^A1\{0,1\}=//p') -o $(CELL_DIR)/paraview_sxx_A.png
 endif
 
-FORCE:
 # Keep the results and the scene (intermediate files of pattern chains would be deleted).
 .SECONDARY:
 
