@@ -8,7 +8,9 @@
 #        clamped_stress_rel_error, bimetal_rel_error)
 # Until `simulate` runs these scenes, they are run by build/bin/effects_validation (source:
 # libs/effects/validation/), built on demand in BUILD: the folder above $(BIN) when the Makefile
-# sets BIN (its default $(ROOT)/build/bin), else ../../build.
+# sets BIN (its default $(ROOT)/build/bin), else ../../build. The results depend on the binary's
+# file (no phony prerequisite): a second `make creep` reruns nothing; after a change of
+# libs/effects, `cmake --build build` first (the newer binary reruns the checks).
 ifdef BIN
 BUILD ?= $(BIN)/..
 else
@@ -16,17 +18,18 @@ BUILD ?= ../../build
 endif
 EFFECTS_VALIDATION := $(BUILD)/bin/effects_validation
 
-.PHONY: creep thermal effects-validation-bin
+.PHONY: creep thermal
 creep: out/creep.json
 thermal: out/thermal.json
 
-effects-validation-bin:
+# Built when it is missing.
+$(EFFECTS_VALIDATION):
 	cmake --build $(BUILD) --target effects_validation
 
-out/creep.json: effects-validation-bin
+out/creep.json: $(EFFECTS_VALIDATION)
 	@mkdir -p out
 	$(EFFECTS_VALIDATION) creep $@.tmp > out/log.creep 2>&1 && mv $@.tmp $@
 
-out/thermal.json: effects-validation-bin
+out/thermal.json: $(EFFECTS_VALIDATION)
 	@mkdir -p out
 	$(EFFECTS_VALIDATION) thermal $@.tmp > out/log.thermal 2>&1 && mv $@.tmp $@
