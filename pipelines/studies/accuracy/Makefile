@@ -127,34 +127,38 @@ EXPLICIT := $(foreach r,$(EXPLICIT_RUNS),out/creep/$(call ex_w,$(r),1)-explicit-
 # the implicit run of each explicit one (same case, packing, step tolerance, output times)
 TWINS := $(sort $(foreach r,$(EXPLICIT_RUNS),out/creep/$(call ex_w,$(r),1)-implicit-n$(call ex_w,$(r),2)-t$(call ex_w,$(r),3)-o$(EXPLICIT_OUTPUTS).json))
 
-.PHONY: all clean FORCE seeds ensemble
+.PHONY: all clean seeds ensemble
 all: out/runs.csv out/pareto.png out/table.md
 
-# the sweep's settings: a change (QUICK=1 and back, other PARTICLES, ...) gathers out/runs.csv again
-CONFIG := $(REFERENCE) | $(PARTICLES) | $(TOLERANCES) | $(HEUN_RUNS) | $(ELASTIC_PARTICLES) | $(CREEP_CASES) | $(CREEP_PARTICLES) | $(CREEP_TOLERANCES) | $(CREEP_HALO_CASES) | $(CREEP_HALO_PARTICLES) | $(EXPLICIT_RUNS) | $(EXPLICIT_OUTPUTS) | $(PROBE_RADIUS) | $(EDGE_MARGIN) | $(WINDOWS)
-out/config.txt: FORCE
-	@mkdir -p $(@D); echo '$(CONFIG)' | cmp -s - $@ || echo '$(CONFIG)' > $@
+# the sweep's settings: a change (QUICK=1 and back, other PARTICLES, ...) gathers out/runs.csv again.
+# Compared at parse time and rewritten only when they differ (no phony prerequisite: an unchanged
+# sweep reruns nothing).
+CONFIG = $(REFERENCE) | $(PARTICLES) | $(TOLERANCES) | $(HEUN_RUNS) | $(ELASTIC_PARTICLES) | $(CREEP_CASES) | $(CREEP_PARTICLES) | $(CREEP_TOLERANCES) | $(CREEP_HALO_CASES) | $(CREEP_HALO_PARTICLES) | $(EXPLICIT_RUNS) | $(EXPLICIT_OUTPUTS) | $(PROBE_RADIUS) | $(EDGE_MARGIN) | $(WINDOWS)
+differ = $(subst $(1),,$(2))$(subst $(2),,$(1))
+ifneq ($(wildcard out/config.txt),)
+  ifneq ($(call differ,$(strip $(file <out/config.txt)),$(strip $(CONFIG))),)
+    $(file >out/config.txt,$(CONFIG))
+  endif
+endif
+out/config.txt:
+	@mkdir -p $(@D); echo '$(CONFIG)' > $@
 
 # --- packings, one per particle count (shared by the runs; their seconds count in each run's)
-out/packings/n%/packing.h5: | $(BIN)/pack
+out/packings/n%/packing.h5 out/packings/n%/pack.json: | $(BIN)/pack
 	@mkdir -p $(@D)
-	$(BIN)/pack --reference-cell --particles $* --seed $(SEED) -q -o $@ --summary $(@D)/pack.json 2> $(@D)/log.pack \
+	$(BIN)/pack --reference-cell --particles $* --seed $(SEED) -q -o $(@D)/packing.h5 --summary $(@D)/pack.json 2> $(@D)/log.pack \
 	  || { cat $(@D)/log.pack; exit 1; }
 
-# --- TBC runs: name tbc-<integrator>-n<N>-t<TOL>
+# --- TBC runs: name tbc-<integrator>-n<N>-t<TOL>. run_case.sh writes report.json and measures.txt
+# (one grouped rule). After a change of measure.sh only, a run whose results.h5 was kept
+# (KEEP_RESULTS=1) is measured again without a rerun; else the case is run again.
 define tbc_run
-$(RUN_DIR)/$(1)/report.json: out/packings/n$(3)/packing.h5 run_case.sh | $(BIN)/simulate
-	@DIR=$(RUN_DIR)/$(1) PACKING=out/packings/n$(3)/packing.h5 BIN=$(BIN) ROOT=$(ROOT) STEP_TOLERANCE=$(4) \
-	  INTEGRATOR=$(2) PROBE_RADIUS=$(PROBE_RADIUS) EDGE_MARGIN=$(EDGE_MARGIN) WINDOWS="$(WINDOWS)" PARTICLES=$(3) SEED=$(SEED) KEEP_RESULTS=$(KEEP_RESULTS) bash run_case.sh
+$(RUN_DIR)/$(1)/report.json $(RUN_DIR)/$(1)/measures.txt &: out/packings/n$(3)/packing.h5 run_case.sh measure.sh | $(BIN)/simulate
+	@d=$(RUN_DIR)/$(1); if [ -f $$$$d/results.h5 ] && [ $$$$d/report.json -nt out/packings/n$(3)/packing.h5 ] && [ $$$$d/report.json -nt run_case.sh ]; then \
+	  DIR=$$$$d BIN=$(BIN) WINDOWS="$(WINDOWS)" bash measure.sh && touch $$$$d/report.json $$$$d/measures.txt; \
+	else DIR=$$$$d PACKING=out/packings/n$(3)/packing.h5 BIN=$(BIN) ROOT=$(ROOT) STEP_TOLERANCE=$(4) \
+	  INTEGRATOR=$(2) PROBE_RADIUS=$(PROBE_RADIUS) EDGE_MARGIN=$(EDGE_MARGIN) WINDOWS="$(WINDOWS)" PARTICLES=$(3) SEED=$(SEED) KEEP_RESULTS=$(KEEP_RESULTS) bash run_case.sh; fi
 endef
-# measures.txt is written by run_case.sh; after a change of measure.sh or WINDOWS it is measured again
-# from the kept results.h5 (KEEP_RESULTS=1), or the case is run again.
-# (make sees it missing before run_case.sh wrote it, hence the test of its age first)
-$(RUN_DIR)/%/measures.txt: $(RUN_DIR)/%/report.json measure.sh
-	@if [ -f $@ ] && [ $@ -nt $< ] && [ $@ -nt measure.sh ]; then :; \
-	elif [ -f $(RUN_DIR)/$*/results.h5 ]; then DIR=$(RUN_DIR)/$* BIN=$(BIN) WINDOWS="$(WINDOWS)" bash measure.sh; \
-	else rm -f $<; $(MAKE) --no-print-directory $< KEEP_RESULTS=$(KEEP_RESULTS); fi
-	@touch $@
 
 $(foreach n,$(PARTICLES),$(foreach t,$(TOLERANCES),$(eval $(call tbc_run,$(call rkc_name,$(n),$(t)),rkc,$(n),$(t)))))
 $(foreach r,$(HEUN_RUNS),$(eval $(call tbc_run,$(call heun_name,$(word 1,$(subst :, ,$(r))),$(word 2,$(subst :, ,$(r)))),heun,$(word 1,$(subst :, ,$(r))),$(word 2,$(subst :, ,$(r))))))
@@ -172,11 +176,11 @@ out/creep/%.json: | $(BIN)/effects_validation
 	    relaxation_tolerance=$$rt outputs=$$outs $$model json=$@.tmp > $(@D)/log.$* 2>&1 || { cat $(@D)/log.$*; exit 1; }; \
 	  mv $@.tmp $@; echo "creep: $* $$(awk '{ print $$2 " s" }' $(@D)/$*.time)"
 
-out/elastic/n%.json: | $(BIN)/pack $(BIN)/simulate
+out/elastic/n%.json out/elastic/packing-n%.h5 out/elastic/n%.time: | $(BIN)/pack $(BIN)/simulate
 	@mkdir -p $(@D)
 	$(BIN)/pack --width 1e-5 --height 1e-5 --particles $* --seed 21 -q -o $(@D)/packing-n$*.h5
 	/usr/bin/time -f '%M %e' -o $(@D)/n$*.time $(BIN)/simulate -q \
-	  --elastic-check $(@D)/packing-n$*.h5 --calibration $(ROOT)/data/calibration/rcp_s0.3.json --E 183e9 --nu 0.25 -o $@ \
+	  --elastic-check $(@D)/packing-n$*.h5 --calibration $(ROOT)/data/calibration/rcp_s0.3.json --E 183e9 --nu 0.25 -o $(@D)/n$*.json \
 	  2> $(@D)/log.n$* || { cat $(@D)/log.n$*; exit 1; }
 
 # --- the table of all runs, the plot, the recommendations
@@ -186,10 +190,10 @@ REFERENCE ?=
 # (with a REFERENCE, the seed ensembles of out/ensemble.txt join the table and the plot as routes
 # implicit-rkc-mean-of-K)
 ENSEMBLE ?= $(if $(REFERENCE),$(wildcard out/ensemble.txt))
-out/runs.csv: $(MEASURES) $(ELASTIC) $(CREEP) $(TWINS) $(EXPLICIT) gather.sh errors.awk out/config.txt $(REFERENCE) $(ENSEMBLE)
+out/runs.csv out/reference.txt &: $(MEASURES) $(ELASTIC) $(CREEP) $(TWINS) $(EXPLICIT) gather.sh errors.awk out/config.txt $(REFERENCE) $(ENSEMBLE)
 	@RUNS="$(RKC_RUNS) $(HEUN_NAMES)" ELASTIC="$(ELASTIC)" CREEP="$(CREEP) $(TWINS) $(EXPLICIT)" REF_OUT=out/reference.txt \
-	  REF_IN="$(REFERENCE)" ENSEMBLE="$(ENSEMBLE)" ENSEMBLE_TOLERANCE=$(SEED_TOLERANCE) bash gather.sh > $@.tmp && mv $@.tmp $@
-	@echo "runs: $@ ($$(($$(wc -l < $@) - 1)) rows)"
+	  REF_IN="$(REFERENCE)" ENSEMBLE="$(ENSEMBLE)" ENSEMBLE_TOLERANCE=$(SEED_TOLERANCE) bash gather.sh > out/runs.csv.tmp && mv out/runs.csv.tmp out/runs.csv
+	@echo "runs: out/runs.csv ($$(($$(wc -l < out/runs.csv) - 1)) rows)"
 
 out/pareto.png: out/runs.csv | $(BIN)/post
 	$(BIN)/post -q pareto $< --title "Accuracy against time: TBC cell vs $(if $(REFERENCE),the finest seed-ensemble mean,extrapolation), creep vs theory" -o $@
@@ -208,9 +212,9 @@ seed_name = tbc-rkc-n$(1)-t$(SEED_TOLERANCE)-s$(2)
 # SEEDS_<N> (e.g. SEEDS_180000="1 2") gives one size its own seeds
 seeds_of = $(or $(SEEDS_$(1)),$(SEEDS))
 SEED_RUNS := $(foreach n,$(SEED_PARTICLES),$(foreach s,$(call seeds_of,$(n)),$(call seed_name,$(n),$(s))))
-out/seeds/packings/n%/packing.h5: | $(BIN)/pack
+out/seeds/packings/n%/packing.h5 out/seeds/packings/n%/pack.json: | $(BIN)/pack
 	@mkdir -p $(@D)
-	$(BIN)/pack --reference-cell --particles $(word 1,$(subst -s, ,$*)) --seed $(word 2,$(subst -s, ,$*)) -q -o $@ \
+	$(BIN)/pack --reference-cell --particles $(word 1,$(subst -s, ,$*)) --seed $(word 2,$(subst -s, ,$*)) -q -o $(@D)/packing.h5 \
 	  --summary $(@D)/pack.json 2> $(@D)/log.pack || { cat $(@D)/log.pack; exit 1; }
 define seed_run
 out/seeds/$(call seed_name,$(1),$(2))/measures.txt: out/seeds/packings/n$(1)-s$(2)/packing.h5 run_case.sh measure.sh | $(BIN)/simulate
@@ -218,19 +222,20 @@ out/seeds/$(call seed_name,$(1),$(2))/measures.txt: out/seeds/packings/n$(1)-s$(
 	  INTEGRATOR=rkc PROBE_RADIUS=$(PROBE_RADIUS) EDGE_MARGIN=$(EDGE_MARGIN) WINDOWS="$(WINDOWS)" PARTICLES=$(1) SEED=$(2) bash run_case.sh
 endef
 $(foreach n,$(SEED_PARTICLES),$(foreach s,$(call seeds_of,$(n)),$(eval $(call seed_run,$(n),$(s)))))
-out/seed_scatter.txt: $(foreach r,$(SEED_RUNS),out/seeds/$(r)/measures.txt) seed_scatter.awk
+out/seed_scatter.txt out/seeds/manifest.txt out/seeds/long.txt &: $(foreach r,$(SEED_RUNS),out/seeds/$(r)/measures.txt) seed_scatter.awk
 	@for r in $(SEED_RUNS); do echo "$$r $$(echo $$r | sed 's/.*-n\([0-9]*\)-.*/\1/') $${r##*-s}"; done > out/seeds/manifest.txt
 	@for r in $(SEED_RUNS); do awk -v r=$$r '{ print r, $$1, $$2 }' out/seeds/$$r/measures.txt; done > out/seeds/long.txt
-	@awk -f seed_scatter.awk out/seeds/manifest.txt out/seeds/long.txt | sort -k2n > $@.tmp && mv $@.tmp $@
-	@cat $@
+	@awk -f seed_scatter.awk out/seeds/manifest.txt out/seeds/long.txt | sort -k2n > out/seed_scatter.txt.tmp \
+	  && mv out/seed_scatter.txt.tmp out/seed_scatter.txt
+	@cat out/seed_scatter.txt
 seeds: out/seed_scatter.txt
 
 # --- seed ensembles (make ensemble): the same seed runs averaged per size (ensemble.sh), and the
 # error of each mean and of each single seed run against the finest ensemble's mean:
 # out/ensemble.txt, out/ensemble_finest.txt (that mean, for REFERENCE=), out/ensemble_reference.txt.
-out/ensemble.txt: $(foreach r,$(SEED_RUNS),out/seeds/$(r)/measures.txt) ensemble.sh errors.awk
-	@RUNS="$(SEED_RUNS)" REF_OUT=out/ensemble_reference.txt FINEST_OUT=out/ensemble_finest.txt bash ensemble.sh > $@.tmp && mv $@.tmp $@
-	@cat $@
+out/ensemble.txt out/ensemble_reference.txt out/ensemble_finest.txt &: $(foreach r,$(SEED_RUNS),out/seeds/$(r)/measures.txt) ensemble.sh errors.awk
+	@RUNS="$(SEED_RUNS)" REF_OUT=out/ensemble_reference.txt FINEST_OUT=out/ensemble_finest.txt bash ensemble.sh > out/ensemble.txt.tmp && mv out/ensemble.txt.tmp out/ensemble.txt
+	@cat out/ensemble.txt
 ensemble: out/ensemble.txt out/seed_scatter.txt
 
 clean:
