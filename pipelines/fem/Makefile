@@ -64,8 +64,9 @@ $(CREEP_DIR)-timestep/h%/cell.inp: $(MATERIALS) | $(BIN)/post
 	@mkdir -p $(@D)
 	@$(call run,$(BIN)/post fem-deck $(DECK_FLAGS) --element-size $* --cetol $(CETOL_FINE) --ramp-increment $(RAMP_FINE) -o $@,$(@D)/log.post-deck)
 
-# ccx writes cell.dat (and .frd, .sta, .cvg) beside the deck; the run time goes to ccx_seconds.
-%/cell.dat: %/cell.inp
+# ccx writes cell.dat (and .frd, .sta, .cvg) beside the deck; the run time goes to ccx_seconds (one
+# rule for both: a pattern rule with several targets is grouped; `make -j` safe).
+%/cell.dat %/ccx_seconds: %/cell.inp
 	@echo "ccx: $< ($(THREADS) threads)"
 	@cd $(@D) && start=$$(date +%s%N) && OMP_NUM_THREADS=$(THREADS) $(CCX) cell > log.ccx 2>&1 \
 	  && grep -q "Job finished" log.ccx && ! grep -q "ERROR" log.ccx \
