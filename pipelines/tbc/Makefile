@@ -11,6 +11,13 @@
 #                         (post fem-table; docs/accuracy.md). The FEM runs when its probes are
 #                         missing (`make -C ../fem creep|elastic [PLANE=strain]`, minutes each).
 # `make` (all) runs sem and reference-cell.
+# `make -j` safe (docs/tools.md, "Parallel make"): one rule per file, grouped targets (&:) where one
+# command makes several, one rule and one log per post product (log.post-vtk, log.post-map-A,
+# log.post-map-A_tc, .., log.post-plot, log.post-plot_tc, log.post-temperature; their seconds in
+# post-seconds/, summed into post.json), no phony prerequisite: a second `make` runs nothing. The map
+# targets follow from CYCLES (points A..D, or A1..D1, A2.. as make_scene.sh names them); each map
+# reads its time from <run>/points. The scene's variables are kept in <run>/scene.env (rewritten at
+# parse time only when they change).
 #
 # Variables:
 #   GRADING   pack --grading RATIO[,WIDTH] (discs RATIO times finer at the interfaces, blending to the
@@ -48,8 +55,9 @@
 # scene written by make_scene.sh from data/scenes/tbc_cycle.toml.in), results.h5 + simulate.json
 # (simulate), vtk/run.pvd (ParaView, one .vtp per frame), sxx_{A,B,C,D}.png and
 # sxx_{A,B,C,D}_tc.png (maps of sigma_xx, whole cell and top-coat zoom), sxx_probes.png,
-# sxx_probes_tc.png, temperature.png (histories), post.json (post's time), report.json and
-# report.md (post report; docs/formats.md "Report"), one log per stage. sem also labels.png,
+# sxx_probes_tc.png, temperature.png (histories), post.json (post's time: the sum of post-seconds/*),
+# report.json and report.md (post report; docs/formats.md "Report"), scene.env, points, zoom, one log
+# per stage and per post product. sem also labels.png,
 # labels.json, labels_interfaces.csv, labels_overlay.png.
 BIN        ?= ../../build/bin
 PARTICLES  ?= 45000
