@@ -83,6 +83,14 @@ add_test(NAME pipeline.tbc.reference_cell_small
 set_tests_properties(pipeline.tbc.reference_cell_small PROPERTIES LABELS pipeline TIMEOUT 300
                      RESOURCE_LOCK pipelines_tbc_out)
 
+# The main job under make -j (tests/pipeline/tbc_parallel.sh: the reduced cell with -j1 and -j4 from
+# clean: the same files, report.json values and results.h5; a second make runs nothing).
+add_test(NAME pipeline.tbc.parallel_make
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/tbc_parallel.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(pipeline.tbc.parallel_make PROPERTIES LABELS pipeline TIMEOUT 300
+                     RESOURCE_LOCK pipelines_tbc_out)
+
 # fem-compare reduced (tests/pipeline/tbc_fem_table.sh: 2000 discs, elastic, both planes, against a
 # coarse FEM run here): the table of post fem-table and the top-coat probes within 5 %.
 add_test(NAME pipeline.tbc.fem_table_small

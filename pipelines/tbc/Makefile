@@ -133,7 +133,7 @@ run_effects = $(if $(call is_fem,$(1)),$(call fem_effects,$(notdir $(1))),$(EFFE
 run_plane   = $(if $(call is_fem,$(1)),$(call fem_plane,$(notdir $(1))),$(PLANE))
 run_name    = $(if $(call is_fem,$(1)),$(notdir $(FEM_DIR))/$(notdir $(1)),$(notdir $(1)))
 run_geometry = $(if $(filter $(SEM_DIR),$(1)),sem,reference-cell)
-RUN_DIRS   := $(sort $(SEM_DIR) $(CELL_DIR) $(foreach c,$(FEM_CASES),$(FEM_DIR)/$(c)))
+RUN_DIRS   := $(sort $(SEM_DIR) $(filter-out $(FEM_DIR),$(CELL_DIR)) $(foreach c,$(FEM_CASES),$(FEM_DIR)/$(c)))
 
 # --- geometry and packing (sem2mesh and pack each write several files: grouped targets)
 $(SEM_DIR)/labels.png $(SEM_DIR)/labels.json $(SEM_DIR)/labels_interfaces.csv $(SEM_DIR)/labels_overlay.png &: $(IMAGE) $(BIN)/sem2mesh
@@ -153,11 +153,12 @@ $(1)/packing.h5 $(1)/packing.vtp $(1)/pack.json &: $$(BIN)/pack
 endef
 $(foreach d,$(sort $(CELL_DIR) $(FEM_DIR)),$(eval $(call pack_cell,$(d))))
 
-# --- scene: make_scene.sh writes scene.toml (replaced only when its text changes), run.json, points
-# and zoom. What it reads from this Makefile is kept in <run>/scene.env: compared here, at parse
-# time, with the variables of this call and rewritten only when they differ, so a changed variable
-# reruns the scene and an unchanged one reruns nothing. scene.toml has an empty recipe of its own:
-# make then takes its real time, and simulate reruns only when the scene's text changed.
+# --- scene: make_scene.sh writes scene.toml, run.json, points and zoom (one grouped rule). What it
+# reads from this Makefile is kept in <run>/scene.env: compared here, at parse time, with the
+# variables of this call and rewritten only when they differ, so a changed variable reruns the scene
+# and simulate, and an unchanged one reruns nothing (`make -q` exits 0). The rule touches scene.toml
+# (make_scene.sh itself replaces it only when its text changes), so that make sees it up to date.
+SCENE_TEMPLATE := $(ROOT)/data/scenes/tbc_cycle.toml.in
 scene_env = ROOT=$(ROOT) EFFECTS=$(call run_effects,$(1)) PLANE=$(call run_plane,$(1)) SOLVER=$(SOLVER) SYMMETRY=$(SYMMETRY) RIGHT=$(RIGHT) \
             DWELL=$(DWELL) PROBE_RADIUS=$(PROBE_RADIUS) PROBE_FIT_RADIUS=$(PROBE_FIT_RADIUS) STEP_TOLERANCE=$(STEP_TOLERANCE) HEAT_FRAMES=$(HEAT_FRAMES) \
             DWELL_FRAMES=$(DWELL_FRAMES) PARTICLES=$(PARTICLES) SEED=$(SEED) EDGES=$(EDGES) GRADING=$(GRADING) CREEP_STRESS=$(CREEP_STRESS) \
@@ -169,9 +170,9 @@ $(foreach d,$(RUN_DIRS),$(if $(wildcard $(d)/scene.env),$(if $(call differ,$(str
 define scene
 $(1)/scene.env:
 	@mkdir -p $(1) && printf '%s\n' '$$(call scene_env,$(1))' > $$@
-$(1)/run.json $(1)/points $(1)/zoom &: $(1)/scene.env $(1)/packing.h5 $(1)/pack.json make_scene.sh $(if $(filter sem,$(call run_geometry,$(1))),$(1)/labels.json)
-	@$$(call scene_env,$(1)) bash make_scene.sh
-$(1)/scene.toml: $(1)/run.json ;
+$(1)/scene.toml $(1)/run.json $(1)/points $(1)/zoom &: $(1)/scene.env $(1)/packing.h5 $(1)/pack.json make_scene.sh $$(SCENE_TEMPLATE) \
+  $(if $(filter sem,$(call run_geometry,$(1))),$(1)/labels.json)
+	@$$(call scene_env,$(1)) bash make_scene.sh && touch $(1)/scene.toml
 endef
 $(foreach d,$(RUN_DIRS),$(eval $(call scene,$(d))))
 
@@ -220,6 +221,16 @@ $(foreach n,$(POINTS),$(eval $(call map_rules,$(n))))
 %/post.json: %/vtk/run.pvd %/sxx_probes.png %/sxx_probes_tc.png $(foreach m,$(MAPS),%/$(m)) $$(if $$(call run_effects,$$*),$$*/temperature.png)
 	@cat $*/post-seconds/* | awk '{ s += $$1 } END { printf "{\"seconds\": %.3f}\n", s }' > $@
 
+# Every product of every run named explicitly (no recipe here: the pattern rules above and below give
+# it), so none is an intermediate file: one that is missing is made again, and none is deleted.
+define products
+$(1)/results.h5 $(1)/simulate.json: $(1)/scene.toml
+$(1)/vtk/run.pvd $(1)/sxx_probes.png $(1)/sxx_probes_tc.png $(1)/temperature.png $(foreach m,$(MAPS),$(1)/$(m)): $(1)/results.h5
+$(1)/post.json: $(1)/vtk/run.pvd
+$(1)/report.json $(1)/report.md: $(1)/post.json
+endef
+$(foreach d,$(RUN_DIRS),$(eval $(call products,$(d))))
+
 REPORT = $(BIN)/post report $(1)/results.h5 $(if $(filter $(SEM_DIR),$(1)),--stage sem2mesh=$(1)/labels.json,) \
          --stage pack=$(1)/pack.json --stage simulate=$(1)/simulate.json --stage post=$(1)/post.json \
          --run $(1)/run.json --times $$(cat $(1)/points) --title "TBC thermal cycle: $(notdir $(1))" $(2) -o $(1)/report.json
@@ -262,8 +273,8 @@ screenshot: $(CELL_DIR)/post.json
 	  --time $$(tr ',' '\n' < $(CELL_DIR)/points | sed -n 's/^A1\{0,1\}=//p') -o $(CELL_DIR)/paraview_sxx_A.png
 endif
 
-# Keep the results and the scene (intermediate files of pattern chains would be deleted).
-.SECONDARY:
+# The FEM's probes and fem-compare's copies of the packing are made by pattern rules: keep them.
+.SECONDARY: $(foreach c,$(FEM_CASES),$(call fem_probes,$(c)) $(FEM_DIR)/$(c)/packing.h5 $(FEM_DIR)/$(c)/pack.json)
 
 clean:
 	rm -rf out
