@@ -11,7 +11,7 @@
 //
 // Usage:
 //   sem2mesh IMAGE [--pixel-size P] -o labels.png [--crop X,Y,W,H] [--orientation bottom|top|left|right]
-//            [--min-pore-area N] [--classes K] [--param NAME=VALUE]... [-q]
+//            [--min-pore-area N] [--classes K] [--param NAME=VALUE]... [--accept-low-confidence] [-q]
 //
 // Sample runs:
 //   sem2mesh data/sem/synthetic_tbc.png --pixel-size 5e-8 -o labels.png
@@ -26,6 +26,7 @@
 #include "tbc/core/log.hpp"
 #include "tbc/core/output_guard.hpp"
 #include "tbc/image/pixel_size.hpp"
+#include "tbc/image/sem_confidence.hpp"
 #include "tbc/image/sem_accuracy.hpp"
 #include "tbc/image/sem_report.hpp"
 #include "tbc/image/sem_segment.hpp"
@@ -37,7 +38,7 @@ struct Args {
   std::optional<double> pixel_size;
   int min_pore_area = 9, classes = 4;
   std::vector<std::string> params;
-  bool quiet = false;
+  bool quiet = false, accept_low_confidence = false;
 };
 
 /// "X,Y,W,H" in pixels of the file.
@@ -63,6 +64,8 @@ int sem2mesh_main(int argc, char** argv) {
   app.add_option("--min-pore-area", a.min_pore_area, "smallest pore kept [px]")->capture_default_str();
   app.add_option("--classes", a.classes, "multi-level Otsu classes")->capture_default_str();
   app.add_option("--param", a.params, "NAME=VALUE: override a segmentation constant (for studies; sem_eval --help lists them)");
+  app.add_flag("--accept-low-confidence", a.accept_low_confidence,
+               "write the mask even when a confidence criterion fails (labels.json \"confidence\"; docs/sem2mesh.md)");
   app.add_flag("-q,--quiet", a.quiet, "no progress messages");
   try {
     app.parse(argc, argv);
@@ -115,6 +118,16 @@ int sem2mesh_main(int argc, char** argv) {
   const tbc::Segmentation seg = tbc::segment_sem(img.grey, opt, a.image);
   const tbc::SemMetrics m = tbc::measure_segmentation(seg, *a.pixel_size);
   nlohmann::json meta = tbc::sem_metadata(img, seg, m, *a.pixel_size, paths);
+  // Refuse what does not look like a TBC cross-section (noise, a ramp, the wrong way up) before
+  // writing anything, unless told to accept it; the figures go into labels.json either way.
+  const tbc::SemConfidence conf = tbc::assess_segmentation(img.grey, seg);
+  if (!conf.pass()) {
+    if (!a.accept_low_confidence) throw tbc::InputError(tbc::confidence_failure(conf, a.image) +
+                             " (nothing written; --accept-low-confidence writes the mask anyway)");
+    tbc::log_warning(tbc::confidence_failure(conf, a.image) + " (written: --accept-low-confidence)");
+  }
+  meta["confidence"] = tbc::confidence_json(conf);
+  meta["confidence"]["accepted_low"] = !conf.pass();
   meta["pixel_size_source"] = pixel_source;
   meta["seconds"] = clock.seconds();
   tbc::write_sem_outputs(paths, img, seg, meta);

@@ -13,6 +13,7 @@
 #include <ostream>
 
 #include "tbc/image/sem_accuracy.hpp"
+#include "tbc/image/sem_confidence.hpp"
 
 namespace {
 
@@ -38,6 +39,8 @@ std::optional<tbc::OxideScore> score_case(const RealCase& c) {
   const auto img = tbc::read_sem_image(image);
   const auto seg = tbc::segment_sem(img.grey, {}, image.string());
   const auto s = tbc::score_oxide(seg, cv::imread(annot.string(), cv::IMREAD_UNCHANGED));
+  const auto conf = tbc::assess_segmentation(img.grey, seg);  // sem2mesh accepts it with the defaults
+  EXPECT_TRUE(conf.pass()) << tbc::confidence_failure(conf, image.string());
   std::printf("[ %s ] oxide IoU %.3f, thickness %.1f px vs %.1f px (%+.1f %%), BC/TGO by %s\n", c.stem, s.iou, s.thickness,
               s.truth_thickness, 100 * s.thickness_error, seg.bc_tgo_method.c_str());
   return s;

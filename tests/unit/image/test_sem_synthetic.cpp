@@ -7,6 +7,7 @@
 
 #include "tbc/core/errors.hpp"
 #include "tbc/core/packing.hpp"
+#include "tbc/image/sem_confidence.hpp"
 #include "tbc/image/sem_report.hpp"
 #include "tbc/image/sem_segment.hpp"
 #include "tbc/image/synthetic_sem.hpp"
@@ -43,6 +44,8 @@ TEST_P(SyntheticSegmentation, MatchesTruth) {
               syn.tc_porosity, seg.bc_tgo_method.c_str());
   EXPECT_NEAR(m.tgo_thickness_mean, o.tgo_thickness, 2.0);  // issue 5: within 2 px
   EXPECT_NEAR(m.tc_porosity, syn.tc_porosity, 0.01);        // issue 5: within 1 % (absolute)
+  const auto conf = tbc::assess_segmentation(syn.image, seg);  // sem2mesh accepts it with the defaults
+  EXPECT_TRUE(conf.pass()) << tbc::confidence_failure(conf, c.name);
 }
 
 INSTANTIATE_TEST_SUITE_P(Issue5, SyntheticSegmentation,
@@ -104,6 +107,8 @@ TEST(SyntheticSem, SeedsAtBenchmarkSettings) {
     const auto seg = tbc::segment_sem(syn.image);
     for (int l = tbc::kBondCoat; l <= tbc::kTopCoat; ++l)
       EXPECT_GE(tbc::label_iou(seg.labels, syn.truth, l), 0.93) << "seed " << seed << " label " << l;
+    const auto conf = tbc::assess_segmentation(syn.image, seg);  // sem2mesh accepts it with the defaults
+    EXPECT_TRUE(conf.pass()) << tbc::confidence_failure(conf, "seed " + std::to_string(seed));
   }
 }
 
@@ -129,6 +134,8 @@ TEST(SyntheticSem, ThinOxideInALargeImage) {
     EXPECT_GE(tbc::label_iou(seg.labels, syn.truth, l), 0.93) << "label " << l;
   const auto m = tbc::measure_segmentation(seg, 1.0);
   EXPECT_NEAR(m.tgo_thickness_mean, o.tgo_thickness, 2.0);
+  const auto conf = tbc::assess_segmentation(syn.image, seg);  // sem2mesh accepts it with the defaults
+  EXPECT_TRUE(conf.pass()) << tbc::confidence_failure(conf, "2048 px, 20 px oxide");
 }
 
 }  // namespace
