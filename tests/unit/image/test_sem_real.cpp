@@ -99,6 +99,8 @@ TEST(RealSemScaled, FourTimesThePixels) {
   const auto seg = tbc::segment_sem(img, {}, image.string());
   const auto sc = tbc::score_oxide(seg, truth);
   std::printf("[ 4x ] oxide IoU %.3f, thickness %.1f px vs %.1f px\n", sc.iou, sc.thickness, sc.truth_thickness);
+  const auto conf = tbc::assess_segmentation(img, seg);  // sem2mesh accepts it with the defaults
+  EXPECT_TRUE(conf.pass()) << tbc::confidence_failure(conf, "4x " + image.string());
   EXPECT_GE(sc.iou, 0.85);
   EXPECT_LE(std::abs(sc.thickness_error), 0.05);
 }
@@ -113,7 +115,10 @@ TEST(RealSemScaled, TwiceThePixels) {
   cv::Mat img = tbc::read_sem_image(image).grey, truth = cv::imread(annot.string(), cv::IMREAD_UNCHANGED);
   cv::resize(img, img, img.size() * 2, 0, 0, cv::INTER_CUBIC);
   cv::resize(truth, truth, truth.size() * 2, 0, 0, cv::INTER_NEAREST);
-  const auto sc = tbc::score_oxide(tbc::segment_sem(img, {}, image.string()), truth);
+  const auto seg = tbc::segment_sem(img, {}, image.string());
+  const auto sc = tbc::score_oxide(seg, truth);
+  const auto conf = tbc::assess_segmentation(img, seg);  // sem2mesh accepts it with the defaults
+  EXPECT_TRUE(conf.pass()) << tbc::confidence_failure(conf, "2x " + image.string());
   std::printf("[ 2x ] oxide IoU %.3f, thickness error %+.1f %%\n", sc.iou, 100 * sc.thickness_error);
   EXPECT_GE(sc.iou, 0.85);
   EXPECT_LE(std::abs(sc.thickness_error), 0.05);
