@@ -33,6 +33,14 @@ TEST(SemConfidence, BundledSyntheticImageAboveThresholdsByHalf) {
   }
   EXPECT_GE(c.score, 1.5);
   EXPECT_TRUE(c.pass());
+  // labels.json "confidence": each criterion with its value, threshold and verdict.
+  const auto j = tbc::confidence_json(c);
+  EXPECT_TRUE(j.at("pass").get<bool>());
+  for (const char* name : {"separation", "layer_order", "tgo_dark", "continuity", "outer_layers"}) {
+    EXPECT_DOUBLE_EQ(j.at(name).at("value").get<double>(), criterion(c, name).value) << name;
+    EXPECT_DOUBLE_EQ(j.at(name).at("threshold").get<double>(), criterion(c, name).threshold) << name;
+    EXPECT_TRUE(j.at(name).at("pass").get<bool>()) << name;
+  }
 }
 
 TEST(SemConfidence, UpsideDownBundledImageFailsLayerOrder) {
