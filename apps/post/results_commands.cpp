@@ -10,7 +10,8 @@
 //   post values results.h5 [--times reference|A=300,B=18300,...] -o values.json
 //   post halo   results.h5 --radius R [--frame last] -o halo.json
 //   post report results.h5 [--stage NAME=summary.json ...] [--fem fem_probes.json] [--run run.json]
-//                          [--times reference|A=300,...] [--probes P1,...] [--title T] -o report.json [--markdown report.md]
+//                          [--times reference|A=300,...] [--probes P1,...] [--title T] [--packing packing.h5]
+//                          -o report.json [--markdown report.md]
 // Lengths in metres except --zoom (um); times in seconds; --range in the map's display unit.
 //
 // Sample runs:
@@ -179,6 +180,8 @@ ResultsCommands::ResultsCommands(CLI::App& app) : a_(std::make_unique<Args>()) {
                                 {Shared::kTimes, Shared::kProbes}, "report JSON", [&](CLI::App* c) {
     c->add_option("--stage", a.stages, "NAME=summary.json (a 'seconds' key), repeatable, in stage order");
     c->add_option("--fem", a.fem, "FEM probe JSON of post fem-probes, put beside ours")->check(CLI::ExistingFile);
+    c->add_option("--packing", a.packing, "the run's packing (.h5): with bond damage in the results (bond_failure), the crack section")
+        ->check(CLI::ExistingFile);
     c->add_option("--run", a.run_file, "JSON object describing the run (name, effects, ...), copied into the report")->check(CLI::ExistingFile);
     c->add_option("--title", a.title, "title of report.md")->capture_default_str();
     c->add_option("--edge-margin", a.edge_margin, "interior layer extremes: farther than this from the left, right, bottom edges [m]; default 6 mean radii");
@@ -206,6 +209,7 @@ int ResultsCommands::run() const {
   if (a.vtk->parsed()) plan.input(a.packing, "the packing (--packing)");
   if (a.report->parsed()) {
     plan.input(a.fem, "the FEM probes (--fem)");
+    plan.input(a.packing, "the packing (--packing)");
     plan.input(a.run_file, "the run description (--run)");
     for (const auto& st : a.stages)
       if (const auto eq = st.find('='); eq != std::string::npos) plan.input(st.substr(eq + 1), "the stage summary (--stage " + st + ")");
@@ -311,6 +315,9 @@ int ResultsCommands::run() const {
       o.stages.emplace_back(st.substr(0, eq), st.substr(eq + 1));
     }
     if (!a.fem.empty()) o.fem_probes = a.fem;
+    std::optional<Packing> pk;
+    if (!a.packing.empty()) pk = read_packing(a.packing);
+    o.packing = pk ? &*pk : nullptr;
     if (!a.run_file.empty()) {
       std::ifstream in(a.run_file, std::ios::binary);
       std::ostringstream text;

@@ -159,7 +159,7 @@ $(SEM_DIR)/scene.toml: $(SEM_DIR)/packing.h5 FORCE
 
 REPORT = $(BIN)/post report $(1)/results.h5 $(if $(filter $(SEM_DIR),$(1)),--stage sem2mesh=$(1)/labels.json,) \
          --stage pack=$(1)/pack.json --stage simulate=$(1)/simulate.json --stage post=$(1)/post.json \
-         --run $(1)/run.json --times $$(cat $(1)/points) --title "TBC thermal cycle: $(notdir $(1))" $(2) -o $(1)/report.json
+         --packing $(1)/packing.h5 --run $(1)/run.json --times $$(cat $(1)/points) --title "TBC thermal cycle: $(notdir $(1))" $(2) -o $(1)/report.json
 %/report.json: %/post.json
 	@$(call run,$(call REPORT,$*),$*/log.post-report)
 	@echo "report: $*/report.md"

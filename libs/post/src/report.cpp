@@ -97,6 +97,135 @@ std::string um(const json& at) {
   return b;
 }
 
+
+/// Crack regions of a bond from its ends' labels: "BC", "TGO", "TC" inside a layer, "BC/TGO",
+/// "TGO/TC", "BC/TC" across an interface.
+std::string bond_region(std::uint8_t a, std::uint8_t b) {
+  if (a == b) return label_name(a);
+  return label_name(std::min(a, b)) + "/" + label_name(std::max(a, b));
+}
+
+/// Per layer r_mu from the results' root attribute r_mu ("BC=0.55,TGO=0.6,TC=0.5"); empty when absent.
+std::map<std::uint8_t, double> r_mu_of(const ResultsFile& res) {
+  std::map<std::uint8_t, double> out;
+  const std::string a = res.attribute("r_mu");
+  std::stringstream ss(a);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos) throw InputError(res.path().string() + ": root attribute r_mu = '" + a + "': expected LAYER=VALUE,...");
+    const std::string n = item.substr(0, eq);
+    const std::uint8_t l = n == "BC" ? kBondCoat : n == "TGO" ? kOxide : n == "TC" ? kTopCoat : 0;
+    char* end = nullptr;
+    const double v = std::strtod(item.c_str() + eq + 1, &end);
+    if (!l || !(v > 0) || *end) throw InputError(res.path().string() + ": root attribute r_mu = '" + a + "': expected LAYER=VALUE with LAYER BC, TGO or TC and VALUE > 0");
+    out[l] = v;
+  }
+  return out;
+}
+
+/// An interface's profile at frame k in columns four mean radii wide: per column the highest top
+/// (top = true) or the lowest bottom of the discs of `layer`; (x, y) of the columns that have one.
+std::vector<std::pair<double, double>> layer_profile(const ResultsFile& res, std::size_t k, std::uint8_t layer, bool top, double* width) {
+  const auto& p = res.particles();
+  const auto lab = res.layer(k);
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, r_mean = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    x0 = std::min(x0, p.x[i] - p.radius[i]), x1 = std::max(x1, p.x[i] + p.radius[i]), r_mean += p.radius[i] / double(p.size());
+  std::vector<std::pair<double, double>> out;
+  if (!(x1 > x0) || !(r_mean > 0)) return out;
+  const std::size_t bins = std::max<std::size_t>(1, std::size_t((x1 - x0) / (4 * r_mean)));
+  const double w = (x1 - x0) / double(bins), inf = std::numeric_limits<double>::infinity();
+  std::vector<double> y(bins, top ? -inf : inf);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (lab[i] == layer) {
+      const std::size_t b = std::min(bins - 1, std::size_t((p.x[i] - x0) / w));
+      y[b] = top ? std::max(y[b], p.y[i] + p.radius[i]) : std::min(y[b], p.y[i] - p.radius[i]);
+    }
+  for (std::size_t b = 0; b < bins; ++b)
+    if (std::isfinite(y[b])) out.emplace_back(x0 + (double(b) + 0.5) * w, y[b]);
+  if (width) *width = w;
+  return out;
+}
+
+/// Length of a profile: the polyline and a half column at each end.
+double profile_length(const std::vector<std::pair<double, double>>& pr, double w) {
+  if (pr.empty()) return 0;
+  double l = w;
+  for (std::size_t i = 1; i < pr.size(); ++i) l += std::hypot(pr[i].first - pr[i - 1].first, pr[i].second - pr[i - 1].second);
+  return l;
+}
+
+/// The profile of an interface at frame k: BC/TGO the TGO's bottom, TGO/TC the TGO's top, BC/TC
+/// the BC's top.
+std::vector<std::pair<double, double>> interface_profile(const ResultsFile& res, std::size_t k, const std::string& name, double* w) {
+  if (name == "BC/TGO") return layer_profile(res, k, kOxide, false, w);
+  if (name == "TGO/TC") return layer_profile(res, k, kOxide, true, w);
+  return layer_profile(res, k, kBondCoat, true, w);
+}
+
+/// Height of a profile at x (linear between columns, constant beyond the ends).
+double profile_at(const std::vector<std::pair<double, double>>& pr, double x) {
+  if (x <= pr.front().first) return pr.front().second;
+  for (std::size_t i = 1; i < pr.size(); ++i)
+    if (x <= pr[i].first) {
+      const double s = (x - pr[i - 1].first) / (pr[i].first - pr[i - 1].first);
+      return pr[i - 1].second + s * (pr[i].second - pr[i - 1].second);
+    }
+  return pr.back().second;
+}
+
+const std::vector<std::string> kCrackRegions = {"BC", "TGO", "TC", "BC/TGO", "TGO/TC", "BC/TC"};
+
+}  // namespace
+
+json report_cracks(const ResultsFile& res, const Packing& pk, std::size_t k) {
+  const auto broken = res.read_bond_field(k, "bond_broken");
+  const auto damage = res.read_bond_field(k, "bond_damage");
+  if (broken.size() != pk.bonds() || damage.size() != pk.bonds())
+    throw InputError(res.path().string() + ": frame " + std::to_string(k) + ": bond_broken has " + std::to_string(broken.size()) +
+                     " values, bond_damage " + std::to_string(damage.size()) + ", but the packing has " + std::to_string(pk.bonds()) +
+                     " bonds: not the packing of this run");
+  const auto r_mu = r_mu_of(res);
+  const auto lab = res.layer(k);
+  std::map<std::string, std::size_t> nb, nd, nall;
+  std::map<std::string, double> len;
+  for (std::size_t b = 0; b < pk.bonds(); ++b) {
+    const auto i = std::size_t(pk.bond_i[b]), j = std::size_t(pk.bond_j[b]);
+    if (i >= lab.size() || j >= lab.size())
+      throw InputError(res.path().string() + ": the packing's bond " + std::to_string(b) + " joins particle " + std::to_string(std::max(i, j)) +
+                       ", but the results hold " + std::to_string(lab.size()) + " particles: not the packing of this run");
+    const std::string reg = bond_region(lab[i], lab[j]);
+    ++nall[reg];
+    if (broken[b] >= 0.5) {
+      ++nb[reg];
+      const double mu = r_mu.empty() ? 1.0 : 0.5 * (r_mu.count(lab[i]) ? r_mu.at(lab[i]) : 1.0) + 0.5 * (r_mu.count(lab[j]) ? r_mu.at(lab[j]) : 1.0);
+      len[reg] += 2 * mu * 0.5 * (pk.radius[i] + pk.radius[j]);
+    } else if (damage[b] > 0) {
+      ++nd[reg];
+    }
+  }
+  json regions = json::object();
+  for (const auto& reg : kCrackRegions) {
+    if (!nall.count(reg)) continue;
+    json rj = {{"bonds", nall[reg]}, {"broken", nb[reg]}, {"damaged", nd[reg]}, {"crack_length", len[reg]}};
+    if (reg.find('/') != std::string::npos) {
+      double w = 0;
+      const auto profile = interface_profile(res, k, reg, &w);
+      const double il = profile_length(profile, w);
+      rj["delaminated_fraction"] = double(nb[reg]) / double(nall[reg]);
+      rj["interface_length"] = il;
+      rj["delaminated_length_fraction"] = il > 0 ? json(len[reg] / il) : json(nullptr);
+    }
+    regions[reg] = rj;
+  }
+  std::size_t total = 0;
+  for (const auto& [r, n] : nb) total += n;
+  return {{"frame", k}, {"time", res.frame_info(k).time}, {"broken", total}, {"regions", regions},
+          {"r_mu", r_mu.empty() ? json(nullptr) : json(res.attribute("r_mu"))}};
+}
+
+namespace {
 }  // namespace
 
 std::pair<std::string, int> cycle_point_name(const std::string& name) {
@@ -440,6 +569,76 @@ json report_json(const ResultsFile& res, const ReportOptions& o) {
       cycles.push_back(cj);
     }
   }
+  // Cracks (bond_failure): per cycle point, per cycle (its last point) and the first crack.
+  json cracks = nullptr;
+  const bool has_damage = [&] {
+    const auto f = res.bond_fields(res.frames() - 1);
+    return std::find(f.begin(), f.end(), "bond_broken") != f.end() && std::find(f.begin(), f.end(), "bond_damage") != f.end();
+  }();
+  if (has_damage && !o.packing) {
+    notes.push_back("the results hold bond damage (bond_failure), but no packing was given (--packing): no crack section");
+  } else if (has_damage) {
+    cracks = json::object();
+    json at_points = json::object();
+    for (std::size_t i = 0; i < o.points.size(); ++i) at_points[o.points[i].name] = report_cracks(res, *o.packing, frame_of[i]);
+    cracks["points"] = at_points;
+    for (auto& cj : cycles) cj["cracks"] = report_cracks(res, *o.packing, cj["oxide"]["frame"].get<std::size_t>());
+    // The first frame with a broken bond; its bonds, the first of them (lowest index) located.
+    json first = nullptr;
+    for (std::size_t k = 0; k < res.frames() && first.is_null(); ++k) {
+      const auto f = res.bond_fields(k);
+      if (std::find(f.begin(), f.end(), "bond_broken") == f.end()) continue;
+      const auto br = res.read_bond_field(k, "bond_broken");
+      if (br.size() != o.packing->bonds())
+        throw InputError(res.path().string() + ": frame " + std::to_string(k) + ": bond_broken has " + std::to_string(br.size()) +
+                         " values, but the packing has " + std::to_string(o.packing->bonds()) + " bonds: not the packing of this run");
+      std::size_t n = 0, b0 = 0;
+      for (std::size_t b = br.size(); b-- > 0;)
+        if (br[b] >= 0.5) ++n, b0 = b;
+      if (!n) continue;
+      const auto lab = res.layer(k);
+      const auto i = std::size_t(o.packing->bond_i[b0]), j = std::size_t(o.packing->bond_j[b0]);
+      const double x = 0.5 * (part.x[i] + part.x[j]), y = 0.5 * (part.y[i] + part.y[j]), t = res.frame_info(k).time;
+      const std::string reg = bond_region(lab[i], lab[j]);
+      first = {{"frame", k}, {"time", t}, {"bond", b0}, {"x", x}, {"y", y}, {"region", reg}, {"broken_in_frame", n}};
+      // The cycle: the first whose last point is at or after t.
+      json cyc = nullptr;
+      for (const auto& cj : cycles)
+        if (cj["oxide"]["time"].get<double>() >= t - 1e-6 * std::max(1.0, std::abs(t))) {
+          cyc = cj["cycle"];
+          break;
+        }
+      first["cycle"] = cyc;
+      // Peak or valley of the rough interface (BC/TGO, frame 0) below or at the crack.
+      double w = 0;
+      auto pr = interface_profile(res, 0, "BC/TGO", &w);
+      if (pr.size() < 3) pr = interface_profile(res, 0, "BC/TC", &w);
+      json where = nullptr;
+      if (pr.size() >= 3) {
+        double lo = pr.front().second, hi = lo;
+        for (const auto& q : pr) lo = std::min(lo, q.second), hi = std::max(hi, q.second);
+        if (hi - lo > 2 * r_mean) {
+          const double s = (profile_at(pr, x) - lo) / (hi - lo);
+          where = s >= 2.0 / 3.0 ? "peak" : s <= 1.0 / 3.0 ? "valley" : "flank";
+        }
+      }
+      first["interface_feature"] = where;
+      first["place"] = where.is_null() ? reg
+                                       : reg + (reg.find('/') != std::string::npos ? " at a " : " above a ") + where.get<std::string>() +
+                                             " of the BC/TGO interface";
+    }
+    cracks["first_crack"] = first;
+    if (first.is_null()) notes.push_back("bond_failure: no bond broke in the run");
+    cracks["method"] =
+        "per region (layers BC, TGO, TC inside; interfaces BC/TGO, TGO/TC, BC/TC across, from the frame's labels of a bond's "
+        "two ends): broken = bonds with bond_broken = 1, damaged = 0 < bond_damage < 1; crack_length = sum over the broken "
+        "bonds of the width h = 2 r_mu r_mean of the bond's beam section (the length of crack a broken bond stands for; r_mu "
+        "per layer from the results' r_mu, 1 where absent); delaminated_fraction = broken / all crossing bonds, "
+        "delaminated_length_fraction = crack_length / interface_length (the interface's polyline in columns four mean radii "
+        "wide, the frame's labels); first crack: the first frame with a broken bond, its lowest-index broken bond's midpoint "
+        "(reference positions), interface_feature = peak / valley / flank from the height of the frame-0 BC/TGO interface "
+        "there (upper, lower, middle third of its range; null when the range is under 2 mean radii); per cycle at its last point";
+  }
   json out = {{"format", "tbc-report"}, {"version", 1}, {"title", o.title}, {"source", res.path().string()},
               {"post_version", version()}, {"units", "Pa, m, s, degC"}, {"run", o.run}, {"points", points},
               {"probes", probes}, {"layers", layers}, {"stages", stages}, {"paper", paper}, {"comparison", comparison},
@@ -449,6 +648,7 @@ json report_json(const ResultsFile& res, const ReportOptions& o) {
                          "frame of the cycle point; layers: extremes of the particles' sigma_xx in the frame's labels"}};
   out["solver"] = res.attribute("solver");
   out["cycles"] = cycles;
+  if (!cracks.is_null()) out["cracks"] = cracks;
   out["cycles_method"] =
       "per cycle k: the probes at A_k..D_k (as under probes); oxide at the cycle's last point: mean_thickness = the TGO "
       "discs' area / the packing's area fraction / interface_length (the length of the initial TGO's top, a polyline "
@@ -586,6 +786,41 @@ std::string report_markdown(const json& r) {
          << format_number(ox["mean_thickness"].get<double>() * 1e6, 4) << " | " << format_number(ox["grown"].get<double>() * 1e6, 4) << " | "
          << format_number(ox["exposure_time"].get<double>() / 3600, 5) << " | " << format_number(ox["theory_grown"].get<double>() * 1e6, 4) << " | "
          << format_number(ox["interface_length"].get<double>() * 1e6, 4) << " |\n";
+    }
+  }
+  if (r.contains("cracks") && r["cracks"].is_object()) {
+    const json& c = r["cracks"];
+    md << "\n## Cracks (bond_failure)\n\n";
+    const json& f = c["first_crack"];
+    if (f.is_null()) md << "No bond broke in the run.\n\n";
+    else
+      md << "First crack: frame " << f["frame"] << ", t = " << format_number(f["time"].get<double>()) << " s, cycle "
+         << (f["cycle"].is_null() ? std::string("-") : f["cycle"].dump()) << ", at " << um(f) << " um, " << f["place"].get<std::string>()
+         << " (" << f["broken_in_frame"] << " bonds broken in that frame).\n\n";
+    md << "Crack length: the sum over the broken bonds of their beam section's width h = 2 r_mu r_mean (the crack a bond stands "
+          "for); delaminated: broken / all crossing bonds, and crack length / interface length.\n\n"
+          "| point | region | broken | damaged | bonds | crack length [um] | delaminated (bonds) | delaminated (length) |\n"
+          "|---|---|---|---|---|---|---|---|\n";
+    auto rows = [&](const std::string& label, const json& cj) {
+      for (const auto& [reg, v] : cj["regions"].items()) {
+        md << "| " << label << " | " << reg << " | " << v["broken"] << " | " << v["damaged"] << " | " << v["bonds"] << " | "
+           << format_number(v["crack_length"].get<double>() * 1e6, 4) << " | ";
+        if (v.contains("delaminated_fraction")) {
+          md << format_number(100 * v["delaminated_fraction"].get<double>(), 3) << " % | "
+             << (v["delaminated_length_fraction"].is_number() ? format_number(100 * v["delaminated_length_fraction"].get<double>(), 3) + " %"
+                                                              : std::string("-"))
+             << " |\n";
+        } else {
+          md << "- | - |\n";
+        }
+      }
+    };
+    for (const auto& p : pts)
+      if (c["points"].contains(p)) rows(p, c["points"][p]);
+    if (r.contains("cycles") && r["cycles"].is_array() && !r["cycles"].empty() && r["cycles"][0].contains("cracks")) {
+      md << "\nPer cycle (at its last point):\n\n| cycle | region | broken | damaged | bonds | crack length [um] | delaminated (bonds) | "
+            "delaminated (length) |\n|---|---|---|---|---|---|---|---|\n";
+      for (const auto& cy : r["cycles"]) rows(std::to_string(cy["cycle"].get<int>()), cy["cracks"]);
     }
   }
   double margin = 0;

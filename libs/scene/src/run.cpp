@@ -15,6 +15,7 @@
 #include "tbc/core/atomic_file.hpp"
 #include "tbc/core/output_guard.hpp"
 #include "tbc/core/errors.hpp"
+#include "tbc/core/format.hpp"
 #include "tbc/core/resources.hpp"
 #include "tbc/core/stop_signal.hpp"
 #include "tbc/core/log.hpp"
@@ -413,8 +414,13 @@ nlohmann::json run_scene_with_effects(const Scene& scene, const RunOptions& run,
   const Stopwatch wall_clock;  // for the ETA
   ProgressEta eta(ramp_intervals(history, scene.output_times));
   ResultsSpool spool{true, run.resume != nullptr, k};
+  std::string r_mu;  // per layer, for the crack length a broken bond stands for (post report)
+  for (const auto& [l, m] : micro)
+    r_mu += (r_mu.empty() ? "" : ",") + std::string(l == kBondCoat ? "BC" : l == kOxide ? "TGO" : l == kTopCoat ? "TC" : "layer" + std::to_string(l)) +
+            "=" + format_number(m.r_mu, 17);
   ResultsWriter out(run.results, {lat.x0, lat.y0, lat.radius, lat.layer}, scene.thickness,
-                    {{"version", std::string(version())}, {"solver", scene.solver}, {"kinematics", std::string("linear")}}, spool, resolved);
+                    {{"version", std::string(version())}, {"solver", scene.solver}, {"kinematics", std::string("linear")}, {"r_mu", r_mu}},
+                    spool, resolved);
   TimeLoopOptions opt;
   opt.output_times = scene.output_times;
   opt.tolerance = scene.step_tolerance;

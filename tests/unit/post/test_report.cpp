@@ -223,7 +223,6 @@ TEST(Report, PointOutsideTheRunIsAnError) {
   EXPECT_FALSE(j["notes"].empty());
 }
 
-}  // namespace
 
 // Two cycles (points A1..D2): the per-cycle table holds each cycle's probe values at its A..D and
 // the oxide at its end. On the 4 x 3 grid of 1 um discs (area fraction pi/4, the TGO the middle row,
@@ -290,3 +289,112 @@ TEST(Report, CyclePointNames) {
   EXPECT_EQ(cycle_point_name("B1x").second, 0);
   EXPECT_EQ(cycle_point_name("heat").second, 0);
 }
+
+// Cracks (bond_failure) on a 4 x 3 grid (rows BC 0..3, TGO 4..7, TC 8..11, radius 0.5 um) with
+// two thermal cycles (points A1..D2, frames 1..8): bonds 0..8 join row neighbours, 9..12 cross
+// BC/TGO (i, i + 4), 13..16 cross TGO/TC. Hand-set: from frame 3 (C1) bond 14 (5-9, TGO/TC) is
+// broken and bond 10 (1-5, BC/TGO) half damaged; from frame 4 (D1) bond 7 (9-10, TC) is broken;
+// from frame 6 (B2) bond 13 (4-8, TGO/TC) too. r_mu: BC 0.5, TGO 0.6, TC 0.8, so that the crack
+// length a bond stands for, h = 2 r_mu r_mean, is 0.7 um across TGO/TC and 0.8 um in the TC.
+tbc::Packing crack_packing() {
+  const tbc::ResultsParticles p = grid_particles(4, 3);
+  tbc::Packing pk;
+  pk.x = p.x, pk.y = p.y, pk.radius = p.radius, pk.layer = p.layer;
+  for (int r = 0; r < 3; ++r)
+    for (int i = 0; i < 3; ++i) pk.bond_i.push_back(4 * r + i), pk.bond_j.push_back(4 * r + i + 1);
+  for (int i = 0; i < 8; ++i) pk.bond_i.push_back(i), pk.bond_j.push_back(i + 4);
+  for (std::size_t b = 0; b < pk.bonds(); ++b) pk.bond_interface.push_back(pk.layer[pk.bond_i[b]] != pk.layer[pk.bond_j[b]]);
+  return pk;
+}
+
+std::filesystem::path crack_results(const std::vector<tbc::post::NamedTime>& points) {
+  const auto path = scratch("report_cracks.h5");
+  const tbc::ResultsParticles p = grid_particles(4, 3);
+  tbc::ResultsWriter w(path, p, 1.0, {{"solver", "implicit"}, {"r_mu", "BC=0.5,TGO=0.6,TC=0.8"}});
+  std::vector<double> times = {0};
+  for (const auto& pt : points) times.push_back(pt.time);
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    std::map<std::string, std::vector<double>> f;
+    for (const char* name : {"ux", "uy", "theta", "sxx", "syy", "sxy", "von_mises"}) f[name].assign(p.size(), 0.0);
+    std::vector<double> damage(17, 0.0);
+    if (k >= 3) damage[14] = 1.0, damage[10] = 0.5;
+    if (k >= 4) damage[7] = 1.0;
+    if (k >= 6) damage[13] = 1.0;
+    std::vector<double> broken(17);
+    for (std::size_t b = 0; b < 17; ++b) broken[b] = damage[b] >= 1.0 ? 1.0 : 0.0;
+    w.write_frame({times[k], 0.0, 25.0}, f, {}, {{"bond_damage", damage}, {"bond_broken", broken}});
+  }
+  w.commit();
+  return path;
+}
+
+TEST(Report, CracksPerPointPerCycleAndTheFirstCrack) {
+  tbc::post::ReportOptions o;
+  o.points = tbc::post::reference_cycle_points(2);
+  const tbc::ResultsFile r(crack_results(o.points));
+  const tbc::Packing pk = crack_packing();
+  o.packing = &pk;
+  const json j = tbc::post::report_json(r, o);
+  ASSERT_TRUE(j.contains("cracks")) << j.dump(1);
+  const json& a1 = j["cracks"]["points"]["A1"]["regions"];  // frame 1: nothing yet
+  EXPECT_EQ(a1["TC"]["broken"], 0);
+  EXPECT_EQ(a1["TGO/TC"]["bonds"], 4);
+  EXPECT_EQ(a1["BC/TGO"]["damaged"], 0);
+  EXPECT_EQ(j["cracks"]["points"]["B1"]["regions"]["TGO/TC"]["broken"], 0);
+  const json& b1 = j["cracks"]["points"]["C1"]["regions"];  // frame 3
+  EXPECT_EQ(b1["TGO/TC"]["broken"], 1);
+  EXPECT_EQ(b1["BC/TGO"]["broken"], 0);
+  EXPECT_EQ(b1["BC/TGO"]["damaged"], 1);
+  EXPECT_NEAR(b1["TGO/TC"]["crack_length"].get<double>(), 0.7e-6, 1e-15);
+  // The TGO's top: two columns 2 um wide, flat at y = 2 um: 4 um long.
+  EXPECT_NEAR(b1["TGO/TC"]["interface_length"].get<double>(), 4e-6, 1e-15);
+  EXPECT_DOUBLE_EQ(b1["TGO/TC"]["delaminated_fraction"].get<double>(), 0.25);
+  EXPECT_NEAR(b1["TGO/TC"]["delaminated_length_fraction"].get<double>(), 0.175, 1e-12);
+  EXPECT_FALSE(b1["TC"].contains("delaminated_fraction"));
+  const json& d1 = j["cracks"]["points"]["D1"]["regions"];  // frame 4 on: the TC bond too
+  EXPECT_EQ(d1["TC"]["broken"], 1);
+  EXPECT_NEAR(d1["TC"]["crack_length"].get<double>(), 0.8e-6, 1e-15);
+  EXPECT_EQ(d1["TC"]["bonds"], 3);
+  EXPECT_EQ(d1["BC"]["broken"], 0);
+  EXPECT_EQ(j["cracks"]["points"]["D1"]["broken"], 2);
+  // Per cycle, at its last point (D1: frame 4, D2: frame 8).
+  ASSERT_EQ(j["cycles"].size(), 2u);
+  EXPECT_EQ(j["cycles"][0]["cracks"]["regions"]["TGO/TC"]["broken"], 1);
+  EXPECT_EQ(j["cycles"][1]["cracks"]["regions"]["TGO/TC"]["broken"], 2);
+  EXPECT_NEAR(j["cycles"][1]["cracks"]["regions"]["TGO/TC"]["crack_length"].get<double>(), 1.4e-6, 1e-15);
+  EXPECT_DOUBLE_EQ(j["cycles"][1]["cracks"]["regions"]["TGO/TC"]["delaminated_fraction"].get<double>(), 0.5);
+  // The first crack: frame 3 (t = 36300 s, cycle 1), bond 14's midpoint (1.5, 2.0) um, TGO/TC;
+  // a flat interface: no peak or valley.
+  const json& f = j["cracks"]["first_crack"];
+  EXPECT_EQ(f["frame"], 3);
+  EXPECT_DOUBLE_EQ(f["time"].get<double>(), 36300);
+  EXPECT_EQ(f["cycle"], 1);
+  EXPECT_EQ(f["bond"], 14);
+  EXPECT_NEAR(f["x"].get<double>(), 1.5e-6, 1e-15);
+  EXPECT_NEAR(f["y"].get<double>(), 2.0e-6, 1e-15);
+  EXPECT_EQ(f["region"], "TGO/TC");
+  EXPECT_TRUE(f["interface_feature"].is_null());
+  EXPECT_EQ(f["broken_in_frame"], 1);
+  const std::string md = tbc::post::report_markdown(j);
+  EXPECT_NE(md.find("First crack: frame 3, t = 36300 s, cycle 1, at (1.50, 2.00) um, TGO/TC"), std::string::npos) << md;
+  EXPECT_NE(md.find("| D2 | TGO/TC | 2 | 0 | 4 | 1.4 | 50 % | 35 % |"), std::string::npos) << md;
+  // Without the packing: a note and no crack section; a packing of another run: refused.
+  o.packing = nullptr;
+  const json n = tbc::post::report_json(r, o);
+  EXPECT_FALSE(n.contains("cracks"));
+  EXPECT_NE(n["notes"].dump().find("no packing was given"), std::string::npos);
+  tbc::Packing other = pk;
+  other.bond_i.pop_back(), other.bond_j.pop_back();
+  o.packing = &other;
+  EXPECT_THROW(tbc::post::report_json(r, o), tbc::InputError);
+}
+
+TEST(Report, NoCrackSectionWithoutBondDamage) {
+  const tbc::ResultsFile r(tiny_cycle());
+  const tbc::Packing pk = crack_packing();
+  tbc::post::ReportOptions o;
+  o.packing = &pk;
+  const json j = tbc::post::report_json(r, o);
+  EXPECT_FALSE(j.contains("cracks"));
+}
+}  // namespace

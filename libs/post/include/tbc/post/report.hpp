@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "tbc/core/packing.hpp"
 #include "tbc/io/results_io.hpp"
 #include "tbc/post/plots.hpp"
 
@@ -33,7 +34,20 @@ struct ReportOptions {
   /// and the onset [degC] above which the frames' temperatures count as exposure.
   double growth_constant = 0.3646e-6 / 60.0;
   double oxidation_onset = 1100.0;
+  /// The run's packing (its bonds' ends): with it, a results file that holds bond_broken /
+  /// bond_damage (effect bond_failure) gets the crack section (report_cracks). May be null.
+  const Packing* packing = nullptr;
 };
+
+/// The cracks of a run with bond_failure at frame k (docs/formats.md, "Report", cracks): per
+/// region (the layers BC, TGO, TC and the interfaces BC/TGO, TGO/TC, BC/TC, from the frame's
+/// labels of the bond's two ends) the broken bonds (bond_broken = 1), the damaged ones (0 <
+/// bond_damage < 1), the crack length (sum over the broken bonds of the width h = 2 r_mu r_mean
+/// of the bond's beam section, the length of crack a bond stands for; r_mu per layer from the
+/// results' root attribute r_mu, the mean of the two ends' as the lattice has it) and, for the
+/// interfaces, the delaminated fraction (broken / all crossing bonds, and crack length /
+/// interface length). InputError when the bond fields do not match the packing's bonds.
+nlohmann::json report_cracks(const ResultsFile& results, const Packing& packing, std::size_t k);
 
 /// A cycle point's name split into its letter and cycle: "A" -> ("A", 1), "C12" -> ("C", 12);
 /// cycle 0 when the name is not one of A..D with an optional cycle number >= 1.
