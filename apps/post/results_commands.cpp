@@ -3,7 +3,7 @@
 // Usage:
 //   post vtk    results.h5 [--packing packing.h5] [--frames all|last|K,K,...] [--halo R] [--no-bonds] -o out/run.pvd
 //   post map    results.h5 [--field sxx] [--frame last|first|K|time=T] [--zoom x0,y0,x1,y1 (um)]
-//                          [--range lo,hi (MPa)] [--halo R] -o map.png
+//                          [--range lo,hi (MPa)] [--halo R] [--cracks --packing packing.h5] -o map.png
 //   post plot   results.h5 [--probes P1,P2] [--field sxx] [--cycle reference|none|A=300,...] -o hist.png
 //   post plot   results.h5 --temperature -o temperature.png
 //   post table  results.h5 (--probes-csv | --layers [--frames ...] | --region x0,y0,x1,y1[:LAYER]) -o t.csv|t.json
@@ -117,7 +117,7 @@ struct ResultsCommands::Args {
   std::string results, output, packing, frames = "all", frame = "last", field = "sxx", zoom, range, probes,
       cycle = "reference", times = "reference", region;
   double halo_radius = 0;
-  bool no_bonds = false, temperature = false, layers = false, probes_csv = false;
+  bool no_bonds = false, temperature = false, layers = false, probes_csv = false, cracks = false;
 };
 
 namespace {
@@ -159,6 +159,8 @@ ResultsCommands::ResultsCommands(CLI::App& app) : a_(std::make_unique<Args>()) {
     c->add_option("--zoom", a.zoom, "x0,y0,x1,y1 [um]");
     c->add_option("--range", a.range, "lo,hi colour range in the display unit (MPa for stresses)");
     c->add_option("--halo", a.halo_radius, "colour by the halo-smoothed stress over this radius [m]");
+    c->add_flag("--cracks", a.cracks, "draw the frame's broken bonds (bond_failure) as crack segments over the field; needs --packing");
+    c->add_option("--packing", a.packing, "the run's packing (.h5), for --cracks")->check(CLI::ExistingFile);
   });
   a.plot = results_subcommand(app, a, "plot", "PNG time histories of probe values, or of the temperature", {Shared::kProbes}, "PNG",
                               [&](CLI::App* c) {
@@ -206,7 +208,7 @@ int ResultsCommands::run() const {
   // (several for vtk and report) are published together at the end.
   OutputPlan plan;
   plan.input(a.results, "the results file (RESULTS)");
-  if (a.vtk->parsed()) plan.input(a.packing, "the packing (--packing)");
+  if (a.vtk->parsed() || a.map->parsed()) plan.input(a.packing, "the packing (--packing)");
   if (a.report->parsed()) {
     plan.input(a.fem, "the FEM probes (--fem)");
     plan.input(a.packing, "the packing (--packing)");
@@ -265,6 +267,10 @@ int ResultsCommands::run() const {
     }
     if (!a.range.empty()) o.range = numbers<2>(a.range, "--range", "lo,hi");
     o.halo_radius = a.halo_radius;
+    if (a.cracks && a.packing.empty()) throw InputError("map --cracks: give the run's packing (--packing packing.h5): the bonds' ends are there");
+    std::optional<Packing> pk;
+    if (a.cracks) pk = read_packing(a.packing);
+    o.cracks = pk ? &*pk : nullptr;
     const std::size_t k = res.select_frame(a.frame);
     const double t = res.frame_info(k).time;
     for (const auto& p : post::reference_cycle_points(std::max(1, int(std::ceil(t / 36600.0 - 1e-9)))))
@@ -272,7 +278,9 @@ int ResultsCommands::run() const {
     const auto info = post::write_field_map(a.output, res, k, o);
     std::ostringstream os;
     os << a.field << " at frame " << k << ": " << info.discs << " discs, range " << info.vmin << " .. " << info.vmax << " "
-       << info.unit << " -> " << a.output;
+       << info.unit;
+    if (o.cracks) os << ", " << info.cracks << " broken bonds";
+    os << " -> " << a.output;
     log_info(os.str());
   } else if (a.plot->parsed()) {
     const auto marks = cycle_points(a.cycle, "--cycle");

@@ -47,7 +47,8 @@
 # Outputs in out/<name>/: packing.h5 + packing.vtp + pack.json (pack), scene.toml + run.json (the
 # scene written by make_scene.sh from data/scenes/tbc_cycle.toml.in), results.h5 + simulate.json
 # (simulate), vtk/run.pvd (ParaView, one .vtp per frame), sxx_{A,B,C,D}.png and
-# sxx_{A,B,C,D}_tc.png (maps of sigma_xx, whole cell and top-coat zoom), sxx_probes.png,
+# sxx_{A,B,C,D}_tc.png (maps of sigma_xx, whole cell and top-coat zoom), with bond_failure in the
+# scene also cracks_{A,B,C,D}.png (sigma_xx with the broken bonds drawn over it), sxx_probes.png,
 # sxx_probes_tc.png, temperature.png (histories), post.json (post's time), report.json and
 # report.md (post report; docs/formats.md "Report"), one log per stage. sem also labels.png,
 # labels.json, labels_interfaces.csv, labels_overlay.png.
@@ -150,6 +151,8 @@ $(SEM_DIR)/scene.toml: $(SEM_DIR)/packing.h5 FORCE
 	 for p in $$(tr ',' ' ' < $*/points); do n=$${p%%=*}; t=$${p#*=}; \
 	   $(call run,$(BIN)/post -q map $< --field sxx --frame time=$$t -o $*/sxx_$$n.png,$*/log.post-map) && \
 	   $(call run,$(BIN)/post -q map $< --field sxx --frame time=$$t --zoom $$(cat $*/zoom) -o $*/sxx_$${n}_tc.png,$*/log.post-map) || exit 1; \
+	   if grep -q '^\[effects\.bond_failure\]' $*/scene.toml; then \
+	     $(call run,$(BIN)/post -q map $< --field sxx --frame time=$$t --cracks --packing $*/packing.h5 -o $*/cracks_$$n.png,$*/log.post-map) || exit 1; fi; \
 	 done && \
 	 $(call run,$(BIN)/post plot $< --probes $(ALL_PROBES) --field sxx --cycle $$(cat $*/points) -o $*/sxx_probes.png,$*/log.post-plot) && \
 	 $(call run,$(BIN)/post plot $< --probes $(TC_PROBES) --field sxx --cycle $$(cat $*/points) -o $*/sxx_probes_tc.png,$*/log.post-plot) && \

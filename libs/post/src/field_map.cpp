@@ -92,6 +92,7 @@ MapInfo write_field_map(const std::filesystem::path& png, const ResultsFile& res
   const FrameInfo& fi = res.frame_info(k);
   std::string head = o.field + (o.halo_radius > 0 ? " halo" : "");
   if (!o.title_suffix.empty()) head += " " + o.title_suffix;
+  if (o.cracks) head += " + cracks";
   std::ostringstream when;
   when << "frame " << k << ", t = " << draw::compact(fi.time) << " s";
   if (fi.time >= 7200) when << " (" << draw::compact(std::round(fi.time / 36.0) / 100.0) << " h)";
@@ -153,6 +154,31 @@ MapInfo write_field_map(const std::filesystem::path& png, const ResultsFile& res
         for (const auto& q : line) pts.push_back(to_px(q[0], q[1]));
         cv::polylines(canvas, pts, false, {0, 0, 0}, 2, cv::LINE_AA, kShift);
       }
+    if (o.cracks) {
+      const Packing& pk = *o.cracks;
+      const auto names = res.bond_fields(k);
+      if (std::find(names.begin(), names.end(), "bond_broken") == names.end())
+        throw InputError(res.path().string() + ": frame " + std::to_string(k) +
+                         " has no per-bond field 'bond_broken' (a run without [effects.bond_failure]): no cracks to draw");
+      const auto broken = res.read_bond_field(k, "bond_broken");
+      if (broken.size() != pk.bonds())
+        throw InputError(res.path().string() + ": frame " + std::to_string(k) + ": bond_broken has " + std::to_string(broken.size()) +
+                         " values, but the packing has " + std::to_string(pk.bonds()) + " bonds: not the packing of this run");
+      for (std::size_t b = 0; b < pk.bonds(); ++b) {
+        if (!(broken[b] >= 0.5)) continue;
+        const auto i = std::size_t(pk.bond_i[b]), j = std::size_t(pk.bond_j[b]);
+        if (i >= p.size() || j >= p.size())
+          throw InputError(res.path().string() + ": the packing's bond " + std::to_string(b) + " joins particle " + std::to_string(std::max(i, j)) +
+                           ", but the results hold " + std::to_string(p.size()) + " particles: not the packing of this run");
+        const double mx = 0.5 * (p.x[i] + p.x[j]), my = 0.5 * (p.y[i] + p.y[j]);
+        const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i], d = std::hypot(dx, dy);
+        if (!(d > 0)) continue;
+        const double half = 0.5 * (p.radius[i] + p.radius[j]);  // half the mean diameter
+        const double nx = -dy / d * half, ny = dx / d * half;
+        cv::line(canvas, to_px(mx - nx, my - ny), to_px(mx + nx, my + ny), {0, 0, 0}, 2, cv::LINE_AA, kShift);
+        ++info.cracks;
+      }
+    }
     canvas(area).copyTo(img(area));
   }
   cv::rectangle(img, area, {0, 0, 0}, 1);

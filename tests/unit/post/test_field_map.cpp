@@ -169,6 +169,74 @@ TEST(PostMap, TitleFitsTheNarrowMapOfATallCell) {
   EXPECT_LT(dark_right, img.cols - 12);    // and ends inside the picture
 }
 
+// Cracks over a field map: a 10 x 3 grid (1 um spacing) with its row and column neighbours bonded;
+// the vertical bond 14-24 (TGO/TC) broken: a segment across it at (4.5, 2.0) um, 1 um long (the
+// mean diameter), drawn at 140 px/um, 2 px wide: about 280 more dark pixels in the plot area than
+// the same map without cracks. Frames without bond_broken, and a packing of another run, refused.
+TEST(PostMap, CracksDrawnAsSegmentsAcrossTheBrokenBonds) {
+  const tbc::ResultsParticles p = tbc::post::test::grid_particles(10, 3);
+  tbc::Packing pk;
+  pk.x = p.x, pk.y = p.y, pk.radius = p.radius, pk.layer = p.layer;
+  std::size_t cut = 0;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 10; ++i) {
+      if (i + 1 < 10) pk.bond_i.push_back(10 * j + i), pk.bond_j.push_back(10 * j + i + 1);
+      if (j + 1 < 3) {
+        if (10 * j + i == 14) cut = pk.bonds();
+        pk.bond_i.push_back(10 * j + i), pk.bond_j.push_back(10 * (j + 1) + i);
+      }
+    }
+  const auto h5 = scratch("map_cracks.h5");
+  {
+    tbc::ResultsWriter w(h5, p, 1.0, {{"solver", "implicit"}});
+    std::map<std::string, std::vector<double>> f;
+    for (const char* name : {"ux", "uy", "theta", "sxx", "syy", "sxy", "von_mises"}) f[name].assign(p.size(), 0.0);
+    w.write_frame({0.0, 0.0, 25.0}, f);
+    std::vector<double> broken(pk.bonds(), 0.0);
+    broken[cut] = 1.0;
+    w.write_frame({1.0, 0.0, 25.0}, f, {}, {{"bond_broken", broken}, {"bond_damage", broken}});
+    w.commit();
+  }
+  const tbc::ResultsFile r(h5);
+  MapOptions o;
+  o.range = std::array<double, 2>{-1.0, 1.0};
+  o.interfaces = false;
+  const auto plain = scratch("map_plain.png"), cracked = scratch("map_cracked.png");
+  const MapInfo a = write_field_map(plain, r, 1, o);
+  o.cracks = &pk;
+  const MapInfo b = write_field_map(cracked, r, 1, o);
+  EXPECT_EQ(a.cracks, 0u);
+  EXPECT_EQ(b.cracks, 1u);
+  const cv::Mat ia = cv::imread(plain.string()), ib = cv::imread(cracked.string());
+  ASSERT_EQ(ia.size(), ib.size());
+  auto dark = [](const cv::Mat& m) {
+    std::size_t n = 0;
+    for (int y = 70; y < 60 + 420; ++y)
+      for (int x = 85; x < 80 + 1400 - 5; ++x) {
+        const auto c = m.at<cv::Vec3b>(y, x);
+        n += c[0] < 80 && c[1] < 80 && c[2] < 80;
+      }
+    return n;
+  };
+  const double extra = double(dark(ib)) - double(dark(ia));
+  EXPECT_GT(extra, 200) << extra;
+  EXPECT_LT(extra, 450) << extra;
+  // The segment lies at y = 2.0 um, from x = 4.0 to 5.0 um: dark at its middle, light 0.3 um above.
+  const int top = ib.rows - (420 + 70) > 60 ? ib.rows - 70 - 420 : 60;
+  const int cx = 80 + int(4.5 * 140), cy = top + int((3.0 - 2.0) * 140);
+  const auto mid = ib.at<cv::Vec3b>(cy, cx), above = ib.at<cv::Vec3b>(cy - 42, cx);
+  EXPECT_LT(int(mid[0]) + mid[1] + mid[2], 300);
+  EXPECT_GT(int(above[0]) + above[1] + above[2], 600);
+  // Frame 0 has no bond_broken; a packing with one bond fewer is another run's.
+  EXPECT_NE(message_of([&] { write_field_map(scratch("map_c0.png"), r, 0, o); }).find("no per-bond field 'bond_broken'"),
+            std::string::npos);
+  tbc::Packing other = pk;
+  other.bond_i.pop_back(), other.bond_j.pop_back();
+  o.cracks = &other;
+  EXPECT_NE(message_of([&] { write_field_map(scratch("map_c1.png"), r, 1, o); }).find("not the packing of this run"),
+            std::string::npos);
+}
+
 }  // namespace
 
 // A field of NaN (all, or some of the discs shown) is refused naming the field and the frame; it
