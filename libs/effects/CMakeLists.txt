@@ -35,7 +35,7 @@ target_link_libraries(tbc_effects PUBLIC tbc_solver tbc_lattice tbc_materials tb
                       PRIVATE PkgConfig::TOMLPP Eigen3::Eigen)
 
 # Validation cases (creep and thermal against theory), shared by the tests and the program below.
-add_library(tbc_effects_validation validation/creep_cases.cpp)
+add_library(tbc_effects_validation validation/creep_cases.cpp validation/fracture_cases.cpp)
 target_link_libraries(tbc_effects_validation PUBLIC tbc_effects tbc_packing PRIVATE Eigen3::Eigen)
 target_compile_definitions(tbc_effects_validation PRIVATE TBC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

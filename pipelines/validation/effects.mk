@@ -6,6 +6,10 @@
 #        paper_model_other_stress_volume, halo_cells_1000/4000: the other configurations' errors; ~50 s)
 #   make -C pipelines/validation thermal  -> out/thermal.json (free_expansion_rel_error,
 #        clamped_stress_rel_error, bimetal_rel_error)
+#   make -C pipelines/validation fracture -> out/fracture.json (dcb_mode_I: a double-cantilever beam
+#        along a cohesive interface, bond_failure, mode I, 2000 discs of a random packing: peak load
+#        against the corrected beam theory, tolerance 10 %, pass; the initial compliance against the
+#        theory's; G from the secant compliance while the crack grows; the load-opening curve; ~2 min)
 # Until `simulate` runs these scenes, they are run by build/bin/effects_validation (source:
 # libs/effects/validation/), built on demand in BUILD: the folder above $(BIN) when the Makefile
 # sets BIN (its default $(ROOT)/build/bin), else ../../build.
@@ -16,9 +20,10 @@ BUILD ?= ../../build
 endif
 EFFECTS_VALIDATION := $(BUILD)/bin/effects_validation
 
-.PHONY: creep thermal effects-validation-bin
+.PHONY: creep thermal fracture effects-validation-bin
 creep: out/creep.json
 thermal: out/thermal.json
+fracture: out/fracture.json
 
 effects-validation-bin:
 	cmake --build $(BUILD) --target effects_validation
@@ -30,3 +35,8 @@ out/creep.json: effects-validation-bin
 out/thermal.json: effects-validation-bin
 	@mkdir -p out
 	$(EFFECTS_VALIDATION) thermal $@.tmp > out/log.thermal 2>&1 && mv $@.tmp $@
+
+out/fracture.json: effects-validation-bin
+	@mkdir -p out
+	$(EFFECTS_VALIDATION) fracture $@.tmp > out/log.fracture 2>&1 && mv $@.tmp $@
+	@grep 'DCB mode I' out/log.fracture

@@ -6,6 +6,7 @@
 //                                         # halo_cells_1000/4000: the errors of the other configurations
 //   effects_validation study CASE [preset=default|halo_cells|calibrated|default_model] [key=value ...]
 //   effects_validation thermal OUT.json   # free_expansion_rel_error, clamped_stress_rel_error, bimetal_rel_error
+//   effects_validation fracture OUT.json  # dcb_mode_I: the peak load of a cohesive DCB against beam theory
 // Called by pipelines/validation/effects.mk until `simulate` runs the same scenes.
 #include <cstdio>
 #include <fstream>
@@ -16,6 +17,7 @@
 #include "tbc/core/errors.hpp"
 #include "tbc/core/log.hpp"
 #include "validation/creep_cases.hpp"
+#include "validation/fracture_cases.hpp"
 
 namespace {
 using nlohmann::json;
@@ -208,9 +210,55 @@ json error_summary(const json& cases) {
   return summary;
 }
 
+/// The DCB of fracture_cases.hpp as JSON: the peak load against the corrected beam theory
+/// (tolerance 10 %) and, along the curve, the energy release rate from the secant compliance
+/// where the crack grows (its mean, min and max over G_Ic).
+json dcb_json(const tbc::validation::DcbOptions& o) {
+  const auto r = tbc::validation::dcb_mode_I(o);
+  double g_sum = 0, g_min = 1e300, g_max = 0;
+  std::size_t g_n = 0;
+  for (std::size_t k = 1; k < r.crack_length.size(); ++k)
+    if (r.crack_length[k - 1] > 0 && r.crack_length[k] > r.crack_length[k - 1] * (1 + 1e-3) && r.load[k] > 0) {
+      const double g = r.release_rate[k] / o.G_Ic;
+      g_sum += g, g_min = std::min(g_min, g), g_max = std::max(g_max, g), ++g_n;
+    }
+  json d = {{"packing", o.regular ? "regular triangular (rows of equal discs, the interface between two rows)" : "random (rectangle_packing)"},
+            {"theory", "corrected beam theory (Williams 1989): P_c = b sqrt(E G_Ic H^3 / 12) / (a0 + chi H), chi = "
+                       "sqrt(E / (11 mu) (3 - 2 (Gamma / (1 + Gamma))^2)), Gamma = 1.18 E / mu, E and nu of the arms from a "
+                       "tensile test of the packing"},
+            {"tolerance", 0.10}, {"criterion", "|P_peak / P_theory - 1| <= tolerance"},
+            {"particles", r.particles}, {"length", o.length}, {"arm_height", o.arm}, {"pre_crack", o.crack}, {"width", 1.0},
+            {"E_mu", o.E_mu}, {"r_mu", o.r_mu}, {"strength", o.strength}, {"G_Ic", o.G_Ic}, {"G_IIc", o.G_IIc},
+            {"E", r.E}, {"nu", r.nu}, {"chi", r.chi}, {"P_theory", r.P_theory}, {"P_peak", r.P_peak},
+            {"opening_at_peak", r.opening_at_peak}, {"rel_error", r.rel_error}, {"pass", std::abs(r.rel_error) <= 0.10},
+            {"crossing_width_per_length", r.section_per_length},
+            {"P_theory_effective", r.P_theory_effective}, {"rel_error_effective", r.rel_error_effective},
+            {"effective_note", "G_eff = G_Ic x (sum of the crossing bonds' widths h over the ligament) / its length: the "
+                               "toughness the discrete interface has when each bond dissipates G_Ic h b"},
+            {"initial_compliance", r.initial_compliance}, {"theory_compliance", r.theory_compliance},
+            {"compliance_rel_error", r.initial_compliance / r.theory_compliance - 1},
+            {"propagation_frames", g_n},
+            {"propagation_G_over_G_Ic_mean", g_n ? json(g_sum / double(g_n)) : json(nullptr)},
+            {"propagation_G_over_G_Ic_min", g_n ? json(g_min) : json(nullptr)},
+            {"propagation_G_over_G_Ic_max", g_n ? json(g_max) : json(nullptr)},
+            {"propagation_note", "G = 12 P^2 a_eff^2 / (E b^2 H^3) with a_eff = (C E b H^3 / 8)^(1/3) from the secant "
+                                 "compliance C = opening / P, over the frames where a_eff grows"},
+            {"interface_bonds", r.interface_bonds}, {"broken", r.broken}, {"increments", r.increments},
+            {"opening", r.opening}, {"load", r.load}, {"crack_length_effective", r.crack_length}};
+  char line[400];
+  std::snprintf(line, sizeof line,
+                "DCB mode I (%s, %zu discs): P_peak %.4g N, theory %.4g N (%+.2f %%); with G_eff %+.2f %%; compliance %+.2f %%; "
+                "G/G_Ic while the crack grows %.3g (%.3g .. %.3g, %zu frames); %zu of %zu interface bonds broken",
+                o.regular ? "regular" : "random", r.particles, r.P_peak, r.P_theory, 100 * r.rel_error, 100 * r.rel_error_effective,
+                100 * (r.initial_compliance / r.theory_compliance - 1), g_n ? g_sum / double(g_n) : 0.0, g_n ? g_min : 0.0, g_max, g_n,
+                r.broken, r.interface_bonds);
+  tbc::log_info(line);
+  return d;
+}
+
 int body(int argc, char** argv) {
   if (argc >= 2 && std::string(argv[1]) == "study") return study(argc, argv);
-  if (argc != 3) throw tbc::InputError("usage: effects_validation creep|thermal OUT.json");
+  if (argc != 3) throw tbc::InputError("usage: effects_validation creep|thermal|fracture OUT.json");
   const std::string what = argv[1];
   json out;
   if (what == "creep") {
@@ -248,8 +296,10 @@ int body(int argc, char** argv) {
     out["clamped_stress_rel_error"] = r.clamped_stress_rel_error;
     out["clamped_case"] = "uniaxial: x clamped (left/right symmetry), y free, plane stress: sigma_xx = -E alpha dT";
     out["bimetal_rel_error"] = r.bimetal_rel_error;
+  } else if (what == "fracture") {
+    out["dcb_mode_I"] = dcb_json(tbc::validation::DcbOptions{});  // 2000 discs, random packing
   } else {
-    throw tbc::InputError("effects_validation: unknown case set '" + what + "'; known: creep, thermal");
+    throw tbc::InputError("effects_validation: unknown case set '" + what + "'; known: creep, thermal, fracture");
   }
   std::ofstream f(argv[2]);
   if (!f) throw tbc::IoError(std::string("cannot write ") + argv[2]);
