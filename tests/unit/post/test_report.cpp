@@ -397,4 +397,47 @@ TEST(Report, NoCrackSectionWithoutBondDamage) {
   const json j = tbc::post::report_json(r, o);
   EXPECT_FALSE(j.contains("cracks"));
 }
+// The place of the first crack on a rough interface: an 8 x 8 grid whose BC reaches y = 4 um in
+// the left half and 2 um in the right (TGO two rows above it, TC above that): the BC/TGO interface
+// has its peak on the left and its valley on the right. One TC bond broken above x = 1.5 um (a
+// peak) or 6.5 um (a valley).
+TEST(Report, FirstCrackAboveAPeakOrAValleyOfTheInterface) {
+  for (const double x_crack : {1.5e-6, 6.5e-6}) {
+    tbc::ResultsParticles p = grid_particles(8, 8);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const int row = int(i / 8), bc_rows = p.x[i] < 4e-6 ? 4 : 2;
+      p.layer[i] = std::uint8_t(row < bc_rows ? 1 : row < bc_rows + 2 ? 2 : 3);
+    }
+    tbc::Packing pk;
+    pk.x = p.x, pk.y = p.y, pk.radius = p.radius, pk.layer = p.layer;
+    for (int i = 0; i < 56; ++i) pk.bond_i.push_back(i), pk.bond_j.push_back(i + 8), pk.bond_interface.push_back(0);
+    const int col = int(x_crack / 1e-6);
+    const std::size_t cut = std::size_t(6 * 8 + col);  // rows 6-7 of that column, both TC
+    const auto path = scratch("report_place.h5");
+    {
+      tbc::ResultsWriter w(path, p, 1.0, {{"solver", "implicit"}});
+      for (int k = 0; k < 2; ++k) {
+        std::map<std::string, std::vector<double>> f;
+        for (const char* name : {"ux", "uy", "theta", "sxx", "syy", "sxy", "von_mises"}) f[name].assign(p.size(), 0.0);
+        std::vector<double> d(pk.bonds(), 0.0);
+        if (k == 1) d[cut] = 1.0;
+        w.write_frame({double(k), 0.0, 25.0}, f, {}, {{"bond_damage", d}, {"bond_broken", d}});
+      }
+      w.commit();
+    }
+    const tbc::ResultsFile r(path);
+    tbc::post::ReportOptions o;
+    o.points = {{"A", 1.0}};
+    o.packing = &pk;
+    const json f = tbc::post::report_json(r, o)["cracks"]["first_crack"];
+    EXPECT_EQ(f["frame"], 1);
+    EXPECT_EQ(f["region"], "TC");
+    EXPECT_NEAR(f["x"].get<double>(), x_crack, 1e-15);
+    const std::string feature = x_crack < 4e-6 ? "peak" : "valley";
+    EXPECT_EQ(f["interface_feature"], feature);
+    EXPECT_EQ(f["place"], "TC above a " + feature + " of the BC/TGO interface");
+    EXPECT_EQ(f["cycle"], 1);  // at the time of A, the point of cycle 1
+  }
+}
+
 }  // namespace
