@@ -3,14 +3,15 @@
 // Usage:
 //   post vtk    results.h5 [--packing packing.h5] [--frames all|last|K,K,...] [--halo R] [--no-bonds] -o out/run.pvd
 //   post map    results.h5 [--field sxx] [--frame last|first|K|time=T] [--zoom x0,y0,x1,y1 (um)]
-//                          [--range lo,hi (MPa)] [--halo R] -o map.png
+//                          [--range lo,hi (MPa)] [--halo R] [--cracks --packing packing.h5] -o map.png
 //   post plot   results.h5 [--probes P1,P2] [--field sxx] [--cycle reference|none|A=300,...] -o hist.png
 //   post plot   results.h5 --temperature -o temperature.png
 //   post table  results.h5 (--probes-csv | --layers [--frames ...] | --region x0,y0,x1,y1[:LAYER]) -o t.csv|t.json
 //   post values results.h5 [--times reference|A=300,B=18300,...] -o values.json
 //   post halo   results.h5 --radius R [--frame last] -o halo.json
 //   post report results.h5 [--stage NAME=summary.json ...] [--fem fem_probes.json] [--run run.json]
-//                          [--times reference|A=300,...] [--probes P1,...] [--title T] -o report.json [--markdown report.md]
+//                          [--times reference|A=300,...] [--probes P1,...] [--title T] [--packing packing.h5]
+//                          -o report.json [--markdown report.md]
 // Lengths in metres except --zoom (um); times in seconds; --range in the map's display unit.
 //
 // Sample runs:
@@ -116,7 +117,7 @@ struct ResultsCommands::Args {
   std::string results, output, packing, frames = "all", frame = "last", field = "sxx", zoom, range, probes,
       cycle = "reference", times = "reference", region;
   double halo_radius = 0;
-  bool no_bonds = false, temperature = false, layers = false, probes_csv = false;
+  bool no_bonds = false, temperature = false, layers = false, probes_csv = false, cracks = false;
 };
 
 namespace {
@@ -158,6 +159,8 @@ ResultsCommands::ResultsCommands(CLI::App& app) : a_(std::make_unique<Args>()) {
     c->add_option("--zoom", a.zoom, "x0,y0,x1,y1 [um]");
     c->add_option("--range", a.range, "lo,hi colour range in the display unit (MPa for stresses)");
     c->add_option("--halo", a.halo_radius, "colour by the halo-smoothed stress over this radius [m]");
+    c->add_flag("--cracks", a.cracks, "draw the frame's broken bonds (bond_failure) as crack segments over the field; needs --packing");
+    c->add_option("--packing", a.packing, "the run's packing (.h5), for --cracks")->check(CLI::ExistingFile);
   });
   a.plot = results_subcommand(app, a, "plot", "PNG time histories of probe values, or of the temperature", {Shared::kProbes}, "PNG",
                               [&](CLI::App* c) {
@@ -179,6 +182,8 @@ ResultsCommands::ResultsCommands(CLI::App& app) : a_(std::make_unique<Args>()) {
                                 {Shared::kTimes, Shared::kProbes}, "report JSON", [&](CLI::App* c) {
     c->add_option("--stage", a.stages, "NAME=summary.json (a 'seconds' key), repeatable, in stage order");
     c->add_option("--fem", a.fem, "FEM probe JSON of post fem-probes, put beside ours")->check(CLI::ExistingFile);
+    c->add_option("--packing", a.packing, "the run's packing (.h5): with bond damage in the results (bond_failure), the crack section")
+        ->check(CLI::ExistingFile);
     c->add_option("--run", a.run_file, "JSON object describing the run (name, effects, ...), copied into the report")->check(CLI::ExistingFile);
     c->add_option("--title", a.title, "title of report.md")->capture_default_str();
     c->add_option("--edge-margin", a.edge_margin, "interior layer extremes: farther than this from the left, right, bottom edges [m]; default 6 mean radii");
@@ -203,9 +208,10 @@ int ResultsCommands::run() const {
   // (several for vtk and report) are published together at the end.
   OutputPlan plan;
   plan.input(a.results, "the results file (RESULTS)");
-  if (a.vtk->parsed()) plan.input(a.packing, "the packing (--packing)");
+  if (a.vtk->parsed() || a.map->parsed()) plan.input(a.packing, "the packing (--packing)");
   if (a.report->parsed()) {
     plan.input(a.fem, "the FEM probes (--fem)");
+    plan.input(a.packing, "the packing (--packing)");
     plan.input(a.run_file, "the run description (--run)");
     for (const auto& st : a.stages)
       if (const auto eq = st.find('='); eq != std::string::npos) plan.input(st.substr(eq + 1), "the stage summary (--stage " + st + ")");
@@ -261,6 +267,10 @@ int ResultsCommands::run() const {
     }
     if (!a.range.empty()) o.range = numbers<2>(a.range, "--range", "lo,hi");
     o.halo_radius = a.halo_radius;
+    if (a.cracks && a.packing.empty()) throw InputError("map --cracks: give the run's packing (--packing packing.h5): the bonds' ends are there");
+    std::optional<Packing> pk;
+    if (a.cracks) pk = read_packing(a.packing);
+    o.cracks = pk ? &*pk : nullptr;
     const std::size_t k = res.select_frame(a.frame);
     const double t = res.frame_info(k).time;
     for (const auto& p : post::reference_cycle_points(std::max(1, int(std::ceil(t / 36600.0 - 1e-9)))))
@@ -268,7 +278,9 @@ int ResultsCommands::run() const {
     const auto info = post::write_field_map(a.output, res, k, o);
     std::ostringstream os;
     os << a.field << " at frame " << k << ": " << info.discs << " discs, range " << info.vmin << " .. " << info.vmax << " "
-       << info.unit << " -> " << a.output;
+       << info.unit;
+    if (o.cracks) os << ", " << info.cracks << " broken bonds";
+    os << " -> " << a.output;
     log_info(os.str());
   } else if (a.plot->parsed()) {
     const auto marks = cycle_points(a.cycle, "--cycle");
@@ -311,6 +323,9 @@ int ResultsCommands::run() const {
       o.stages.emplace_back(st.substr(0, eq), st.substr(eq + 1));
     }
     if (!a.fem.empty()) o.fem_probes = a.fem;
+    std::optional<Packing> pk;
+    if (!a.packing.empty()) pk = read_packing(a.packing);
+    o.packing = pk ? &*pk : nullptr;
     if (!a.run_file.empty()) {
       std::ifstream in(a.run_file, std::ios::binary);
       std::ostringstream text;

@@ -54,12 +54,14 @@
 # Outputs in out/<name>/: packing.h5 + packing.vtp + pack.json (pack), scene.toml + run.json (the
 # scene written by make_scene.sh from data/scenes/tbc_cycle.toml.in), results.h5 + simulate.json
 # (simulate), vtk/run.pvd (ParaView, one .vtp per frame), sxx_{A,B,C,D}.png and
-# sxx_{A,B,C,D}_tc.png (maps of sigma_xx, whole cell and top-coat zoom), sxx_probes.png,
+# sxx_{A,B,C,D}_tc.png (maps of sigma_xx, whole cell and top-coat zoom), with bond_failure in
+# EFFECTS also cracks_{A,B,C,D}.png (sigma_xx with the broken bonds drawn over it), sxx_probes.png,
 # sxx_probes_tc.png, temperature.png (histories), post.json (post's time: the sum of post-seconds/*),
 # report.json and report.md (post report; docs/formats.md "Report"), scene.env, points, zoom, one log
 # per stage and per post product. sem also labels.png,
 # labels.json, labels_interfaces.csv, labels_overlay.png.
 BIN        ?= ../../build/bin
+COMMA      := ,
 PARTICLES  ?= 45000
 SEED       ?= 1
 EDGES      ?= cut
@@ -194,7 +196,9 @@ $(foreach d,$(RUN_DIRS),$(eval $(call scene,$(d))))
 # make_scene.sh names them), so make knows the maps without reading <run>/points; each map reads
 # its point's time from <run>/points when it runs (and fails, naming the point, if it is not there).
 POINTS := $(if $(filter 1,$(CYCLES)),A B C D,$(foreach k,$(shell seq $(CYCLES)),A$(k) B$(k) C$(k) D$(k)))
-MAPS   := $(foreach n,$(POINTS),sxx_$(n).png sxx_$(n)_tc.png)
+# With bond_failure among the effects, a crack map per point too (sigma_xx with the broken bonds).
+CRACK_MAPS := $(if $(filter bond_failure,$(subst $(COMMA), ,$(EFFECTS))),$(foreach n,$(POINTS),cracks_$(n).png))
+MAPS   := $(foreach n,$(POINTS),sxx_$(n).png sxx_$(n)_tc.png) $(CRACK_MAPS)
 # $(call post_step,RUN,PRODUCT,COMMAND)
 post_step = mkdir -p $(1)/post-seconds && t0=$(now) && { $(call run,$(3),$(1)/log.post-$(2)); } && \
             awk -v a=$$t0 -v b=$(now) 'BEGIN { printf "%.3f\n", b - a }' > $(1)/post-seconds/$(2)
@@ -209,6 +213,8 @@ define map_rules
 	@$$(call post_step,$$*,map-$(1),$$(BIN)/post -q map $$< --field sxx --frame time=$$(call point_time,$$*,$(1)) -o $$@)
 %/sxx_$(1)_tc.png: %/results.h5 %/points %/zoom $$(BIN)/post
 	@$$(call post_step,$$*,map-$(1)_tc,$$(BIN)/post -q map $$< --field sxx --frame time=$$(call point_time,$$*,$(1)) --zoom $$$$(cat $$*/zoom) -o $$@)
+%/cracks_$(1).png: %/results.h5 %/points %/packing.h5 $$(BIN)/post
+	@$$(call post_step,$$*,cracks-$(1),$$(BIN)/post -q map $$< --field sxx --frame time=$$(call point_time,$$*,$(1)) --cracks --packing $$*/packing.h5 -o $$@)
 endef
 $(foreach n,$(POINTS),$(eval $(call map_rules,$(n))))
 %/sxx_probes.png: %/results.h5 %/points $(BIN)/post
@@ -233,7 +239,7 @@ $(foreach d,$(RUN_DIRS),$(eval $(call products,$(d))))
 
 REPORT = $(BIN)/post report $(1)/results.h5 $(if $(filter $(SEM_DIR),$(1)),--stage sem2mesh=$(1)/labels.json,) \
          --stage pack=$(1)/pack.json --stage simulate=$(1)/simulate.json --stage post=$(1)/post.json \
-         --run $(1)/run.json --times $$(cat $(1)/points) --title "TBC thermal cycle: $(notdir $(1))" $(2) -o $(1)/report.json
+         --packing $(1)/packing.h5 --run $(1)/run.json --times $$(cat $(1)/points) --title "TBC thermal cycle: $(notdir $(1))" $(2) -o $(1)/report.json
 %/report.json %/report.md: %/post.json
 	@$(call run,$(call REPORT,$*),$*/log.post-report)
 	@echo "report: $*/report.md"

@@ -6,6 +6,10 @@
 #        paper_model_other_stress_volume, halo_cells_1000/4000: the other configurations' errors; ~50 s)
 #   make -C pipelines/validation thermal  -> out/thermal.json (free_expansion_rel_error,
 #        clamped_stress_rel_error, bimetal_rel_error)
+#   make -C pipelines/validation fracture -> out/fracture.json (dcb_mode_I: a double-cantilever beam
+#        along a cohesive interface, bond_failure, mode I, 2000 discs of a random packing: peak load
+#        against the corrected beam theory, tolerance 10 %, pass; the initial compliance against the
+#        theory's; G from the secant compliance while the crack grows; the load-opening curve; ~2 min)
 # Until `simulate` runs these scenes, they are run by build/bin/effects_validation (source:
 # libs/effects/validation/), built on demand in BUILD: the folder above $(BIN) when the Makefile
 # sets BIN (its default $(ROOT)/build/bin), else ../../build. The results depend on the binary's
@@ -18,9 +22,10 @@ BUILD ?= ../../build
 endif
 EFFECTS_VALIDATION := $(BUILD)/bin/effects_validation
 
-.PHONY: creep thermal
+.PHONY: creep thermal fracture
 creep: out/creep.json
 thermal: out/thermal.json
+fracture: out/fracture.json
 
 # Built when it is missing.
 $(EFFECTS_VALIDATION):
@@ -33,3 +38,8 @@ out/creep.json: $(EFFECTS_VALIDATION)
 out/thermal.json: $(EFFECTS_VALIDATION)
 	@mkdir -p out
 	$(EFFECTS_VALIDATION) thermal $@.tmp > out/log.thermal 2>&1 && mv $@.tmp $@
+
+out/fracture.json: $(EFFECTS_VALIDATION)
+	@mkdir -p out
+	$(EFFECTS_VALIDATION) fracture $@.tmp > out/log.fracture 2>&1 && mv $@.tmp $@
+	@grep 'DCB mode I' out/log.fracture
