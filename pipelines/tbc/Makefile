@@ -197,8 +197,8 @@ $(foreach d,$(RUN_DIRS),$(eval $(call scene,$(d))))
 # its point's time from <run>/points when it runs (and fails, naming the point, if it is not there).
 POINTS := $(if $(filter 1,$(CYCLES)),A B C D,$(foreach k,$(shell seq $(CYCLES)),A$(k) B$(k) C$(k) D$(k)))
 # With bond_failure among the effects, a crack map per point too (sigma_xx with the broken bonds).
-CRACK_MAPS := $(if $(filter bond_failure,$(subst $(COMMA), ,$(EFFECTS))),$(foreach n,$(POINTS),cracks_$(n).png))
-MAPS   := $(foreach n,$(POINTS),sxx_$(n).png sxx_$(n)_tc.png) $(CRACK_MAPS)
+crack_maps = $(if $(filter bond_failure,$(subst $(COMMA), ,$(call run_effects,$(1)))),$(foreach n,$(POINTS),cracks_$(n).png))
+MAPS   := $(foreach n,$(POINTS),sxx_$(n).png sxx_$(n)_tc.png)
 # $(call post_step,RUN,PRODUCT,COMMAND)
 post_step = mkdir -p $(1)/post-seconds && t0=$(now) && { $(call run,$(3),$(1)/log.post-$(2)); } && \
             awk -v a=$$t0 -v b=$(now) 'BEGIN { printf "%.3f\n", b - a }' > $(1)/post-seconds/$(2)
@@ -224,14 +224,15 @@ $(foreach n,$(POINTS),$(eval $(call map_rules,$(n))))
 # A run without effects (EFFECTS=) has no temperature, and no temperature.png.
 %/temperature.png: %/results.h5 %/points $(BIN)/post
 	@$(call post_step,$*,temperature,$(BIN)/post -q plot $< --temperature --cycle $$(cat $*/points) -o $@)
-%/post.json: %/vtk/run.pvd %/sxx_probes.png %/sxx_probes_tc.png $(foreach m,$(MAPS),%/$(m)) $$(if $$(call run_effects,$$*),$$*/temperature.png)
+%/post.json: %/vtk/run.pvd %/sxx_probes.png %/sxx_probes_tc.png $(foreach m,$(MAPS),%/$(m)) $$(if $$(call run_effects,$$*),$$*/temperature.png) \
+             $$(foreach m,$$(call crack_maps,$$*),$$*/$$(m))
 	@cat $*/post-seconds/* | awk '{ s += $$1 } END { printf "{\"seconds\": %.3f}\n", s }' > $@
 
 # Every product of every run named explicitly (no recipe here: the pattern rules above and below give
 # it), so none is an intermediate file: one that is missing is made again, and none is deleted.
 define products
 $(1)/results.h5 $(1)/simulate.json: $(1)/scene.toml
-$(1)/vtk/run.pvd $(1)/sxx_probes.png $(1)/sxx_probes_tc.png $(1)/temperature.png $(foreach m,$(MAPS),$(1)/$(m)): $(1)/results.h5
+$(1)/vtk/run.pvd $(1)/sxx_probes.png $(1)/sxx_probes_tc.png $(1)/temperature.png $(foreach m,$(MAPS) $(call crack_maps,$(1)),$(1)/$(m)): $(1)/results.h5
 $(1)/post.json: $(1)/vtk/run.pvd
 $(1)/report.json $(1)/report.md: $(1)/post.json
 endef
