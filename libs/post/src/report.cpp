@@ -238,30 +238,9 @@ std::pair<std::string, int> cycle_point_name(const std::string& name) {
 }
 
 double oxide_top_length(const ResultsFile& res, std::size_t k) {
-  const auto& p = res.particles();
-  const auto lab = res.layer(k);
-  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, r_mean = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    x0 = std::min(x0, p.x[i] - p.radius[i]), x1 = std::max(x1, p.x[i] + p.radius[i]), r_mean += p.radius[i] / double(p.size());
-  if (!(x1 > x0) || !(r_mean > 0)) return 0;
-  const std::size_t bins = std::max<std::size_t>(1, std::size_t((x1 - x0) / (4 * r_mean)));
-  const double w = (x1 - x0) / double(bins);
-  std::vector<double> top(bins, -std::numeric_limits<double>::infinity());
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (lab[i] == kOxide) {
-      const std::size_t b = std::min(bins - 1, std::size_t((p.x[i] - x0) / w));
-      top[b] = std::max(top[b], p.y[i] + p.radius[i]);
-    }
-  double length = 0, px = 0, py = 0;
-  bool have = false;
-  for (std::size_t b = 0; b < bins; ++b) {
-    if (!std::isfinite(top[b])) continue;
-    const double x = x0 + (double(b) + 0.5) * w;
-    if (have) length += std::hypot(x - px, top[b] - py);
-    else length += 0.5 * w;  // the half bins at the two ends
-    px = x, py = top[b], have = true;
-  }
-  return have ? length + 0.5 * w : 0.0;
+  double w = 0;
+  const auto top = layer_profile(res, k, kOxide, true, &w);
+  return profile_length(top, w);
 }
 
 double oxide_mean_thickness(const ResultsFile& res, std::size_t k, double length) {
