@@ -61,7 +61,6 @@
 # per stage and per post product. sem also labels.png,
 # labels.json, labels_interfaces.csv, labels_overlay.png.
 BIN        ?= ../../build/bin
-COMMA      := ,
 PARTICLES  ?= 45000
 SEED       ?= 1
 EDGES      ?= cut
@@ -197,7 +196,7 @@ $(foreach d,$(RUN_DIRS),$(eval $(call scene,$(d))))
 # its point's time from <run>/points when it runs (and fails, naming the point, if it is not there).
 POINTS := $(if $(filter 1,$(CYCLES)),A B C D,$(foreach k,$(shell seq $(CYCLES)),A$(k) B$(k) C$(k) D$(k)))
 # With bond_failure among the effects, a crack map per point too (sigma_xx with the broken bonds).
-crack_maps = $(if $(filter bond_failure,$(subst $(COMMA), ,$(call run_effects,$(1)))),$(foreach n,$(POINTS),cracks_$(n).png))
+crack_maps = $(if $(filter bond_failure,$(subst $(comma), ,$(call run_effects,$(1)))),$(foreach n,$(POINTS),cracks_$(n).png))
 MAPS   := $(foreach n,$(POINTS),sxx_$(n).png sxx_$(n)_tc.png)
 # $(call post_step,RUN,PRODUCT,COMMAND)
 post_step = mkdir -p $(1)/post-seconds && t0=$(now) && { $(call run,$(3),$(1)/log.post-$(2)); } && \
