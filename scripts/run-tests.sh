@@ -26,7 +26,7 @@ if [ "${1:-}" = "--fuzz" ]; then
   bash scripts/install-deps.sh
   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTBC_FUZZ=ON \
     -DTBC_BUILD_TESTS=OFF -DTBC_BUILD_BENCH=OFF "${sanitizer_flags[@]}"
-  cmake --build build-fuzz -j"$jobs" --target fuzz_scene fuzz_label_mask fuzz_mask_metadata fuzz_packing_reader fuzz_results_reader
+  cmake --build build-fuzz -j"$jobs" --target fuzz_scene fuzz_label_mask fuzz_mask_metadata fuzz_packing_reader fuzz_results_reader fuzz_packing_content fuzz_results_content
   cd build-fuzz
   # Each fuzzer is one process on one core: run them side by side.
   ctest --output-on-failure -L fuzz -j"$jobs"

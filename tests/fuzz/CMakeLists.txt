@@ -22,7 +22,9 @@ set(fuzz_targets
   label_mask:tbc_image:test
   mask_metadata:tbc_image:test
   packing_reader:tbc_io:build
-  results_reader:tbc_io:build)
+  results_reader:tbc_io:build
+  packing_content:tbc_io:test
+  results_content:tbc_io:test)
 foreach(entry ${fuzz_targets})
   string(REPLACE ":" ";" parts ${entry})
   list(GET parts 0 name)
@@ -38,4 +40,14 @@ foreach(entry ${fuzz_targets})
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh $<TARGET_FILE:fuzz_${name}>
                    ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name} ${TBC_FUZZ_SECONDS})
   set_tests_properties(fuzz.${name} PROPERTIES LABELS fuzz TIMEOUT 900)
+  if(name MATCHES "_content$")
+    # Well-formed HDF5 files of wrong content, made from a valid file of the seed corpus of the
+    # byte-level twin (h5_mutate.hpp); the library's own error paths leak (hdf5.supp).
+    string(REPLACE "_content" "" kind ${name})
+    target_include_directories(fuzz_${name} SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
+    target_link_libraries(fuzz_${name} PRIVATE ${HDF5_C_LIBRARIES})
+    set(template ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${kind}_reader/${kind}_template.h5)
+    set_tests_properties(fuzz.${name} PROPERTIES ENVIRONMENT
+      "TBC_FUZZ_TEMPLATE=${template};LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/hdf5.supp")
+  endif()
 endforeach()

@@ -248,6 +248,15 @@ namespace {
 Handle open_attr(hid_t file, const std::string& fname, const std::string& object_path, const std::string& attr) {
   hid_t a = H5Aopen_by_name(file, object_path.c_str(), attr.c_str(), H5P_DEFAULT, H5P_DEFAULT);
   if (a < 0) throw IoError(fname + ": missing attribute " + object_path + "@" + attr);
+  // Every attribute of the schemas is one value: an array (or an empty one) would be read past
+  // the single value's buffer.
+  const hid_t space = H5Aget_space(a);
+  const hssize_t points = space < 0 ? -1 : H5Sget_simple_extent_npoints(space);
+  if (space >= 0) H5Sclose(space);
+  if (points != 1) {
+    H5Aclose(a);
+    throw IoError(fname + ": attribute " + object_path + "@" + attr + " must hold a single value");
+  }
   return Handle{a, H5Aclose};
 }
 }  // namespace

@@ -7,6 +7,8 @@
 #include <functional>
 #include <unistd.h>
 
+#include <hdf5.h>
+
 #include "tbc/core/errors.hpp"
 #include "tbc/io/h5.hpp"
 #include "tbc/io/results_io.hpp"
@@ -195,3 +197,29 @@ TEST(ResultsIo, NotAResultsFile) {
 }
 
 }  // namespace
+
+// An attribute of the schema stored as an array (here a frame's time as three values, or as none):
+// refused naming the attribute, not read into a single value's buffer (a stack overflow inside
+// H5Aread before; found by tests/fuzz/fuzz_results_content).
+TEST(ResultsIo, AttributesMustHoldOneValue) {
+  for (const hsize_t count : {hsize_t(3), hsize_t(0)}) {
+    const auto path = scratch("array_attribute_" + std::to_string(count) + ".h5");
+    {
+      tbc::ResultsWriter w(path, three(), 2e-6);
+      w.write_frame({0.0, 0.0, std::nullopt}, fields(1e-9));
+      w.commit();
+    }
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(file, 0);
+    ASSERT_GE(H5Adelete_by_name(file, "/frames/0", "time", H5P_DEFAULT), 0);
+    const hid_t space = H5Screate_simple(1, &count, nullptr);
+    const hid_t attr = H5Acreate_by_name(file, "/frames/0", "time", H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const double values[3] = {1.0, 2.0, 3.0};
+    if (count > 0) H5Awrite(attr, H5T_NATIVE_DOUBLE, values);
+    H5Aclose(attr);
+    H5Sclose(space);
+    H5Fclose(file);
+    EXPECT_NE(message_of([&] { tbc::ResultsFile r(path); }).find("attribute /frames/0@time must hold a single value"), std::string::npos)
+        << message_of([&] { tbc::ResultsFile r(path); });
+  }
+}
