@@ -8,7 +8,7 @@
 # build. So the flag installs the `paraview` package (for its dependencies; no conflict) and xvfb
 # (an X server for rendering without a display), and unpacks paraview and python3-paraview under
 # /opt/tbc-paraview (apt-get download + dpkg-deb -x, not registered with dpkg), with the wrapper
-# /opt/tbc-paraview/bin/pvpython that points it at its libraries and modules and starts xvfb-run when
+# /opt/tbc-paraview/bin/pvpython that points it at its libraries and modules and starts a private Xvfb when
 # there is no DISPLAY. Remove it with rm -rf /opt/tbc-paraview.
 set -euo pipefail
 with_paraview=0
@@ -57,26 +57,30 @@ fi
 
 # --- optional: pvpython (see the top of this file for why python3-paraview is unpacked, not installed)
 pv_root=/opt/tbc-paraview
-if [ -x "$pv_root/bin/pvpython" ]; then
-  echo "install-deps: $pv_root/bin/pvpython present"
-  exit 0
+if [ -x "$pv_root/root/usr/bin/pvpython" ]; then
+  echo "install-deps: $pv_root/root/usr/bin/pvpython present"
+else
+  echo "install-deps: installing paraview xvfb xauth; unpacking python3-paraview into $pv_root"
+  $SUDO apt-get install -y -qq --no-install-recommends paraview xvfb xauth
+  debs=$(mktemp -d)
+  (cd "$debs" && apt-get download -o APT::Sandbox::User=root paraview python3-paraview >/dev/null)
+  $SUDO mkdir -p "$pv_root/root" "$pv_root/bin"
+  # Both unpacked: pvpython finds its Python modules next to the libraries it loads, so the
+  # libraries must be these too (with the system's, it would pick python3-vtk9's modules and crash).
+  for d in "$debs"/*.deb; do $SUDO dpkg-deb -x "$d" "$pv_root/root"; done
+  rm -rf "$debs"
 fi
-echo "install-deps: installing paraview xvfb xauth; unpacking python3-paraview into $pv_root"
-$SUDO apt-get install -y -qq --no-install-recommends paraview xvfb xauth
-debs=$(mktemp -d)
-(cd "$debs" && apt-get download -o APT::Sandbox::User=root paraview python3-paraview >/dev/null)
-$SUDO mkdir -p "$pv_root/root" "$pv_root/bin"
-# Both unpacked: pvpython finds its Python modules next to the libraries it loads, so the
-# libraries must be these too (with the system's, it would pick python3-vtk9's modules and crash).
-for d in "$debs"/*.deb; do $SUDO dpkg-deb -x "$d" "$pv_root/root"; done
-rm -rf "$debs"
+# The wrapper and its X server starter are written on every run, so that an older install gets
+# the current ones (scripts/xvfb-exec.sh says why not xvfb-run).
+$SUDO install -m 755 "$(dirname "$0")/xvfb-exec.sh" "$pv_root/bin/xvfb-exec"
 $SUDO tee "$pv_root/bin/pvpython" >/dev/null <<'WRAP'
 #!/usr/bin/env bash
 # pvpython of Debian's python3-paraview, unpacked here by scripts/install-deps.sh --with-paraview.
+# Without a DISPLAY it runs under a private Xvfb (xvfb-exec, a copy of scripts/xvfb-exec.sh).
 root=/opt/tbc-paraview/root/usr
 export PYTHONPATH="$root/lib/python3/dist-packages${PYTHONPATH:+:$PYTHONPATH}"
 export LD_LIBRARY_PATH="$root/lib/x86_64-linux-gnu${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
-if [ -z "${DISPLAY:-}" ] && command -v xvfb-run >/dev/null; then exec xvfb-run -a "$root/bin/pvpython" "$@"; fi
+if [ -z "${DISPLAY:-}" ]; then exec /opt/tbc-paraview/bin/xvfb-exec "$root/bin/pvpython" "$@"; fi
 exec "$root/bin/pvpython" "$@"
 WRAP
 $SUDO chmod +x "$pv_root/bin/pvpython"

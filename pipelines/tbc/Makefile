@@ -265,17 +265,18 @@ $(FEM_DIR)/report.json $(FEM_DIR)/report.md &: $(foreach c,$(FEM_CASES),$(FEM_DI
 	@$(call run,$(BIN)/post fem-table $(foreach c,$(FEM_CASES),$(c)=$(FEM_DIR)/$(c)/report.json) -o $(FEM_DIR)/report.json,$(FEM_DIR)/log.post-fem-table)
 	@echo "the reference cell against the FEM: $(FEM_DIR)/report.md"
 
-# --- ParaView screenshot of the reference cell at A: screenshot.py under pvpython, offscreen (xvfb-run
-# without a display); skipped, exit 0, where there is no pvpython (scripts/install-deps.sh --with-paraview)
+# --- ParaView screenshot of the reference cell at A: screenshot.py under pvpython, offscreen (a private
+# Xvfb without a display: scripts/xvfb-exec.sh); skipped, exit 0, where there is no pvpython
+# (scripts/install-deps.sh --with-paraview)
 PVPYTHON ?= $(firstword $(shell command -v pvpython 2>/dev/null) $(wildcard /opt/tbc-paraview/bin/pvpython))
-XVFB_RUN   = $(if $(DISPLAY),,$(shell command -v xvfb-run 2>/dev/null))
+XVFB_EXEC  = $(if $(DISPLAY),,../../scripts/xvfb-exec.sh)
 .PHONY: screenshot
 ifeq ($(strip $(PVPYTHON)),)
 screenshot:
 	@echo "screenshot: skipped: no pvpython (scripts/install-deps.sh --with-paraview, or PVPYTHON=/path/to/pvpython)"
 else
 screenshot: $(CELL_DIR)/post.json
-	@$(if $(XVFB_RUN),$(XVFB_RUN) -a) $(PVPYTHON) screenshot.py $(CELL_DIR)/vtk/run.pvd \
+	@$(XVFB_EXEC) $(PVPYTHON) screenshot.py $(CELL_DIR)/vtk/run.pvd \
 	  --time $$(tr ',' '\n' < $(CELL_DIR)/points | sed -n 's/^A1\{0,1\}=//p') -o $(CELL_DIR)/paraview_sxx_A.png
 endif
 

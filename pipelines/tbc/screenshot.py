@@ -5,7 +5,7 @@
 #   pvpython screenshot.py out/reference-cell/vtk/run.pvd --time 300 -o out/reference-cell/paraview_sxx_A.png
 #
 # Used by `make screenshot` (pipelines/tbc/Makefile); needs ParaView's Python (pvpython or pvbatch)
-# and, without a display, an X server such as xvfb-run (scripts/install-deps.sh --with-paraview).
+# and, without a display, an X server (scripts/xvfb-exec.sh; scripts/install-deps.sh --with-paraview).
 import argparse
 import os
 import sys
