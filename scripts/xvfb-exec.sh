@@ -3,8 +3,8 @@
 #   scripts/xvfb-exec.sh pvpython screenshot.py ...
 # The server does not reset when its last client disconnects (-noreset): ParaView probes the
 # rendering capabilities over one connection and then opens its window over another, and when the
-# server was resetting between the two it aborted with "bad X server connection" (SIGABRT; 4 of 20
-# runs back to back, with xvfb-run -a as with this script without -noreset). Xvfb also picks a
+# server was resetting between the two it aborted with "bad X server connection" (SIGABRT; 1 of 8
+# runs back to back under xvfb-run -a, 4 of 20 with this script without -noreset). Xvfb also picks a
 # free display itself and reports it once it accepts connections (-displayfd), and is waited for
 # until it has exited, so runs side by side or back to back never share a server.
 set -u
