@@ -175,9 +175,11 @@ void BondFailure::init(EffectContext& ctx) {
   }
   const std::size_t m = ctx.lattice->bonds.size();
   kappa_.assign(m, 0.0), kappa_f_.assign(m, 0.0), damage_.assign(m, 0.0), onset_energy_.assign(m, 0.0);
-  ctx.bond_stiffness_factor.assign(m, 1.0);
-  ctx.bond_undamaged_E.resize(m);
-  for (std::size_t k = 0; k < m; ++k) ctx.bond_undamaged_E[k] = ctx.lattice->bonds[k].section.E;
+  stiffness_factor_.assign(m, 1.0);
+  undamaged_E_.resize(m);
+  for (std::size_t k = 0; k < m; ++k) undamaged_E_[k] = ctx.lattice->bonds[k].section.E;
+  ctx.bond_stiffness_factor = &stiffness_factor_;  // shared: update_bond_section keeps the damage
+  ctx.bond_undamaged_E = &undamaged_E_;
 }
 
 const BondStrength* BondFailure::strength(std::uint8_t li, std::uint8_t lj) const {
@@ -198,7 +200,7 @@ DamageUpdate BondFailure::update_damage(EffectContext& ctx) {
     BeamBond& b = lat.bonds[k];
     const BondStrength* s = strength(lat.layer[std::size_t(b.i)], lat.layer[std::size_t(b.j)]);
     if (!s) continue;
-    const BondLoading l = bond_loading(lat, k, u, ctx.bond_undamaged_E[k]);
+    const BondLoading l = bond_loading(lat, k, u, undamaged_E_[k]);
     if (kappa_f_[k] == 0) {  // before onset: the strength criterion
       const BondCriterion c = bond_criterion(*s, l);
       if (!(c.lambda > 1)) continue;
@@ -220,8 +222,8 @@ DamageUpdate BondFailure::update_damage(EffectContext& ctx) {
     // (the force error is then below the tolerance times the force, also deep in the softening).
     if (!(D >= 1.0) && D - damage_[k] < tolerance_ * (1.0 - damage_[k])) continue;
     damage_[k] = D;
-    ctx.bond_stiffness_factor[k] = std::max(1.0 - D, residual_);
-    b.section.E = ctx.bond_undamaged_E[k] * ctx.bond_stiffness_factor[k];
+    stiffness_factor_[k] = std::max(1.0 - D, residual_);
+    b.section.E = undamaged_E_[k] * stiffness_factor_[k];
     ctx.sections_changed = true;
     ++r.changed;
     if (D >= 1.0) ++r.newly_broken;
@@ -264,8 +266,12 @@ void BondFailure::save(Archive& a, const std::string& prefix) const {
   a.put(prefix + "kappa_final", kappa_f_);
   a.put(prefix + "onset_energy", onset_energy_);
   a.put(prefix + "damage", damage_);
+  a.put(prefix + "undamaged_E", undamaged_E_);
   a.put_int(prefix + "snapped", std::int64_t(snapped_));
 }
+
+// The context's damage arrays are this effect's: it allocates them (init) and saves the undamaged
+// moduli here; the stiffness factors follow from D.
 
 void BondFailure::restore(EffectContext& ctx, const Archive& a, const std::string& prefix) {
   const std::size_t m = ctx.lattice->bonds.size();
@@ -274,9 +280,10 @@ void BondFailure::restore(EffectContext& ctx, const Archive& a, const std::strin
   onset_energy_ = a.reals(prefix + "onset_energy", m);
   damage_ = a.reals(prefix + "damage", m);
   snapped_ = std::size_t(a.ints(prefix + "snapped").at(0));
-  // The context's damage arrays follow from D; the undamaged moduli are restored by the loop
-  // (context/bond_undamaged_E) after this.
-  for (std::size_t k = 0; k < m; ++k) ctx.bond_stiffness_factor[k] = std::max(1.0 - damage_[k], residual_);
+  // Checkpoints written before the effects kept their own arrays hold the undamaged moduli as
+  // context/bond_undamaged_E: read there, so that they still resume.
+  undamaged_E_ = a.reals(a.has(prefix + "undamaged_E") ? prefix + "undamaged_E" : "context/bond_undamaged_E", m);
+  for (std::size_t k = 0; k < m; ++k) stiffness_factor_[k] = std::max(1.0 - damage_[k], residual_);
 }
 
 }  // namespace tbc

@@ -78,7 +78,11 @@ class BondFailure : public Effect {
   void init(EffectContext& ctx) override;
   DamageUpdate update_damage(EffectContext& ctx) override;
   std::size_t max_breaks_per_increment() const override { return max_breaks_; }
-  /// bond_damage (D) and bond_broken (0/1) per bond.
+  /// bond_damage (D) and bond_broken (0/1) per bond [1].
+  std::vector<FieldSpec> output_fields() const override {
+    return {{"bond_damage", "1", "bond damage D in [0, 1]", FieldSpec::Site::kBond, {}, false, true},
+            {"bond_broken", "1", "1 where the bond is broken (D = 1), else 0", FieldSpec::Site::kBond, {}, false, true}};
+  }
   void bond_frame_fields(const EffectContext& ctx, std::map<std::string, std::vector<double>>& out) const override;
   /// Broken bonds per layer and interface ("broken bonds: TC 3, TGO_TC 12").
   std::string frame_note(const EffectContext& ctx) const override;
@@ -111,6 +115,9 @@ class BondFailure : public Effect {
   std::size_t max_breaks_ = 20;
   double tolerance_ = 1e-3, residual_ = 1e-6;
   std::vector<double> kappa_, kappa_f_, damage_, onset_energy_;
+  /// Per bond the stiffness factor max(1 - D, residual) and the modulus undamaged [Pa]: owned
+  /// here, shared through EffectContext::bond_stiffness_factor / bond_undamaged_E.
+  std::vector<double> stiffness_factor_, undamaged_E_;
   std::size_t snapped_ = 0;
 };
 

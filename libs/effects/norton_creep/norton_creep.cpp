@@ -105,7 +105,6 @@ void NortonCreep::init(EffectContext& ctx) {
   ctx.eigenstrain_sources.push_back(&inplane_);
   if (compatible_rotation_) ctx.compatible_eigen_rotation = true;
   if (halo_radius_ > 0) halo_ = HaloSmoothing(*ctx.lattice, halo_radius_);
-  if (ctx.plane_strain) ctx.creep_ezz.assign(ctx.lattice->particles(), 0.0);
   if (calibrate_) {
     // love_weber's boundary term is a reading of its own, which the reference states do not have.
     if (boundary_forces_)
@@ -131,7 +130,6 @@ void NortonCreep::set_state(EffectContext& ctx, const std::vector<double>& s) {
   for (std::size_t p = 0; p < lat.particles(); ++p) {
     double add = 0;
     if (ctx.plane_strain) {
-      ctx.creep_ezz[p] = s[nc * p + 3];
       add = ctx.material_of(p).nu(ctx.temperature) * s[nc * p + 3];
     }
     inplane_[p] = {s[nc * p] + add, s[nc * p + 1] + add, s[nc * p + 2]};
@@ -322,6 +320,11 @@ std::array<double, 3> NortonCreep::mean_strain(const std::vector<double>& omega,
   if (area > 0)
     for (auto& v : m) v /= area;
   return m;
+}
+
+void NortonCreep::add_out_of_plane_eigenstrain(const EffectContext&, std::vector<double>& ezz) const {
+  if (nc_ != 4) return;  // plane stress: no eps_zz^c kept
+  for (std::size_t p = 0; p < ezz.size(); ++p) ezz[p] += strain_[4 * p + 3];
 }
 
 void NortonCreep::frame_fields(const EffectContext& ctx, std::map<std::string, std::vector<double>>& out) const {

@@ -53,7 +53,13 @@ class NortonCreep : public Effect {
     static const char* c[] = {"xx", "yy", "xy", "zz"};
     return "particle " + std::to_string(i / nc_) + ", creep strain " + c[i % nc_];
   }
-  /// creep_exx, creep_eyy, creep_exy, creep_ezz (tensor components) and creep_eq (equivalent).
+  /// Plane strain: eps_zz^0 += eps_zz^c (the fourth component of the state).
+  void add_out_of_plane_eigenstrain(const EffectContext& ctx, std::vector<double>& ezz) const override;
+  /// creep_exx, creep_eyy, creep_exy, creep_ezz (tensor components) and creep_eq (equivalent) [1].
+  std::vector<FieldSpec> output_fields() const override {
+    return {{"creep_e", "1", "creep strain, tensor components", FieldSpec::Site::kParticle, {"xx", "yy", "xy", "zz"}},
+            {"creep_eq", "1", "equivalent (von Mises) creep strain", FieldSpec::Site::kParticle, {}, false, true}};
+  }
   void frame_fields(const EffectContext& ctx, std::map<std::string, std::vector<double>>& out) const override;
 
   /// Creep strain of particle p: (xx, yy, xy) tensor components [-].

@@ -14,13 +14,7 @@ double layer_beam_modulus(const EffectContext& ctx, std::uint8_t layer, double T
   auto it = ctx.micro.find(layer);
   if (it == ctx.micro.end())
     throw InputError("no beam parameters (E_mu, r_mu) for layer " + std::string(layer_name(layer)));
-  if (!ctx.elasticity_follows_temperature) return it->second.E_mu;
-  const MaterialTable& m = ctx.materials->by_label(int(layer));
-  if (ctx.plane_strain) {  // the lattice carries E' = E / (1 - nu^2)
-    const double nu = m.nu(T), nu0 = m.nu(kReferenceTemperature);
-    return it->second.E_mu * (m.E(T) / (1 - nu * nu)) / (m.E(kReferenceTemperature) / (1 - nu0 * nu0));
-  }
-  return it->second.E_mu * m.E(T) / m.E(kReferenceTemperature);
+  return ctx.beam_modulus ? ctx.beam_modulus(ctx, layer, T, it->second.E_mu) : it->second.E_mu;
 }
 
 double effective_thermal_strain(const EffectContext& ctx, const MaterialTable& m, double T) {
@@ -32,10 +26,11 @@ std::vector<double> out_of_plane_stress(const EffectContext& ctx, const Particle
   std::vector<double> zz(n, 0.0);
   if (!ctx.plane_strain) return zz;
   const double T = ctx.temperature;
+  std::vector<double> ezz(n, 0.0);
+  for (const Effect* e : ctx.effects) e->add_out_of_plane_eigenstrain(ctx, ezz);
   for (std::size_t p = 0; p < n; ++p) {
     const MaterialTable& m = ctx.material_of(p);
-    const double eps = (ctx.thermal_expansion ? m.thermal_strain(T) : 0.0) + (ctx.creep_ezz.empty() ? 0.0 : ctx.creep_ezz[p]);
-    zz[p] = m.nu(T) * (s.xx[p] + s.yy[p]) - m.E(T) * eps;
+    zz[p] = m.nu(T) * (s.xx[p] + s.yy[p]) - m.E(T) * ezz[p];
   }
   return zz;
 }
@@ -50,9 +45,9 @@ void update_bond_section(EffectContext& ctx, std::size_t k, double T) {
                                lat.radius[std::size_t(b.j)], lat.thickness);
   s.A *= b.section_share;  // a disc bonded to its own mirror image carries half a beam
   s.I *= b.section_share;
-  if (!ctx.bond_stiffness_factor.empty()) {  // a damaged bond keeps its damage
-    ctx.bond_undamaged_E[k] = s.E;
-    s.E *= ctx.bond_stiffness_factor[k];
+  if (ctx.bond_stiffness_factor) {  // a damaged bond keeps its damage
+    (*ctx.bond_undamaged_E)[k] = s.E;
+    s.E *= (*ctx.bond_stiffness_factor)[k];
   }
   if (s.E != b.section.E || s.A != b.section.A || s.I != b.section.I) {
     b.section = s;

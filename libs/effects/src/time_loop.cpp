@@ -319,18 +319,14 @@ void restore_lattice(Lattice& lat, const Archive& a) {
   for (std::size_t p = 0; p < layer.size(); ++p) lat.layer[p] = std::uint8_t(layer[p]);
 }
 
-/// The context's own state: half-beam references, creep_ezz, clock and flags (each save_* below
-/// is followed by its restore_*, entry for entry).
+/// The context's own state: the shared half-beam references, clock and flags (each save_* below
+/// is followed by its restore_*, entry for entry). What an effect keeps, it saves itself
+/// (Effect::save under effect/<k>_<name>/).
 void save_context(const EffectContext& ctx, const Lattice& lat, Archive& a) {
   if (!ctx.half_reference.empty()) {
     std::vector<double> h(2 * lat.bonds.size());
     for (std::size_t k = 0; k < lat.bonds.size(); ++k) h[2 * k] = ctx.half_reference[k][0], h[2 * k + 1] = ctx.half_reference[k][1];
     a.put("context/half_reference", std::move(h));
-  }
-  if (!ctx.creep_ezz.empty()) a.put("context/creep_ezz", ctx.creep_ezz);
-  if (!ctx.bond_undamaged_E.empty()) {
-    a.put("context/bond_undamaged_E", ctx.bond_undamaged_E);
-    a.put("context/bond_stiffness_factor", ctx.bond_stiffness_factor);
   }
   a.put("context/clock", {ctx.time, ctx.temperature});
   a.put_ints("context/flags", {ctx.sections_changed, ctx.geometry_changed});
@@ -340,11 +336,6 @@ void restore_context(EffectContext& ctx, const Lattice& lat, const Archive& a) {
   if (!ctx.half_reference.empty()) {
     const auto& h = a.reals("context/half_reference", 2 * lat.bonds.size());
     for (std::size_t k = 0; k < lat.bonds.size(); ++k) ctx.half_reference[k] = {h[2 * k], h[2 * k + 1]};
-  }
-  if (!ctx.creep_ezz.empty()) ctx.creep_ezz = a.reals("context/creep_ezz", lat.particles());
-  if (!ctx.bond_undamaged_E.empty()) {
-    ctx.bond_undamaged_E = a.reals("context/bond_undamaged_E", lat.bonds.size());
-    ctx.bond_stiffness_factor = a.reals("context/bond_stiffness_factor", lat.bonds.size());
   }
   const auto& c = a.reals("context/clock", 2);
   ctx.time = c[0], ctx.temperature = c[1];
@@ -490,6 +481,7 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
   ctx.plane_strain = opt.plane_strain;
   std::set<std::string> fields;
   for (const auto& e : effects) {
+    ctx.effects.push_back(e.get());
     rep.effects.push_back(e->name());
     for (const auto& f : e->required_fields()) fields.insert(f);
   }
@@ -668,7 +660,7 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
       broke += broke_now;
       if (!changed) break;
       if (broke_now) {
-        const std::string loose = loose_fragment(lat, map, ctx.bond_stiffness_factor);
+        const std::string loose = loose_fragment(lat, map, *ctx.bond_stiffness_factor);
         if (!loose.empty())
           throw NumericalError("bond failure: the structure has failed: " + loose + " after " + std::to_string(broke) +
                                " bond(s) broke in this increment; the run stops here");
@@ -897,9 +889,44 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
   return rep;
 }
 
+std::vector<FieldSpec> effect_output_fields(const std::vector<std::unique_ptr<Effect>>& effects) {
+  std::vector<FieldSpec> out;
+  std::map<std::string, std::string> owner;  // dataset (site-qualified) -> effect
+  for (const auto& e : effects)
+    for (const FieldSpec& f : e->output_fields()) {
+      for (const auto& d : f.datasets()) {
+        const std::string key = (f.site == FieldSpec::Site::kBond ? "bonds/" : "") + d;
+        if (auto [it, fresh] = owner.emplace(key, e->name()); !fresh)
+          throw InputError("effects " + it->second + " and " + e->name() + " both write the output field '" + key + "'");
+      }
+      out.push_back(f);
+    }
+  return out;
+}
+
+namespace {
+/// Each effect fills exactly the datasets of its declarations of `site` (a programming error otherwise).
+void fill_declared(const Effect& e, const EffectContext& ctx, FieldSpec::Site site,
+                   std::map<std::string, std::vector<double>>& fields) {
+  std::map<std::string, std::vector<double>> own;
+  if (site == FieldSpec::Site::kBond) e.bond_frame_fields(ctx, own);
+  else e.frame_fields(ctx, own);
+  std::set<std::string> declared;
+  for (const FieldSpec& f : e.output_fields())
+    if (f.site == site)
+      for (const auto& d : f.datasets()) declared.insert(d);
+  for (auto& [name, v] : own) {
+    TBC_VERIFY(declared.erase(name) == 1, "effect " + e.name() + " fills the output field '" + name + "', which it does not declare (output_fields)");
+    fields[name] = std::move(v);
+  }
+  TBC_VERIFY(declared.empty(), "effect " + e.name() + " declares the output field '" + (declared.empty() ? "" : *declared.begin()) +
+                                   "' and does not fill it");
+}
+}  // namespace
+
 void add_effect_bond_fields(const TimeLoopFrame& frame, std::map<std::string, std::vector<double>>& fields) {
   if (!frame.context) return;
-  for (const auto& e : *frame.effects) e->bond_frame_fields(*frame.context, fields);
+  for (const auto& e : *frame.effects) fill_declared(*e, *frame.context, FieldSpec::Site::kBond, fields);
 }
 
 std::string effect_frame_notes(const TimeLoopFrame& frame) {
@@ -912,7 +939,7 @@ std::string effect_frame_notes(const TimeLoopFrame& frame) {
 
 void add_effect_fields(const TimeLoopFrame& frame, std::map<std::string, std::vector<double>>& fields) {
   if (!frame.context) return;
-  for (const auto& e : *frame.effects) e->frame_fields(*frame.context, fields);
+  for (const auto& e : *frame.effects) fill_declared(*e, *frame.context, FieldSpec::Site::kParticle, fields);
   if (!frame.context->plane_strain) return;
   const ParticleStress& s = *frame.stress;
   std::vector<double> zz = out_of_plane_stress(*frame.context, s), vm(zz.size());

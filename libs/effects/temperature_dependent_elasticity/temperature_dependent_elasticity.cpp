@@ -28,8 +28,20 @@ std::vector<std::string> TemperatureDependentElasticity::describe() const {
   return describe_params(schema(), params_);
 }
 
+namespace {
+/// E_mu(T) = E_mu(25 degC) E_M(T) / E_M(25 degC); in plane strain of E' = E / (1 - nu^2).
+double modulus_at(const EffectContext& ctx, std::uint8_t layer, double T, double E_mu) {
+  const MaterialTable& m = ctx.materials->by_label(int(layer));
+  if (ctx.plane_strain) {  // the lattice carries E' = E / (1 - nu^2)
+    const double nu = m.nu(T), nu0 = m.nu(kReferenceTemperature);
+    return E_mu * (m.E(T) / (1 - nu * nu)) / (m.E(kReferenceTemperature) / (1 - nu0 * nu0));
+  }
+  return E_mu * m.E(T) / m.E(kReferenceTemperature);
+}
+}  // namespace
+
 void TemperatureDependentElasticity::init(EffectContext& ctx) {
-  ctx.elasticity_follows_temperature = true;
+  ctx.beam_modulus = &modulus_at;
   ctx.refactor_threshold = params_.number("refactor_threshold");
 }
 

@@ -167,7 +167,7 @@ void TgoGrowth::end_increment(EffectContext& ctx, double t0, double t1) {
       // Keep the half's current stress-free length: ref' (1 + eps_ox(T)) = ref (1 + eps_tc(T)).
       const BeamBond& b = lat.bonds[k];
       const double f = (1.0 + effective_thermal_strain(ctx, tc, T)) / (1.0 + effective_thermal_strain(ctx, ox, T));
-      if (ctx.thermal_expansion && !ctx.half_reference.empty())
+      if (!ctx.half_reference.empty())  // read by thermal_expansion only
         for (int end = 0; end < 2; ++end)
           if ((end == 0 ? b.i : b.j) == int(p)) ctx.half_reference[k][std::size_t(end)] *= f;
     }

@@ -30,6 +30,10 @@ class TgoGrowthStrain : public Effect {
   unsigned hooks() const override { return kHookIncrement; }
   void init(EffectContext& ctx) override;
   void end_increment(EffectContext& ctx, double t0, double t1) override;
+  /// growth_exx, growth_eyy, growth_exy: the oxide growth eigenstrain, tensor components [1].
+  std::vector<FieldSpec> output_fields() const override {
+    return {{"growth_e", "1", "oxide growth strain, tensor components", FieldSpec::Site::kParticle, {"xx", "yy", "xy"}}};
+  }
   void frame_fields(const EffectContext& ctx, std::map<std::string, std::vector<double>>& out) const override;
   void save(Archive& a, const std::string& prefix) const override;
   void restore(EffectContext& ctx, const Archive& a, const std::string& prefix) override;

@@ -13,12 +13,13 @@ ThermalExpansion::ThermalExpansion(const EffectParams&) {}
 
 std::vector<ParamSpec> ThermalExpansion::schema() { return {}; }
 
-void ThermalExpansion::init(EffectContext& ctx) { ctx.thermal_expansion = true; }
+void ThermalExpansion::add_out_of_plane_eigenstrain(const EffectContext& ctx, std::vector<double>& ezz) const {
+  for (std::size_t p = 0; p < ezz.size(); ++p) ezz[p] += ctx.material_of(p).thermal_strain(ctx.temperature);
+}
 
 double half_stress_free_length(const EffectContext& ctx, std::size_t k, int end, double T) {
   const BeamBond& b = ctx.lattice->bonds[k];
   const double ref = ctx.half_reference.empty() ? 0.5 * b.length0 : ctx.half_reference[k][std::size_t(end)];
-  if (!ctx.thermal_expansion) return ref;
   const MaterialTable& m = ctx.material_of(std::size_t(end == 0 ? b.i : b.j));
   return ref * (1.0 + effective_thermal_strain(ctx, m, T));
 }

@@ -18,7 +18,8 @@ class ThermalExpansion : public Effect {
   std::string name() const override { return "thermal_expansion"; }
   unsigned hooks() const override { return kHookTemperature; }
   std::vector<std::string> required_fields() const override { return {"bond_half_reference", "temperature"}; }
-  void init(EffectContext& ctx) override;
+  /// Plane strain: eps_zz^0 += alpha_sec(T) (T - 25) of each particle's layer.
+  void add_out_of_plane_eigenstrain(const EffectContext& ctx, std::vector<double>& ezz) const override;
   void on_temperature(EffectContext& ctx, double T) override;
 };
 

@@ -27,9 +27,9 @@ std::string join(const std::vector<std::string>& v) {
   return s.empty() ? "none" : s;
 }
 
-const ResultsFieldSpec* find_spec(const std::string& name) {
-  for (const auto& s : results_field_specs())
-    if (name == s.name) return &s;
+const FieldSpec* find_spec(const std::vector<FieldSpec>& specs, const std::string& name, FieldSpec::Site site) {
+  for (const auto& s : specs)
+    if (name == s.name && s.site == site) return &s;
   return nullptr;
 }
 
@@ -78,21 +78,37 @@ std::vector<std::string> list_groups(hid_t file, const std::string& group) {
 }  // namespace
 
 // ---
-const std::vector<ResultsFieldSpec>& results_field_specs() {
-  static const std::vector<ResultsFieldSpec> specs = {
-      {"ux", "m", true, "displacement along x"},
-      {"uy", "m", true, "displacement along y"},
-      {"theta", "rad", true, "rotation"},
-      {"sxx", "Pa", true, "Zhou stress xx"},
-      {"syy", "Pa", true, "Zhou stress yy"},
-      {"sxy", "Pa", true, "Zhou stress xy"},
-      {"von_mises", "Pa", true, "von Mises stress"},
-      {"szz", "Pa", false, "out-of-plane stress (plane strain)"},
-      {"creep_exx", "1", false, "creep strain xx"},
-      {"creep_eyy", "1", false, "creep strain yy"},
-      {"creep_exy", "1", false, "creep strain xy (tensor component)"},
-      {"creep_ezz", "1", false, "creep strain zz"},
-      {"creep_eq", "1", false, "equivalent (von Mises) creep strain"},
+const std::vector<FieldSpec>& core_field_specs() {
+  using S = FieldSpec::Site;
+  static const std::vector<FieldSpec> specs = {
+      {"ux", "m", "displacement along x", S::kParticle, {}, true, false},
+      {"uy", "m", "displacement along y", S::kParticle, {}, true, false},
+      {"theta", "rad", "rotation", S::kParticle, {}, true, false},
+      {"sxx", "Pa", "Zhou stress xx", S::kParticle, {}, true, false},
+      {"syy", "Pa", "Zhou stress yy", S::kParticle, {}, true, false},
+      {"sxy", "Pa", "Zhou stress xy", S::kParticle, {}, true, false},
+      {"von_mises", "Pa", "von Mises stress", S::kParticle, {}, true, true},
+      {"szz", "Pa", "out-of-plane stress (plane strain)", S::kParticle, {}, false, false},
+      {"bond_axial_force", "N", "bond axial force, tension positive", S::kBond, {}, false, false},
+      {"bond_shear_force", "N", "bond shear force", S::kBond, {}, false, false},
+      {"bond_moment", "N m", "bond midpoint bending moment", S::kBond, {}, false, false},
+  };
+  return specs;
+}
+
+const std::vector<FieldSpec>& version1_field_specs() {
+  using S = FieldSpec::Site;
+  static const std::vector<FieldSpec> specs = {
+      {"creep_exx", "1", "creep strain xx", S::kParticle, {}, false, false},
+      {"creep_eyy", "1", "creep strain yy", S::kParticle, {}, false, false},
+      {"creep_exy", "1", "creep strain xy (tensor component)", S::kParticle, {}, false, false},
+      {"creep_ezz", "1", "creep strain zz", S::kParticle, {}, false, false},
+      {"creep_eq", "1", "equivalent (von Mises) creep strain", S::kParticle, {}, false, true},
+      {"growth_exx", "1", "oxide growth strain xx", S::kParticle, {}, false, false},
+      {"growth_eyy", "1", "oxide growth strain yy", S::kParticle, {}, false, false},
+      {"growth_exy", "1", "oxide growth strain xy (tensor component)", S::kParticle, {}, false, false},
+      {"bond_damage", "1", "bond damage D", S::kBond, {}, false, true},
+      {"bond_broken", "1", "1 where the bond is broken, else 0", S::kBond, {}, false, true},
   };
   return specs;
 }
@@ -221,9 +237,10 @@ std::vector<double> ResultsFile::read_field(std::size_t k, const std::string& na
   // group ("bonds") is "no field", like a name that is not there.
   const std::vector<std::string> have = fields(k);
   if (std::find(have.begin(), have.end(), name) == have.end()) {
-    const ResultsFieldSpec* s = find_spec(name);
+    const FieldSpec* s = find_spec(core_field_specs(), name, FieldSpec::Site::kParticle);
+    if (!s) s = find_spec(version1_field_specs(), name, FieldSpec::Site::kParticle);
     throw IoError(path_.string() + ": frame " + std::to_string(k) + " has no field '" + name + "'" +
-                  (s && !s->required ? " (optional: " + std::string(s->description) + "; the run did not write it)" : "") +
+                  (s && !s->required ? " (optional: " + s->description + "; the run did not write it)" : "") +
                   "; fields: " + join(have));
   }
   auto v = impl_->file.read<double>(d);
@@ -231,6 +248,37 @@ std::vector<double> ResultsFile::read_field(std::size_t k, const std::string& na
     throw IoError(path_.string() + ": " + d + " has " + std::to_string(v.size()) + " values, expected " +
                   std::to_string(particles_.size()) + " (one per particle)");
   return v;
+}
+
+FieldSpec ResultsFile::field_spec(std::size_t k, const std::string& name, FieldSpec::Site site) const {
+  check_frame(k);
+  const bool bond = site == FieldSpec::Site::kBond;
+  const std::vector<std::string> have = bond ? bond_fields(k) : fields(k);
+  if (std::find(have.begin(), have.end(), name) == have.end()) {
+    if (bond) read_bond_field(k, name);  // both throw the messages of a missing field
+    else read_field(k, name);
+  }
+  if (std::find(have.begin(), have.end(), name) == have.end())
+    throw IoError(path_.string() + ": frame " + std::to_string(k) + " has no " + (bond ? "bond field '" : "field '") + name +
+                  "'; " + (bond ? "bond fields: " : "fields: ") + join(have));
+  const std::string d = frame_group(k) + (bond ? "/bonds/" : "/") + name;
+  const h5::File& h = impl_->file;
+  if (h.has_attribute(d, "unit")) {  // format_version 2: the file says
+    FieldSpec s;
+    s.name = name, s.site = site;
+    s.unit = h.read_string(d, "unit");
+    if (h.has_attribute(d, "description")) s.description = h.read_string(d, "description");
+    s.non_negative = h.has_attribute(d, "non_negative") && h.read_int(d, "non_negative") != 0;
+    const FieldSpec* core = find_spec(core_field_specs(), name, site);
+    s.required = core && core->required;
+    return s;
+  }
+  if (const FieldSpec* s = find_spec(core_field_specs(), name, site)) return *s;
+  if (const FieldSpec* s = find_spec(version1_field_specs(), name, site)) return *s;
+  FieldSpec s;
+  s.name = name, s.site = site;
+  s.description = "(no unit recorded)";
+  return s;
 }
 
 std::vector<std::string> ResultsFile::bond_fields(std::size_t k) const {
@@ -372,12 +420,20 @@ void write_header(h5::File& h, const ResultsParticles& p, double thickness, cons
   h.ensure_group("/frames");
 }
 
+/// The dataset `d` of field spec `s`, with its unit and description as attributes.
+void write_field(h5::File& h, const std::string& d, const std::vector<double>& v, const FieldSpec& s) {
+  h.write(d, v);
+  h.write_attribute(d, "unit", s.unit);
+  h.write_attribute(d, "description", s.description);
+  if (s.non_negative) h.write_attribute(d, "non_negative", std::int64_t(1));
+}
+
 void write_frame_group(h5::File& h, const std::string& g, const FrameInfo& info,
                        const std::map<std::string, std::vector<double>>& fields, const std::vector<std::uint8_t>& layer,
-                       const std::map<std::string, std::vector<double>>& bond_fields) {
-  for (const auto& [name, v] : fields) h.write(g + "/" + name, v);
+                       const std::map<std::string, std::vector<double>>& bond_fields, const std::vector<FieldSpec>& specs) {
+  for (const auto& [name, v] : fields) write_field(h, g + "/" + name, v, *find_spec(specs, name, FieldSpec::Site::kParticle));
   if (!layer.empty()) h.write(g + "/layer", layer);
-  for (const auto& [name, v] : bond_fields) h.write(g + "/bonds/" + name, v);
+  for (const auto& [name, v] : bond_fields) write_field(h, g + "/bonds/" + name, v, *find_spec(specs, name, FieldSpec::Site::kBond));
   h.ensure_group(g);
   h.write_attribute(g, "time", info.time);
   h.write_attribute(g, "load_factor", info.load_factor);
@@ -474,6 +530,7 @@ struct ResultsWriter::Impl {
   std::unique_ptr<AtomicOutput> out;
   std::unique_ptr<h5::File> file;
   std::vector<ProbeSeries> probes;  // spool: written at commit, after the frames
+  std::vector<FieldSpec> specs = core_field_specs();  // one per dataset: the core and the declared
   bool committed = false;
 };
 
@@ -533,15 +590,30 @@ ResultsWriter::~ResultsWriter() {
   if (frames_ == 0 && std::filesystem::is_empty(impl_->spool, ec)) std::filesystem::remove(impl_->spool, ec);
 }
 
+void ResultsWriter::declare_fields(const std::vector<FieldSpec>& specs) {
+  const std::string& t = impl_->target.string();
+  for (const FieldSpec& s : expand_components(specs)) {
+    if (s.name.empty() || s.name == "layer" || s.name == "bonds" || s.name.find('/') != std::string::npos)
+      throw InputError(t + ": bad field name '" + s.name + "'");
+    if (find_spec(impl_->specs, s.name, s.site))
+      throw InputError(t + ": field '" + s.name + "' is declared twice" +
+                       (find_spec(core_field_specs(), s.name, s.site) ? " (a core field of the lattice)" : ""));
+    impl_->specs.push_back(s);
+  }
+}
+
 void ResultsWriter::write_frame(const FrameInfo& info, const std::map<std::string, std::vector<double>>& fields,
                                 const std::vector<std::uint8_t>& layer,
                                 const std::map<std::string, std::vector<double>>& bond_fields) {
   const std::string& t = impl_->target.string();
-  for (const auto& s : results_field_specs())
+  for (const auto& s : core_field_specs())
     if (s.required && !fields.count(s.name))
       throw InputError(t + ": frame " + std::to_string(frames_) + ": missing required field '" + s.name + "'");
   for (const auto& [name, v] : fields) {
     if (name == "layer" || name.empty() || name.find('/') != std::string::npos) throw InputError(t + ": bad field name '" + name + "'");
+    if (!find_spec(impl_->specs, name, FieldSpec::Site::kParticle))
+      throw InputError(t + ": frame " + std::to_string(frames_) + ": field '" + name +
+                       "' is not declared (a field is written with its unit: Effect::output_fields, ResultsWriter::declare_fields)");
     if (v.size() != particles_)
       throw InputError(t + ": frame " + std::to_string(frames_) + " field '" + name + "' has " + std::to_string(v.size()) +
                        " values, expected " + std::to_string(particles_));
@@ -551,17 +623,20 @@ void ResultsWriter::write_frame(const FrameInfo& info, const std::map<std::strin
   std::size_t m = 0;
   for (const auto& [name, v] : bond_fields) {
     if (name.empty() || name.find('/') != std::string::npos) throw InputError(t + ": bad bond field name '" + name + "'");
+    if (!find_spec(impl_->specs, name, FieldSpec::Site::kBond))
+      throw InputError(t + ": frame " + std::to_string(frames_) + ": bond field '" + name +
+                       "' is not declared (a field is written with its unit: Effect::output_fields, ResultsWriter::declare_fields)");
     if (m && v.size() != m) throw InputError(t + ": bond field '" + name + "' differs in length from the others");
     m = v.size();
   }
   if (impl_->spool.empty()) {
-    write_frame_group(*impl_->file, frame_group(frames_), info, fields, layer, bond_fields);
+    write_frame_group(*impl_->file, frame_group(frames_), info, fields, layer, bond_fields, impl_->specs);
   } else {  // a complete one-frame results file, published atomically
     write_file_atomic(spool_frame(impl_->spool, frames_), [&](const std::filesystem::path& tmp) {
       h5::File h = h5::File::create(tmp);
       write_header(h, impl_->particles, impl_->thickness, impl_->attributes, impl_->effects);
       h.write_attribute("/", "spool_frame", std::int64_t(frames_));
-      write_frame_group(h, frame_group(0), info, fields, layer, bond_fields);
+      write_frame_group(h, frame_group(0), info, fields, layer, bond_fields, impl_->specs);
       h.write_attribute("/", "frames", std::int64_t(1));
       h.close();
     });

@@ -8,13 +8,18 @@
 namespace tbc::post {
 
 std::vector<std::string> known_fields() {
-  return {"sxx", "syy", "sxy", "szz", "von_mises", "s1", "s2", "ux", "uy", "umag", "theta",
-          "creep_exx", "creep_eyy", "creep_exy", "creep_ezz", "creep_eq"};
+  std::vector<std::string> names;
+  for (const auto& f : core_field_specs())
+    if (f.site == FieldSpec::Site::kParticle) names.push_back(f.name);
+  for (const char* d : {"s1", "s2", "umag"}) names.push_back(d);
+  return names;
 }
 
 bool is_stress(const std::string& n) {
-  return n == "sxx" || n == "syy" || n == "sxy" || n == "szz" || n == "von_mises" || n == "s1" || n == "s2" ||
-         n.rfind("halo_", 0) == 0;
+  if (n == "s1" || n == "s2" || n.rfind("halo_", 0) == 0) return true;
+  for (const auto& f : core_field_specs())
+    if (f.name == n && f.site == FieldSpec::Site::kParticle) return f.unit == "Pa";
+  return false;
 }
 
 void principal(double sxx, double syy, double sxy, double& s1, double& s2) {
@@ -23,19 +28,31 @@ void principal(double sxx, double syy, double sxy, double& s1, double& s2) {
   s2 = c - r;
 }
 
+namespace {
+/// The unit pictures use for SI unit `unit`: Pa in MPa, m in um, the rest as stored.
+void set_display(FieldValues& f) {
+  f.display_unit = f.unit.empty() ? "-" : f.unit, f.display_scale = 1;
+  if (f.unit == "Pa") f.display_unit = "MPa", f.display_scale = 1e-6;
+  else if (f.unit == "m") f.display_unit = "um", f.display_scale = 1e6;
+}
+}  // namespace
+
 FieldValues field(const ResultsFile& res, std::size_t k, const std::string& name) {
   FieldValues f;
   f.name = name;
-  if (is_stress(name)) {
-    f.unit = "Pa", f.display_unit = "MPa", f.display_scale = 1e-6;
-  } else if (name == "ux" || name == "uy" || name == "umag") {
-    f.unit = "m", f.display_unit = "um", f.display_scale = 1e6;
-  } else if (name == "theta") {
-    f.unit = f.display_unit = "rad";
+  // Derived quantities take the unit of what they are made of; stored ones their own, from the
+  // file (ResultsFile::field_spec: the dataset's attributes, for older files the core table).
+  const bool principal_stress = name == "s1" || name == "s2";
+  const std::string source = principal_stress ? "sxx" : name == "umag" ? "ux" : name;
+  if (name == "szz" && !res.has_field(k, "szz")) {
+    f.unit = res.field_spec(k, "sxx").unit;  // plane stress: sigma_zz = 0
+    f.signed_quantity = true;
   } else {
-    f.unit = f.display_unit = "1";
+    const FieldSpec spec = res.field_spec(k, source);  // IoError naming file, frame and field if absent
+    f.unit = spec.unit;
+    f.signed_quantity = !(name == "umag" || (source == name && spec.non_negative));
   }
-  f.signed_quantity = !(name == "von_mises" || name == "umag" || name == "creep_eq");
+  set_display(f);
   if (name == "s1" || name == "s2") {
     const auto xx = res.read_field(k, "sxx"), yy = res.read_field(k, "syy"), xy = res.read_field(k, "sxy");
     f.values.resize(xx.size());

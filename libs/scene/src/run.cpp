@@ -421,6 +421,7 @@ nlohmann::json run_scene_with_effects(const Scene& scene, const RunOptions& run,
   ResultsWriter out(run.results, {lat.x0, lat.y0, lat.radius, lat.layer}, scene.thickness,
                     {{"version", std::string(version())}, {"solver", scene.solver}, {"kinematics", std::string("linear")}, {"r_mu", r_mu}},
                     spool, resolved);
+  out.declare_fields(effect_output_fields(effects));
   TimeLoopOptions opt;
   opt.output_times = scene.output_times;
   opt.tolerance = scene.step_tolerance;

@@ -32,6 +32,7 @@ TEST(ResultsIo, RoundTripWithOptionalFields) {
   const auto path = scratch("rt.h5");
   {
     tbc::ResultsWriter w(path, three(), 2e-6, {{"solver", "implicit"}});
+    w.declare_fields({{"creep_eq", "1", "equivalent (von Mises) creep strain", tbc::FieldSpec::Site::kParticle, {}, false, true}});
     w.write_frame({0.0, 0.0, 25.0}, fields(1e-9));
     auto f = fields(2e-9);
     f["creep_eq"] = {1e-4, 2e-4, 3e-4};
@@ -71,6 +72,66 @@ TEST(ResultsIo, RoundTripWithOptionalFields) {
   EXPECT_EQ(r.select_frame("last"), 1u);
   EXPECT_EQ(r.select_frame("0"), 0u);
   EXPECT_EQ(r.select_frame("time=200"), 1u);
+}
+
+// Format 2: every frame dataset carries its unit and description, core and declared fields
+// alike; a field that is not declared is refused (it would have no unit), and so is a second
+// declaration of a name.
+TEST(ResultsIo, FieldsCarryTheirUnitAndDescription) {
+  const auto path = scratch("units.h5");
+  {
+    tbc::ResultsWriter w(path, three(), 1.0);
+    w.declare_fields({{"swell_e", "1", "swelling strain", tbc::FieldSpec::Site::kParticle, {"xx", "yy"}},
+                      {"bond_heat", "W", "heat through the bond", tbc::FieldSpec::Site::kBond}});
+    EXPECT_NE(message_of([&] { w.declare_fields({{"sxx", "Pa", "again"}}); }).find("field 'sxx' is declared twice (a core field of the lattice)"),
+              std::string::npos);
+    auto f = fields(1e-9);
+    f["swell_exx"] = {1, 2, 3};
+    f["swell_eyy"] = {4, 5, 6};
+    w.write_frame({0.0, 0.0, 25.0}, f, {}, {{"bond_heat", {7, 8}}});
+    auto g = fields(1e-9);
+    g["undeclared"] = {0, 0, 0};
+    EXPECT_NE(message_of([&] { w.write_frame({1.0, 0.0, 25.0}, g); }).find("field 'undeclared' is not declared"), std::string::npos);
+    w.commit();
+  }
+  const tbc::ResultsFile r(path);
+  EXPECT_EQ(r.field_spec(0, "sxx").unit, "Pa");
+  EXPECT_EQ(r.field_spec(0, "von_mises").description, "von Mises stress");
+  EXPECT_TRUE(r.field_spec(0, "von_mises").non_negative);
+  EXPECT_EQ(r.field_spec(0, "swell_eyy").unit, "1");
+  EXPECT_EQ(r.field_spec(0, "swell_eyy").description, "swelling strain (yy)");
+  EXPECT_EQ(r.field_spec(0, "bond_heat", tbc::FieldSpec::Site::kBond).unit, "W");
+  const tbc::h5::File h = tbc::h5::File::open_read(path);
+  EXPECT_EQ(h.read_string("/frames/0/swell_exx", "unit"), "1");  // the attribute itself
+  EXPECT_EQ(h.read_int("/", "format_version"), 2);
+  EXPECT_NE(message_of([&] { r.field_spec(0, "nope"); }).find("frame 0 has no field 'nope'"), std::string::npos);
+}
+
+// A file of format_version 1 (no field attributes) still reads: units from the core table, and
+// for the effect fields those files held, from the table of that version.
+TEST(ResultsIo, VersionOneFilesTakeUnitsFromTheTables) {
+  const auto path = scratch("v1.h5");
+  {
+    tbc::h5::File h = tbc::h5::File::create(path);
+    h.write_attribute("/", "format", std::string("tbc-results"));
+    h.write_attribute("/", "format_version", std::int64_t(1));
+    const auto p = three();
+    h.write("/particles/x", p.x);
+    h.write("/particles/y", p.y);
+    h.write("/particles/radius", p.radius);
+    h.write("/particles/layer", p.layer);
+    for (const auto& [name, v] : fields(1e-9)) h.write("/frames/0/" + name, v);
+    h.write("/frames/0/creep_eq", std::vector<double>{0, 1e-4, 2e-4});
+    h.write("/frames/0/mystery", std::vector<double>{0, 0, 0});
+    h.write_attribute("/frames/0", "time", 0.0);
+    h.write_attribute("/", "frames", std::int64_t(1));
+    h.close();
+  }
+  const tbc::ResultsFile r(path);
+  EXPECT_EQ(r.field_spec(0, "ux").unit, "m");
+  EXPECT_EQ(r.field_spec(0, "creep_eq").unit, "1");
+  EXPECT_TRUE(r.field_spec(0, "creep_eq").non_negative);
+  EXPECT_EQ(r.field_spec(0, "mystery").unit, "");  // not recorded: no unit is guessed
 }
 
 // /effects: one group per effect in run order (index first, so 10 follows 9), the parameters as

@@ -48,6 +48,7 @@ inline void write_grid_results(const std::filesystem::path& path, int nx, int ny
                                bool creep = false, std::size_t bonds = 0) {
   const ResultsParticles p = grid_particles(nx, ny);
   ResultsWriter w(path, p, 1e-6, {{"solver", "implicit"}});
+  if (creep) w.declare_fields({{"creep_eq", "1", "equivalent (von Mises) creep strain", FieldSpec::Site::kParticle, {}, false, true}});
   ProbeSeries p1{"P1", 0, p.x[0], p.y[0], {}}, p2{"P2", std::int64_t(p.size() - 1), p.x.back(), p.y.back(), {}};
   for (double t : times) {
     std::map<std::string, std::vector<double>> f;

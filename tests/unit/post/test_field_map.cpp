@@ -189,6 +189,7 @@ TEST(PostMap, CracksDrawnAsSegmentsAcrossTheBrokenBonds) {
   const auto h5 = scratch("map_cracks.h5");
   {
     tbc::ResultsWriter w(h5, p, 1.0, {{"solver", "implicit"}});
+    w.declare_fields({{"bond_damage", "1", "bond damage D", tbc::FieldSpec::Site::kBond, {}, false, true}, {"bond_broken", "1", "1 where the bond is broken", tbc::FieldSpec::Site::kBond}});
     std::map<std::string, std::vector<double>> f;
     for (const char* name : {"ux", "uy", "theta", "sxx", "syy", "sxy", "von_mises"}) f[name].assign(p.size(), 0.0);
     w.write_frame({0.0, 0.0, 25.0}, f);

@@ -311,6 +311,7 @@ std::filesystem::path crack_results(const std::vector<tbc::post::NamedTime>& poi
   const auto path = scratch("report_cracks.h5");
   const tbc::ResultsParticles p = grid_particles(4, 3);
   tbc::ResultsWriter w(path, p, 1.0, {{"solver", "implicit"}, {"r_mu", "BC=0.5,TGO=0.6,TC=0.8"}});
+  w.declare_fields({{"bond_damage", "1", "bond damage D", tbc::FieldSpec::Site::kBond, {}, false, true}, {"bond_broken", "1", "1 where the bond is broken", tbc::FieldSpec::Site::kBond}});
   std::vector<double> times = {0};
   for (const auto& pt : points) times.push_back(pt.time);
   for (std::size_t k = 0; k < times.size(); ++k) {
@@ -416,6 +417,7 @@ TEST(Report, FirstCrackAboveAPeakOrAValleyOfTheInterface) {
     const auto path = scratch("report_place.h5");
     {
       tbc::ResultsWriter w(path, p, 1.0, {{"solver", "implicit"}});
+      w.declare_fields({{"bond_damage", "1", "bond damage D", tbc::FieldSpec::Site::kBond, {}, false, true}, {"bond_broken", "1", "1 where the bond is broken", tbc::FieldSpec::Site::kBond}});
       for (int k = 0; k < 2; ++k) {
         std::map<std::string, std::vector<double>> f;
         for (const char* name : {"ux", "uy", "theta", "sxx", "syy", "sxy", "von_mises"}) f[name].assign(p.size(), 0.0);

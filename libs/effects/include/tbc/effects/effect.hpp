@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "tbc/core/archive.hpp"
+#include "tbc/core/field_spec.hpp"
 #include "tbc/lattice/lattice.hpp"
 #include "tbc/lattice/stress.hpp"
 #include "tbc/materials/material_table.hpp"
@@ -84,6 +85,13 @@ struct GradientStencil {
 };
 GradientStencil gradient_stencil(const Lattice& lat);
 
+class Effect;
+struct EffectContext;
+
+/// E_mu [Pa] of a layer at T [degC] from its value at 25 degC `E_mu_ref`, for an effect that makes
+/// the beams' moduli follow the temperature (EffectContext::beam_modulus).
+using BeamModulusLaw = double (*)(const EffectContext& ctx, std::uint8_t layer, double T, double E_mu_ref);
+
 /// The shared state the effects act on and read, owned by the time loop. Arrays that only some
 /// effects need are allocated only when an effect lists them in required_fields().
 struct EffectContext {
@@ -97,13 +105,12 @@ struct EffectContext {
   /// "bond_half_reference": per bond, the two halves' stress-free lengths at 25 degC [m]
   /// (length0 / 2 each at start; tgo_growth rescales a converted particle's half).
   std::vector<std::array<double, 2>> half_reference;
-  bool thermal_expansion = false;                      ///< set by thermal_expansion at init
   /// Plane strain (scene key plane = "strain"): thermal strains act in-plane as (1 + nu) eps_th,
-  /// moduli as E / (1 - nu^2), and sigma_zz = nu (sxx + syy) - E (eps_th + eps_zz^c).
+  /// moduli as E / (1 - nu^2), and sigma_zz = nu (sxx + syy) - E eps_zz^0, eps_zz^0 the sum of
+  /// the effects' out-of-plane eigenstrains (Effect::add_out_of_plane_eigenstrain).
   bool plane_strain = false;
-  /// Plane strain: out-of-plane creep strain eps_zz^c per particle (norton_creep keeps it; empty
-  /// without creep).
-  std::vector<double> creep_ezz;
+  /// The effects of the run, in the scene's order (set by the time loop before init).
+  std::vector<const Effect*> effects;
   /// Per-particle in-plane eigenstrains (xx, yy, xy) that effects keep (creep strain, oxide growth
   /// strain), registered at init(); set_bond_eigenstrains() maps their sum onto the bonds.
   std::vector<const std::vector<std::array<double, 3>>*> eigenstrain_sources;
@@ -113,17 +120,20 @@ struct EffectContext {
   /// The gradient fit of the eigen-rotation, shared by set_bond_eigenstrains and the creep law's
   /// conjugate stress (current_stencil rebuilds it when the labels change).
   mutable GradientStencil rotation_stencil;
-  bool elasticity_follows_temperature = false;  ///< set by temperature_dependent_elasticity
+  /// How beam moduli follow the temperature (layer_beam_modulus), set at init by the effect that
+  /// makes them; null: E_mu stays at its 25 degC value.
+  BeamModulusLaw beam_modulus = nullptr;
   bool sections_changed = false;                       ///< set by an effect that changed sections
   bool geometry_changed = false;                       ///< set by an effect that changed rest lengths
-  /// Damage (kHookDamage effects; empty otherwise): per bond the stiffness factor (1 - D, floored
-  /// at a residual fraction), and the modulus the bond would have undamaged. update_bond_section
-  /// keeps the latter and applies the former, so that moduli that follow the temperature or a
-  /// relabelled layer keep their damage.
-  std::vector<double> bond_stiffness_factor;
-  std::vector<double> bond_undamaged_E;
-  /// Largest relative change of a bond's modulus since the last factorisation for which the old
-  /// factor is reused with iterative refinement (temperature_dependent_elasticity sets it).
+  /// Damage (set by a kHookDamage effect, which owns the arrays and checkpoints them; null
+  /// otherwise): per bond the stiffness factor (1 - D, floored at a residual fraction), and the
+  /// modulus the bond would have undamaged [Pa]. update_bond_section keeps the latter and applies
+  /// the former, so that moduli that follow the temperature or a relabelled layer keep their damage.
+  std::vector<double>* bond_stiffness_factor = nullptr;
+  std::vector<double>* bond_undamaged_E = nullptr;
+  /// Largest relative change of a bond's modulus since the last factorisation for which the time
+  /// loop reuses the old factor with iterative refinement: a setting of the loop that an effect
+  /// changing the moduli by small steps raises at init (0: refactorise on every change).
   double refactor_threshold = 0.0;
   /// Material of a particle's layer.
   const MaterialTable& material_of(std::size_t particle) const {
@@ -131,17 +141,17 @@ struct EffectContext {
   }
 };
 
-/// Beam modulus E_mu [Pa] of a layer at T [degC]: the 25 degC value of ctx.micro, scaled by
-/// E_M(T) / E_M(25 degC) when temperature_dependent_elasticity is on (E_mu = Q(r_mu) E_M(T), r_mu
-/// fixed: the lattice is linear in E_mu).
+/// Beam modulus E_mu [Pa] of a layer at T [degC]: the 25 degC value of ctx.micro, through
+/// ctx.beam_modulus when an effect set one (temperature_dependent_elasticity: E_M(T) / E_M(25 degC)).
 double layer_beam_modulus(const EffectContext& ctx, std::uint8_t layer, double T);
 
 /// Thermal strain of material m at T as the lattice sees it: alpha_sec(T) (T - 25), times (1 + nu)
 /// in plane strain (the out-of-plane constraint adds nu eps_th in-plane).
 double effective_thermal_strain(const EffectContext& ctx, const MaterialTable& m, double T);
 
-/// sigma_zz [Pa] per particle: 0 in plane stress; in plane strain nu (sxx + syy) - E (eps_th + eps_zz^c)
-/// at the context's temperature (eps_th only when thermal_expansion runs).
+/// sigma_zz [Pa] per particle: 0 in plane stress; in plane strain nu (sxx + syy) - E eps_zz^0 at the
+/// context's temperature, eps_zz^0 the sum of the effects' add_out_of_plane_eigenstrain (thermal
+/// strain, creep eps_zz^c).
 std::vector<double> out_of_plane_stress(const EffectContext& ctx, const ParticleStress& s);
 
 /// The bonds' eigen-elongations from the particles' eigenstrains (paper eq. 8): the bond's strain
@@ -227,16 +237,25 @@ class Effect {
   /// kHookDamage: largest number of bonds that may break within one increment (the loop shortens
   /// an increment beyond it).
   virtual std::size_t max_breaks_per_increment() const { return std::numeric_limits<std::size_t>::max(); }
+  /// The output fields this effect adds to every frame, with unit and description (the results
+  /// file stores both; docs/formats.md): per particle, filled by frame_fields(), and per bond,
+  /// filled by bond_frame_fields(), one array per dataset (FieldSpec::datasets()). The time loop
+  /// checks that what they fill is what is declared here.
+  virtual std::vector<FieldSpec> output_fields() const { return {}; }
   /// Per-bond fields this effect adds to every output frame (name -> one value per bond of the
-  /// lattice, mirror bonds included; docs/formats.md).
+  /// lattice, mirror bonds included; declared in output_fields()).
   virtual void bond_frame_fields(const EffectContext&, std::map<std::string, std::vector<double>>& /*out*/) const {}
   /// One line on the state for the log of an output frame ("" for none).
   virtual std::string frame_note(const EffectContext&) const { return ""; }
   /// Counts of the state for the summary of an output frame (group -> name -> count, e.g.
   /// "broken_bonds" -> {"TC": 12, "TGO_TC": 3}); none by default.
   virtual void frame_counts(const EffectContext&, std::map<std::string, std::map<std::string, std::size_t>>& /*out*/) const {}
-  /// Per-particle fields this effect adds to every output frame (name -> values; docs/formats.md).
+  /// Per-particle fields this effect adds to every output frame (name -> values; declared in
+  /// output_fields()).
   virtual void frame_fields(const EffectContext&, std::map<std::string, std::vector<double>>& /*out*/) const {}
+  /// Plane strain: adds this effect's out-of-plane eigenstrain per particle at the context's
+  /// state and temperature (thermal strain, creep eps_zz^c) to `ezz` (out_of_plane_stress).
+  virtual void add_out_of_plane_eigenstrain(const EffectContext&, std::vector<double>& /*ezz*/) const {}
   /// kHookRate: what entry i of the state is, for messages ("particle 12, creep strain xy").
   virtual std::string state_entry(std::size_t i) const { return "state entry " + std::to_string(i); }
   /// Checkpoint: puts the effect's own state under `prefix` ("effect/0_norton_creep/"): what

@@ -37,6 +37,10 @@ struct TimeLoopFrame {
   const EffectContext* context = nullptr;               ///< the effects' shared state
 };
 
+/// The output fields the effects declare (Effect::output_fields), in the effects' order; for
+/// ResultsWriter::declare_fields. InputError when two effects declare the same dataset.
+std::vector<FieldSpec> effect_output_fields(const std::vector<std::unique_ptr<Effect>>& effects);
+
 /// The effects' per-particle output fields of a frame (Effect::frame_fields) and, in plane strain,
 /// szz (out_of_plane_stress) and von_mises with szz: merged into `fields`.
 void add_effect_fields(const TimeLoopFrame& frame, std::map<std::string, std::vector<double>>& fields);

@@ -12,22 +12,24 @@
 #include <string>
 #include <vector>
 
+#include "tbc/core/field_spec.hpp"
+
 namespace tbc {
 
-/// Root attribute `format` of a results file, and its schema version.
+/// Root attribute `format` of a results file, and its schema version (2: every frame dataset
+/// carries the attributes `unit` and `description`; 1: no field attributes).
 inline constexpr const char* kResultsFormat = "tbc-results";
-inline constexpr std::int64_t kResultsFormatVersion = 1;
+inline constexpr std::int64_t kResultsFormatVersion = 2;
 
-/// One per-particle frame field of the schema (float64 [N] under /frames/<k>/).
-struct ResultsFieldSpec {
-  const char* name;         ///< dataset name, e.g. "sxx"
-  const char* unit;         ///< "m", "rad", "Pa", "1"
-  bool required;            ///< every frame holds it
-  const char* description;  ///< in words
-};
-/// The known frame fields: ux, uy, theta, sxx, syy, sxy, von_mises (required); szz, creep_exx,
-/// creep_eyy, creep_exy, creep_ezz, creep_eq (optional). Other float64 datasets are read too.
-const std::vector<ResultsFieldSpec>& results_field_specs();
+/// The lattice's own frame fields, the one table of them: per particle ux, uy, theta, sxx, syy,
+/// sxy, von_mises (required) and szz (plane strain); per bond bond_axial_force, bond_shear_force,
+/// bond_moment. Effects declare theirs (Effect::output_fields) and the writer takes them with
+/// ResultsWriter::declare_fields.
+const std::vector<FieldSpec>& core_field_specs();
+
+/// What files of format_version 1 held beyond the core fields, without attributes (creep strain,
+/// growth strain, bond damage): the fallback of ResultsFile::field_spec for those files only.
+const std::vector<FieldSpec>& version1_field_specs();
 
 /// Reference particle data of a results file (index = particle id of the packing).
 struct ResultsParticles {
@@ -108,6 +110,11 @@ class ResultsFile {
   /// True when every frame carries a temperature.
   bool has_temperature() const;
 
+  /// The declaration of dataset `name` of frame k (per bond: under bonds/): its unit, description
+  /// and non_negative from the dataset's attributes; for a file without them (format_version 1)
+  /// from core_field_specs(), else version1_field_specs(), else unit "" (not recorded). IoError
+  /// naming the file, frame and field when the frame has no such dataset.
+  FieldSpec field_spec(std::size_t k, const std::string& name, FieldSpec::Site site = FieldSpec::Site::kParticle) const;
   /// Names of the float64 per-particle fields of frame k, sorted.
   std::vector<std::string> fields(std::size_t k) const;
   bool has_field(std::size_t k, const std::string& name) const;
@@ -179,7 +186,11 @@ class ResultsWriter {
   ResultsWriter(const ResultsWriter&) = delete;
   ResultsWriter& operator=(const ResultsWriter&) = delete;
 
-  /// Appends frame `frames()`; `fields` must hold every required field, each of N values;
+  /// Declares fields beyond the core ones (the effects' Effect::output_fields), before the first
+  /// frame. InputError for a name declared twice or a core field's name.
+  void declare_fields(const std::vector<FieldSpec>& specs);
+  /// Appends frame `frames()`; `fields` must hold every required field, each of N values, and
+  /// only declared ones (core or declare_fields), each then written with its unit and description;
   /// `layer` (N labels) only when layers changed (TGO growth); `bond_fields` (each M values, the
   /// packing's bond order) when the run has them. InputError naming what is wrong.
   void write_frame(const FrameInfo& info, const std::map<std::string, std::vector<double>>& fields,

@@ -1,6 +1,7 @@
 // Per-particle quantities a user can ask for by name, from the stored fields of a results frame:
-// the stored ones (sxx, syy, sxy, von_mises, ux, uy, theta, creep_*) and derived ones (s1, s2
-// principal stresses, szz = 0 in plane stress, umag = |u|). Stresses in Pa, shown in MPa.
+// the stored ones (the lattice's core fields and whatever the run's effects wrote: creep_*, ...)
+// and derived ones (s1, s2 principal stresses, szz = 0 in plane stress, umag = |u|). Units come
+// from the file (each dataset's `unit`); Pa are shown in MPa, m in um.
 #pragma once
 #include <string>
 #include <vector>
@@ -19,7 +20,8 @@ struct FieldValues {
   bool signed_quantity = true; ///< false for von Mises, |u|: colour maps start at 0
 };
 
-/// The names field() accepts, in words for error messages.
+/// The core names field() accepts (the lattice's fields and the derived ones), for messages;
+/// a file's effect fields come on top.
 std::vector<std::string> known_fields();
 /// True when `name` is a stress component or stress measure (Pa).
 bool is_stress(const std::string& name);
