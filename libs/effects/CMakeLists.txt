@@ -3,6 +3,7 @@
 # May depend on tbc_solver, tbc_lattice, tbc_materials, tbc_core and toml++.
 file(GLOB tbc_effect_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*.cpp)
 list(FILTER tbc_effect_sources EXCLUDE REGEX "/(src|validation)/")
+list(FILTER tbc_effect_sources EXCLUDE REGEX "/test_[^/]*\\.cpp$")  # an effect's own tests (tests/unit/effects)
 set(tbc_effects_list "")
 set(tbc_effects_headers "")
 foreach(src ${tbc_effect_sources})

@@ -1,4 +1,5 @@
-// The generic effect test (house style 9): one TOML per effect in tests/effects/, each a two-bond
+// The generic effect test (house style 9): one TOML per effect, libs/effects/<name>/effect_case.toml
+// or tests/effects/<name>.toml, each a two-bond
 // scene (three discs in a row, particle 0 clamped, an axial force on particle 2) with the expected
 // chain strain, stored energy (sum N^2 L / (2 E A)) and, for tgo_growth, the number of converted
 // discs, each with its tolerance. Every registered effect must have a file.
@@ -17,12 +18,16 @@ namespace {
 using namespace tbc;
 namespace fs = std::filesystem;
 
-fs::path case_dir() { return fs::path(TBC_SOURCE_DIR) / "tests" / "effects"; }
+/// The case of effect `name`: in its own folder when it has one there, else in tests/effects/.
+fs::path case_file(const std::string& name) {
+  const fs::path own = fs::path(TBC_SOURCE_DIR) / "libs" / "effects" / name / "effect_case.toml";
+  return fs::exists(own) ? own : fs::path(TBC_SOURCE_DIR) / "tests" / "effects" / (name + ".toml");
+}
 
 class EffectCase : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EffectCase, TwoBondSceneMatchesExpectation) {
-  const toml::table t = toml::parse_file((case_dir() / (GetParam() + ".toml")).string());
+  const toml::table t = toml::parse_file(case_file(GetParam()).string());
   const auto& sc = *t["scene"].as_table();
   const auto& ex = *t["expect"].as_table();
   const double r = sc["radius"].value<double>().value(), E = sc["E"].value<double>().value();
@@ -94,7 +99,7 @@ INSTANTIATE_TEST_SUITE_P(Effects, EffectCase, ::testing::ValuesIn(known_effects(
                          [](const auto& info) { return info.param; });
 
 TEST(EffectCase, EveryRegisteredEffectHasACase) {
-  for (const auto& n : known_effects()) EXPECT_TRUE(fs::exists(case_dir() / (n + ".toml"))) << n;
+  for (const auto& n : known_effects()) EXPECT_TRUE(fs::exists(case_file(n))) << n;
 }
 
 }  // namespace
