@@ -381,6 +381,27 @@ TEST(BondFailure, CrackedBarResumesBitForBit) {
       EXPECT_TRUE(same_bits(res.damage[k], ref.damage[frames_before + k])) << "checkpoint " << c << ", frame " << k;
     }
   }
+  {  // A checkpoint of the layout before the effect kept its own moduli (context/bond_undamaged_E,
+     // context/bond_stiffness_factor) resumes to the same bits.
+    const Archive& now = saved[saved.size() / 2];
+    Archive old;
+    std::size_t moved = 0;
+    for (const auto& [k, v] : now.all_reals()) {
+      if (k.size() > 12 && k.compare(k.size() - 12, 12, "/undamaged_E") == 0) {
+        old.put("context/bond_undamaged_E", v);
+        ++moved;
+      } else {
+        old.put(k, v);
+      }
+    }
+    for (const auto& [k, v] : now.all_ints()) old.put_ints(k, v);
+    for (const auto& [k, v] : now.all_texts()) old.put_text(k, v);
+    ASSERT_EQ(moved, 1u);
+    old.put("context/bond_stiffness_factor", std::vector<double>(old.reals("context/bond_undamaged_E").size(), 1.0));  // ignored
+    const BarRun res = pull_bar([&](TimeLoopOptions& o) { o.resume = &old; });
+    const std::size_t frames_before = ref.u.size() - res.u.size();
+    for (std::size_t k = 0; k < res.u.size(); ++k) EXPECT_TRUE(same_bits(res.u[k], ref.u[frames_before + k])) << "old layout, frame " << k;
+  }
   std::cout << "bar: " << broken << " broken, " << damaged << " damaged of " << ref.damage.back().size() << " bonds; "
             << ref.report.steps << " increments, " << ref.report.rejected << " taken again shorter\n";
 }

@@ -32,8 +32,11 @@ TEST(Registry, KnowsTheFourEffects) {
 TEST(Registry, UnknownEffectListsKnownAndSuggests) {
   const std::string m = error_of([] { parse_effects("[effects.norton_crep]\n", "scene.toml"); });
   EXPECT_NE(m.find("scene.toml:1: unknown effect 'norton_crep'; did you mean 'norton_creep'?"), std::string::npos) << m;
-  EXPECT_NE(m.find("known effects: bond_failure, norton_creep, temperature_dependent_elasticity, tgo_growth, tgo_growth_strain, thermal_expansion"),
-            std::string::npos) << m;
+  // Every registered effect, sorted (the list grows with each effect folder).
+  std::string known;
+  for (const auto& n : known_effects()) known += (known.empty() ? "" : ", ") + n;
+  EXPECT_NE(known.find("bond_failure, norton_creep, "), std::string::npos) << known;
+  EXPECT_NE(m.find("known effects: " + known), std::string::npos) << m;
 }
 
 TEST(Registry, EveryBadKeyReportedWithLineUnitAndSuggestion) {
