@@ -503,6 +503,7 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
   ctx.time = 0;
   ctx.temperature = history(0.0);  // init sees the state at t = 0 (tgo_growth starts its clock there)
   for (auto& e : effects) e->init(ctx);
+  for (auto& e : effects) ctx.refactor_threshold = std::max(ctx.refactor_threshold, e->refactor_threshold());
   auto effect_prefix = [&](std::size_t k) { return "effect/" + std::to_string(k) + "_" + effects[k]->name() + "/"; };
 
   auto set_temperature = [&](double t) {

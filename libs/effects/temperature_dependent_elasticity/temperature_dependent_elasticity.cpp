@@ -42,7 +42,6 @@ double modulus_at(const EffectContext& ctx, std::uint8_t layer, double T, double
 
 void TemperatureDependentElasticity::init(EffectContext& ctx) {
   ctx.beam_modulus = &modulus_at;
-  ctx.refactor_threshold = params_.number("refactor_threshold");
 }
 
 void TemperatureDependentElasticity::on_temperature(EffectContext& ctx, double T) {

@@ -20,6 +20,8 @@ class TemperatureDependentElasticity : public Effect {
   std::string name() const override { return "temperature_dependent_elasticity"; }
   unsigned hooks() const override { return kHookTemperature; }
   std::vector<std::string> required_fields() const override { return {"temperature"}; }
+  /// The scene's refactor_threshold [-].
+  double refactor_threshold() const override { return params_.number("refactor_threshold"); }
   void init(EffectContext& ctx) override;
   void on_temperature(EffectContext& ctx, double T) override;
   std::vector<std::string> describe() const override;

@@ -132,8 +132,8 @@ struct EffectContext {
   std::vector<double>* bond_stiffness_factor = nullptr;
   std::vector<double>* bond_undamaged_E = nullptr;
   /// Largest relative change of a bond's modulus since the last factorisation for which the time
-  /// loop reuses the old factor with iterative refinement: a setting of the loop that an effect
-  /// changing the moduli by small steps raises at init (0: refactorise on every change).
+  /// loop reuses the old factor with iterative refinement: the largest Effect::refactor_threshold()
+  /// of the run, set by the loop after init (0: refactorise on every change).
   double refactor_threshold = 0.0;
   /// Material of a particle's layer.
   const MaterialTable& material_of(std::size_t particle) const {
@@ -203,6 +203,9 @@ class Effect {
   virtual unsigned hooks() const = 0;
   /// Shared fields this effect needs ("bond_half_reference", "creep_strain", "temperature").
   virtual std::vector<std::string> required_fields() const { return {}; }
+  /// Largest relative modulus change for which this effect asks the loop to reuse the old factor
+  /// (EffectContext::refactor_threshold); 0: none asked.
+  virtual double refactor_threshold() const { return 0.0; }
   /// Called once before the first solve (context arrays allocated).
   virtual void init(EffectContext&) {}
   /// kHookTemperature: the uniform temperature is now T [degC].
