@@ -8,6 +8,10 @@
 //                                         # default: the paper's law; scene_default: a bare [effects.norton_creep]
 //   effects_validation thermal OUT.json   # free_expansion_rel_error, clamped_stress_rel_error, bimetal_rel_error
 //   effects_validation fracture OUT.json  # dcb_mode_I: the peak load of a cohesive DCB against beam theory
+//   effects_validation fracture-modes OUT.json  # dcb_mode_II, dcb_mixed: the same DCB loaded in mode II and mixed mode
+//   effects_validation fracture-sent OUT.json   # sent_4000, sent_16000 (seeds 31, 32): the SENT strip against LEFM,
+//                                               # and the size objectivity of its failure stress
+//   effects_validation fracture-study dcb|sent [key=value ...]  # one case (particles, seed, mode, json=FILE, ...)
 // Called by pipelines/validation/effects.mk until `simulate` runs the same scenes.
 #include <cstdio>
 #include <fstream>
@@ -212,10 +216,115 @@ json error_summary(const json& cases) {
   return summary;
 }
 
+json dcb_json(const tbc::validation::DcbOptions& o);
+
+/// The DCB loaded in mode II or mixed mode (DcbOptions::mode): the peak total end load against the
+/// corrected beam theory with the mode partition of equal arms and Benzeggagh-Kenane (tolerance 10 %).
+json dcb_modes_json(const tbc::validation::DcbOptions& o) {
+  const auto r = tbc::validation::dcb_mode_I(o);
+  json d = {{"packing", o.regular ? "regular triangular" : "random (rectangle_packing)"},
+            {"mode", o.mode},
+            {"loading", o.mode == "II" ? "both arms' left ends moved up by the same delta (uy prescribed), the right end clamped"
+                                       : "the top arm's left end moved up by delta (uy prescribed), the bottom arm's end free, the right end clamped"},
+            {"theory", "corrected beam theory, equal arms: P_I = (P_t - P_b) / 2, P_II = (P_t + P_b) / 2 (upward end loads), "
+                       "G_I = 12 P_I^2 (a0 + chi H)^2 / (E b^2 H^3), G_II = 9 P_II^2 (a0 + 0.42 chi H)^2 / (E b^2 H^3) "
+                       "(Wang and Williams 1992); critical when G_I + G_II = G_Ic + (G_IIc - G_Ic) (G_II / G)^2 "
+                       "(Benzeggagh-Kenane, eta = 2); P_theory the critical P_t + P_b"},
+            {"tolerance", 0.10}, {"criterion", "|P_peak / P_theory - 1| <= tolerance"},
+            {"particles", r.particles}, {"seed", o.seed}, {"length", o.length}, {"arm_height", o.arm}, {"pre_crack", o.crack},
+            {"width", 1.0}, {"E_mu", o.E_mu}, {"r_mu", o.r_mu}, {"strength", o.strength}, {"G_Ic", o.G_Ic}, {"G_IIc", o.G_IIc},
+            {"E", r.E}, {"nu", r.nu}, {"chi", r.chi}, {"mode_mix_theory", r.mode_mix}, {"G_c_theory", r.G_c_mix},
+            {"P_theory", r.P_theory}, {"P_peak", r.P_peak}, {"rel_error", r.rel_error}, {"pass", std::abs(r.rel_error) <= 0.10},
+            {"P_top_at_peak", r.P_top_at_peak}, {"P_bottom_at_peak", r.P_bottom_at_peak},
+            {"G_I_at_peak", r.G_I_at_peak}, {"G_II_at_peak", r.G_II_at_peak},
+            {"mode_mix_at_peak", r.G_I_at_peak + r.G_II_at_peak > 0 ? r.G_II_at_peak / (r.G_I_at_peak + r.G_II_at_peak) : 0.0},
+            {"crossing_width_per_length", r.section_per_length}, {"P_theory_effective", r.P_theory_effective},
+            {"rel_error_effective", r.rel_error_effective}, {"opening_at_peak", r.opening_at_peak},
+            {"interface_bonds", r.interface_bonds}, {"broken", r.broken}, {"increments", r.increments},
+            {"top_end_displacement", r.opening}, {"load", r.load}, {"load_bottom", r.load_bottom}};
+  char line[400];
+  std::snprintf(line, sizeof line,
+                "DCB mode %s (%zu discs, seed %llu): P_peak %.4g N, theory %.4g N (%+.2f %%; mix G_II/G %.3f theory, %.3f at the "
+                "peak); with G_eff %+.2f %%; %zu of %zu interface bonds broken",
+                o.mode.c_str(), r.particles, (unsigned long long)o.seed, r.P_peak, r.P_theory, 100 * r.rel_error, r.mode_mix,
+                r.G_I_at_peak + r.G_II_at_peak > 0 ? r.G_II_at_peak / (r.G_I_at_peak + r.G_II_at_peak) : 0.0,
+                100 * r.rel_error_effective, r.broken, r.interface_bonds);
+  tbc::log_info(line);
+  return d;
+}
+
+/// The SENT strip of fracture_cases.hpp as JSON: its failure stress against LEFM (tolerance 10 %).
+json sent_json(const tbc::validation::SentOptions& o) {
+  const auto r = tbc::validation::sent_tension(o);
+  json d = {{"theory", "LEFM: sigma_f = K_Ic / (F(a/W) sqrt(pi a)), K_Ic = sqrt(E' G_c), F(x) = 1.12 - 0.231 x + 10.55 x^2 - "
+                       "21.72 x^3 + 30.39 x^4 (Gross, Srawley and Brown 1964, Tada: uniform traction, ends free to rotate); E' "
+                       "the unnotched strip's traction over its gauge strain"},
+            {"boundary_conditions", "uniform traction (centred shares) on both ends, free rotation; rigid-body motion held by "
+                                    "the bottom-centre disc (ux, uy) and the top-centre disc (ux); load control, the peak the "
+                                    "last traction with an equilibrium"},
+            {"tolerance", 0.10}, {"criterion", "|sigma_peak / sigma_theory - 1| <= tolerance"},
+            {"particles", r.particles}, {"seed", o.seed}, {"mean_radius", r.mean_radius}, {"width", o.width},
+            {"height", o.height}, {"grip", o.grip}, {"a_over_W", o.notch}, {"a", r.a}, {"E_mu", o.E_mu}, {"r_mu", o.r_mu},
+            {"strength", o.strength}, {"G_c", o.G_c}, {"E_prime", r.E}, {"F", r.F}, {"K_Ic", r.K_Ic},
+            {"sigma_theory", r.sigma_theory}, {"sigma_peak", r.sigma_peak}, {"rel_error", r.rel_error},
+            {"pass", std::abs(r.rel_error) <= 0.10}, {"bonds", r.bonds}, {"notch_bonds", r.notch_bonds},
+            {"broken", r.broken}, {"damaged", r.damaged}, {"snapped", r.snapped}, {"increments", r.increments},
+            {"end", r.end}, {"wall_seconds", r.wall_seconds}, {"traction", r.traction}, {"gauge_strain", r.strain},
+            {"broken_bonds", r.broken_history}};
+  char line[400];
+  std::snprintf(line, sizeof line,
+                "SENT (%zu discs, seed %llu, a/W %.2f): sigma_peak %.4g Pa, LEFM %.4g Pa (%+.2f %%); E' %.4g Pa; %zu broken, "
+                "%zu damaged, %zu snapped; %.0f s",
+                r.particles, (unsigned long long)o.seed, o.notch, r.sigma_peak, r.sigma_theory, 100 * r.rel_error, r.E,
+                r.broken, r.damaged, r.snapped, r.wall_seconds);
+  tbc::log_info(line);
+  return d;
+}
+
+/// One fracture case with options: `fracture-study dcb|sent key=value ...`.
+int fracture_study(int argc, char** argv) {
+  if (argc < 3) throw tbc::InputError("usage: effects_validation fracture-study dcb|sent [key=value ...]");
+  const std::string c = argv[2];
+  tbc::validation::DcbOptions d;
+  tbc::validation::SentOptions s;
+  std::string json_out;
+  for (int k = 3; k < argc; ++k) {
+    const std::string a = argv[k];
+    const auto eq = a.find('=');
+    if (eq == std::string::npos) throw tbc::InputError("fracture-study: expected key=value, got '" + a + "'");
+    const std::string key = a.substr(0, eq), v = a.substr(eq + 1);
+    if (key == "json") json_out = v;
+    else if (key == "particles") d.particles = s.particles = std::stoi(v);
+    else if (key == "seed") d.seed = s.seed = std::stoull(v);
+    else if (key == "increments") d.increments = s.increments = std::stoi(v);
+    else if (key == "strength") d.strength = s.strength = std::stod(v);
+    else if (key == "mode" && c == "dcb") d.mode = v;
+    else if (key == "G_Ic" && c == "dcb") d.G_Ic = std::stod(v);
+    else if (key == "G_IIc" && c == "dcb") d.G_IIc = std::stod(v);
+    else if (key == "G_c" && c == "sent") s.G_c = std::stod(v);
+    else if (key == "notch" && c == "sent") s.notch = std::stod(v);
+    else if (key == "width" && c == "sent") s.width = std::stod(v);
+    else if (key == "height" && c == "sent") s.height = std::stod(v);
+    else if (key == "grip" && c == "sent") s.grip = std::stod(v);
+    else if (key == "load_max" && c == "sent") s.load_max = std::stod(v);
+    else throw tbc::InputError("fracture-study: unknown key '" + key + "' for case " + c);
+  }
+  json j;
+  if (c == "dcb") j = dcb_json(d);
+  else if (c == "sent") j = sent_json(s);
+  else throw tbc::InputError("fracture-study: unknown case '" + c + "' (dcb, sent)");
+  if (!json_out.empty()) {
+    std::ofstream f(json_out);
+    if (!(f << j.dump(2) << "\n")) throw tbc::IoError("fracture-study: cannot write " + json_out);
+  }
+  return 0;
+}
+
 /// The DCB of fracture_cases.hpp as JSON: the peak load against the corrected beam theory
 /// (tolerance 10 %) and, along the curve, the energy release rate from the secant compliance
 /// where the crack grows (its mean, min and max over G_Ic).
 json dcb_json(const tbc::validation::DcbOptions& o) {
+  if (o.mode != "I") return dcb_modes_json(o);
   const auto r = tbc::validation::dcb_mode_I(o);
   double g_sum = 0, g_min = 1e300, g_max = 0;
   std::size_t g_n = 0;
@@ -260,6 +369,7 @@ json dcb_json(const tbc::validation::DcbOptions& o) {
 
 int body(int argc, char** argv) {
   if (argc >= 2 && std::string(argv[1]) == "study") return study(argc, argv);
+  if (argc >= 2 && std::string(argv[1]) == "fracture-study") return fracture_study(argc, argv);
   if (argc != 3) throw tbc::InputError("usage: effects_validation creep|thermal|fracture OUT.json");
   const std::string what = argv[1];
   json out;
@@ -305,8 +415,21 @@ int body(int argc, char** argv) {
     out["bimetal_rel_error"] = r.bimetal_rel_error;
   } else if (what == "fracture") {
     out["dcb_mode_I"] = dcb_json(tbc::validation::DcbOptions{});  // 2000 discs, random packing
+  } else if (what == "fracture-modes") {
+    tbc::validation::DcbOptions o;
+    o.mode = "II";
+    out["dcb_mode_II"] = dcb_json(o);
+    o.mode = "mixed";
+    out["dcb_mixed"] = dcb_json(o);
+  } else if (what == "fracture-sent") {
+    tbc::validation::SentOptions o;
+    for (int particles : {4000, 16000}) {
+      o.particles = particles;
+      o.seed = 31;
+      out["sent_" + std::to_string(particles)] = sent_json(o);
+    }
   } else {
-    throw tbc::InputError("effects_validation: unknown case set '" + what + "'; known: creep, thermal, fracture");
+    throw tbc::InputError("effects_validation: unknown case set '" + what + "'; known: creep, thermal, fracture, fracture-modes, fracture-sent");
   }
   std::ofstream f(argv[2]);
   if (!f) throw tbc::IoError(std::string("cannot write ") + argv[2]);

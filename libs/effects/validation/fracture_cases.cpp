@@ -7,7 +7,9 @@
 #include "validation/fracture_cases.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <numbers>
 
 #include "bond_failure/bond_failure.hpp"
 #include "tbc/core/errors.hpp"
@@ -15,6 +17,7 @@
 #include "tbc/effects/time_loop.hpp"
 #include "tbc/solver/boundary.hpp"
 #include "tbc/solver/calibration.hpp"
+#include "tbc/solver/implicit.hpp"
 #include "validation/setup.hpp"
 
 namespace tbc::validation {
@@ -92,24 +95,76 @@ DcbResult dcb_mode_I(const DcbOptions& o) {
   mats.add(constant_layer("TC", kTopCoat, r.E, r.nu, 0.0));
   mats.source = "DCB materials";
   // Theory.
+  const bool mode_I = o.mode == "I";
+  if (!mode_I && o.mode != "II" && o.mode != "mixed")
+    throw InputError("dcb: mode must be I, II or mixed, got '" + o.mode + "'");
   const double mu = r.E / (2 * (1 + r.nu)), Gamma = 1.18 * r.E / mu;
   r.chi = std::sqrt(r.E / (11 * mu) * (3 - 2 * std::pow(Gamma / (1 + Gamma), 2)));
-  const double a_eff = a0 + r.chi * H;
-  r.P_theory = b * std::sqrt(r.E * o.G_Ic * H * H * H / 12) / a_eff;
+  const double a_eff = a0 + r.chi * H, a_eff_II = a0 + 0.42 * r.chi * H;
+  const double beam = r.E * b * b * H * H * H;  // E b^2 H^3
+  const double eta = 2.0;                       // bk_exponent: the effect's default
+  // G_I and G_II of the arms' upward end loads P_t, P_b (the mode partition of equal arms).
+  auto release = [&](double P_t, double P_b, double& G_I, double& G_II) {
+    const double P_I = 0.5 * (P_t - P_b), P_II = 0.5 * (P_t + P_b);
+    G_I = 12 * P_I * P_I * a_eff * a_eff / beam, G_II = 9 * P_II * P_II * a_eff_II * a_eff_II / beam;
+  };
+  if (mode_I) {
+    r.P_theory = b * std::sqrt(r.E * o.G_Ic * H * H * H / 12) / a_eff;
+  } else {  // the critical total load P = P_t + P_b: G(P) = G_BK(mode mix), the mix fixed by the loading
+    const double p_t = o.mode == "II" ? 0.5 : 1.0, p_b = o.mode == "II" ? 0.5 : 0.0;  // shares of P
+    double gI = 0, gII = 0;
+    release(p_t, p_b, gI, gII);  // per unit P^2
+    const double B = gII / (gI + gII);
+    r.mode_mix = B;
+    r.G_c_mix = o.G_Ic + (o.G_IIc - o.G_Ic) * std::pow(B, eta);
+    r.P_theory = std::sqrt(r.G_c_mix / (gI + gII));
+  }
   double h_sum = 0;
   for (const auto& bond : lat.bonds)
     if (lat.layer[std::size_t(bond.i)] != lat.layer[std::size_t(bond.j)]) h_sum += bond.section.A / b, ++r.interface_bonds;
   r.section_per_length = h_sum / (L - a0);
   r.P_theory_effective = r.P_theory * std::sqrt(r.section_per_length);
   r.theory_compliance = 8 * a_eff * a_eff * a_eff / (r.E * b * H * H * H);
-  // Opening ramp up to 3 x the theory's opening at P_c (each arm delta = P C / 2).
-  const double delta_max = 3 * 0.5 * r.P_theory * r.theory_compliance;
-  const DofMap map = make_dof_map(lat, {{BcKind::kPrescribed, "load_top", {}, {}, delta_max, {}},
-                                        {BcKind::kPrescribed, "load_bottom", {}, {}, -delta_max, {}},
-                                        {BcKind::kSymmetry, "right", {}, {}, {}, {}}});
+  std::vector<std::uint8_t> top(lat.particles(), 0), bottom(lat.particles(), 0);
+  for (auto p : lat.sets.at("load_top")) top[std::size_t(p)] = 1;
+  for (auto p : lat.sets.at("load_bottom")) bottom[std::size_t(p)] = 1;
+  // The upward loads the supports put on the arms' ends, from the bonds' end forces.
+  auto end_load = [&](const std::vector<BondForces>& bf, const std::vector<std::uint8_t>& set) {
+    double reaction = 0;
+    for (std::size_t k = 0; k < lat.bonds.size(); ++k) {
+      if (set[std::size_t(lat.bonds[k].i)]) reaction -= bf[k][1];
+      if (lat.bonds[k].mirror < 0 && set[std::size_t(lat.bonds[k].j)]) reaction -= bf[k][4];
+    }
+    return reaction;
+  };
+  auto conditions = [&](double delta) {
+    if (mode_I)
+      return std::vector<BoundaryCondition>{{BcKind::kPrescribed, "load_top", {}, {}, delta, {}},
+                                            {BcKind::kPrescribed, "load_bottom", {}, {}, -delta, {}},
+                                            {BcKind::kSymmetry, "right", {}, {}, {}, {}}};
+    std::vector<BoundaryCondition> c{{BcKind::kPrescribed, "load_top", {}, {}, delta, {}}, {BcKind::kFixed, "right", {}, {}, {}, {}}};
+    if (o.mode == "II") c.push_back({BcKind::kPrescribed, "load_bottom", {}, {}, delta, {}});
+    return c;
+  };
   MechanicalLoad load;
   load.f_unit.assign(lat.dofs(), 0.0);
   load.factor = [](double t) { return t; };
+  // The ramp: up to 3 x the theory's opening at P_c (mode I: each arm delta = P C / 2); modes II
+  // and mixed: 2.5 x the elastic end displacement at P_theory (one elastic solve).
+  double delta_max = 3 * 0.5 * r.P_theory * r.theory_compliance;
+  if (!mode_I) {
+    Lattice el = lat;
+    std::vector<std::unique_ptr<Effect>> none;
+    TimeLoopOptions eo;
+    eo.output_times = {1.0};
+    double P1 = 0;
+    eo.on_output = [&](const TimeLoopFrame& f) { P1 = end_load(*f.bond_forces, top) + end_load(*f.bond_forces, bottom); };
+    run_time_loop(el, make_dof_map(el, conditions(1e-9)), mats, micro, load, TemperatureHistory::constant(25), none, eo);
+    if (!(P1 > 0)) throw NumericalError("DCB: the elastic end load is not positive");
+    delta_max = 2.5 * r.P_theory / P1 * 1e-9;
+    r.theory_compliance = 0;  // the beam-theory compliance above is mode I's
+  }
+  const DofMap map = make_dof_map(lat, conditions(delta_max));
   const std::string s = std::to_string(o.strength);
   auto fx = parse_effects("[effects.bond_failure]\nlayers = \"\"\ninterfaces = \"BC_TC\"\nbc_tc_tensile_strength = " + s +
                               "\nbc_tc_shear_strength = " + s + "\nbc_tc_g_ic = " + std::to_string(o.G_Ic) +
@@ -117,19 +172,17 @@ DcbResult dcb_mode_I(const DcbOptions& o) {
                           "dcb.toml");
   TimeLoopOptions opt;
   for (int k = 0; k <= o.increments; ++k) opt.output_times.push_back(double(k) / o.increments);
-  std::vector<std::uint8_t> top(lat.particles(), 0);
-  for (auto p : lat.sets.at("load_top")) top[std::size_t(p)] = 1;
   opt.on_output = [&](const TimeLoopFrame& f) {
-    double reaction = 0;  // on the top arm's loaded end, from the bonds' end forces
-    for (std::size_t k = 0; k < lat.bonds.size(); ++k) {
-      if (top[std::size_t(lat.bonds[k].i)]) reaction -= (*f.bond_forces)[k][1];
-      if (lat.bonds[k].mirror < 0 && top[std::size_t(lat.bonds[k].j)]) reaction -= (*f.bond_forces)[k][4];
+    const double P_t = end_load(*f.bond_forces, top), P_b = end_load(*f.bond_forces, bottom);
+    const double reaction = mode_I ? P_t : P_t + P_b;
+    const double opening = (mode_I ? 2 : 1) * delta_max * f.time;  // mode I: 2 delta; else the top end's delta
+    r.opening.push_back(opening), r.load.push_back(reaction), r.load_bottom.push_back(P_b);
+    if (reaction > r.P_peak) {
+      r.P_peak = reaction, r.opening_at_peak = opening, r.P_top_at_peak = P_t, r.P_bottom_at_peak = P_b;
+      release(P_t, P_b, r.G_I_at_peak, r.G_II_at_peak);
     }
-    const double opening = 2 * delta_max * f.time;
-    r.opening.push_back(opening), r.load.push_back(reaction);
-    if (reaction > r.P_peak) r.P_peak = reaction, r.opening_at_peak = opening;
     if (r.opening.size() == 2 && reaction > 0) r.initial_compliance = opening / reaction;
-    const double a_eff = reaction > 0 ? std::cbrt(opening / reaction * r.E * b * H * H * H / 8) : 0.0;
+    const double a_eff = mode_I && reaction > 0 ? std::cbrt(opening / reaction * r.E * b * H * H * H / 8) : 0.0;
     r.crack_length.push_back(a_eff);
     r.release_rate.push_back(12 * reaction * reaction * a_eff * a_eff / (r.E * b * b * H * H * H));
   };
@@ -139,6 +192,119 @@ DcbResult dcb_mode_I(const DcbOptions& o) {
   for (std::size_t k = 0; k < lat.bonds.size(); ++k) r.broken += bf.damage(k) >= 1.0;
   r.rel_error = r.P_peak / r.P_theory - 1;
   r.rel_error_effective = r.P_peak / r.P_theory_effective - 1;
+  return r;
+}
+
+// The SENT strip of fracture_cases.hpp. Theory: K_I = F(a/W) sigma sqrt(pi a), F(x) = 1.12 - 0.231 x
+// + 10.55 x^2 - 21.72 x^3 + 30.39 x^4 (Gross, Srawley and Brown, NASA TN D-2395, 1964; Tada's
+// handbook; uniform traction, ends free to rotate, long strip, a/W <= 0.6), failure at K_I = K_Ic =
+// sqrt(E' G_c), E' of the 2D lattice: its uniaxial modulus, measured on the unnotched strip.
+SentResult sent_tension(const SentOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const double W = o.width, Ht = o.height, b = 1.0, yc = 0.5 * Ht;
+  Packing pk = rectangle_packing(W, Ht, o.particles, o.seed);
+  // The grips: BC within `grip` of the ends (their bonds, and those to the TC, unbreakable).
+  for (std::size_t i = 0; i < pk.particles(); ++i)
+    pk.layer[i] = pk.y[i] < o.grip || pk.y[i] > Ht - o.grip ? kBondCoat : kTopCoat;
+  for (std::size_t k = 0; k < pk.bonds(); ++k)
+    pk.bond_interface[k] = pk.layer[std::size_t(pk.bond_i[k])] != pk.layer[std::size_t(pk.bond_j[k])];
+  SentResult r;
+  r.particles = pk.particles();
+  r.a = o.notch * W;
+  const std::map<std::uint8_t, MicroMaterial> micro = {{kBondCoat, {o.E_mu, o.r_mu, 1.0}}, {kTopCoat, {o.E_mu, o.r_mu, 1.0}}};
+  // Loads: uniform traction (centred shares) on the ends; the rigid-body motion held at two discs.
+  auto conditions = [&](const Lattice& lat) {
+    const std::string xm = std::to_string(0.5 * W);
+    return make_dof_map(lat, {{BcKind::kPrescribed, "nearest:" + xm + ",0", {}, 0.0, 0.0, {}},
+                              {BcKind::kPrescribed, "nearest:" + xm + "," + std::to_string(Ht), {}, 0.0, {}, {}}});
+  };
+  auto unit_load = [&](const Lattice& lat) {
+    return external_forces(lat, {Load{"top", 0, 1.0, true, true}, Load{"bottom", 0, -1.0, true, true}});
+  };
+  // The gauge strain: mean uy of the discs within a mean radius of y = yc + W/2 minus that of
+  // y = yc - W/2, over W.
+  std::vector<std::int32_t> upper, lower;
+  double r_sum = 0;
+  for (std::size_t i = 0; i < pk.particles(); ++i) r_sum += pk.radius[i];
+  r.mean_radius = r_sum / double(pk.particles());
+  for (std::size_t i = 0; i < pk.particles(); ++i) {
+    if (std::abs(pk.y[i] - (yc + 0.5 * W)) < r.mean_radius) upper.push_back(std::int32_t(i));
+    if (std::abs(pk.y[i] - (yc - 0.5 * W)) < r.mean_radius) lower.push_back(std::int32_t(i));
+  }
+  auto strain = [&](const std::vector<double>& u) {
+    double su = 0, sl = 0;
+    for (auto p : upper) su += u[3 * std::size_t(p) + 1];
+    for (auto p : lower) sl += u[3 * std::size_t(p) + 1];
+    return (su / double(upper.size()) - sl / double(lower.size())) / W;
+  };
+  {  // E': the unnotched strip's traction over its gauge strain (one elastic solve)
+    Lattice el = build_lattice(pk, micro, b);
+    const DofMap map = conditions(el);
+    ImplicitSolver solver(el, map);
+    const std::vector<double> u = solver.solve(unit_load(el), 1e6);
+    r.E = 1e6 / strain(u);
+  }
+  MaterialSet mats;
+  mats.add(constant_layer("BC", kBondCoat, r.E, 0.25, 0.0));
+  mats.add(constant_layer("TC", kTopCoat, r.E, 0.25, 0.0));
+  mats.source = "SENT materials";
+  // The notch: the bonds that cross the line y = yc at x < a.
+  {
+    Packing q = pk;
+    q.bond_i.clear(), q.bond_j.clear(), q.bond_interface.clear();
+    for (std::size_t k = 0; k < pk.bonds(); ++k) {
+      const auto i = std::size_t(pk.bond_i[k]), j = std::size_t(pk.bond_j[k]);
+      const double yi = pk.y[i] - yc, yj = pk.y[j] - yc;
+      if (yi * yj < 0) {
+        const double x = pk.x[i] + (pk.x[j] - pk.x[i]) * yi / (yi - yj);
+        if (x < r.a) {
+          ++r.notch_bonds;
+          continue;
+        }
+      }
+      q.bond_i.push_back(pk.bond_i[k]), q.bond_j.push_back(pk.bond_j[k]), q.bond_interface.push_back(pk.bond_interface[k]);
+    }
+    pk = std::move(q);
+  }
+  Lattice lat = build_lattice(pk, micro, b);
+  r.bonds = lat.bonds.size();
+  const double x = o.notch;
+  r.F = 1.12 - 0.231 * x + 10.55 * x * x - 21.72 * x * x * x + 30.39 * x * x * x * x;
+  r.K_Ic = std::sqrt(r.E * o.G_c);
+  r.sigma_theory = r.K_Ic / (r.F * std::sqrt(std::numbers::pi * r.a));
+  const double sigma_max = o.load_max * r.sigma_theory;
+  MechanicalLoad load;
+  load.f_unit = unit_load(lat);
+  load.factor = [=](double t) { return sigma_max * t; };
+  const std::string s = std::to_string(o.strength), g = std::to_string(o.G_c);
+  auto fx = parse_effects("[effects.bond_failure]\nlayers = \"TC\"\ninterfaces = \"\"\ntc_tensile_strength = " + s +
+                              "\ntc_shear_strength = " + s + "\ntc_g_ic = " + g + "\ntc_g_iic = " + g +
+                              "\nmax_breaks_per_increment = 5\n",
+                          "sent.toml");
+  TimeLoopOptions opt;
+  for (int k = 0; k <= o.increments; ++k) opt.output_times.push_back(double(k) / o.increments);
+  const auto* bf = static_cast<const BondFailure*>(fx[0].get());
+  double strain0 = 0;  // the notched strip's initial compliance: a cut strip shows as a strain far beyond it
+  opt.on_output = [&](const TimeLoopFrame& f) {
+    const double sigma = sigma_max * f.time, e = strain(*f.u);
+    std::size_t broken = 0;
+    for (std::size_t k = 0; k < lat.bonds.size(); ++k) broken += bf->damage(k) >= 1.0;
+    r.traction.push_back(sigma), r.strain.push_back(e), r.broken_history.push_back(double(broken));
+    if (r.traction.size() == 2) strain0 = e / sigma;
+    if (strain0 > 0 && std::isfinite(e) && e < 10 * strain0 * sigma) r.sigma_peak = std::max(r.sigma_peak, sigma);
+    else if (r.traction.size() <= 2) r.sigma_peak = std::max(r.sigma_peak, sigma);
+  };
+  try {
+    const TimeLoopReport rep = run_time_loop(lat, conditions(lat), mats, micro, load, TemperatureHistory::constant(25), fx, opt);
+    r.increments = rep.steps;
+    r.end = "the ramp ran to its end";
+  } catch (const NumericalError& e) {
+    r.end = e.what();
+  }
+  for (std::size_t k = 0; k < lat.bonds.size(); ++k) r.broken += bf->damage(k) >= 1.0, r.damaged += bf->damage(k) > 0;
+  r.snapped = bf->snapped();
+  r.rel_error = r.sigma_peak / r.sigma_theory - 1;
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
 
