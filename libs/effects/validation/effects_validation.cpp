@@ -269,14 +269,19 @@ json sent_json(const tbc::validation::SentOptions& o) {
             {"sigma_theory", r.sigma_theory}, {"sigma_peak", r.sigma_peak}, {"rel_error", r.rel_error},
             {"pass", std::abs(r.rel_error) <= 0.10}, {"bonds", r.bonds}, {"notch_bonds", r.notch_bonds},
             {"broken", r.broken}, {"damaged", r.damaged}, {"snapped", r.snapped}, {"increments", r.increments},
-            {"end", r.end}, {"wall_seconds", r.wall_seconds}, {"traction", r.traction}, {"gauge_strain", r.strain},
+            {"end", r.end}, {"wall_seconds", r.wall_seconds},
+            {"notch_release_energy", r.release}, {"notch_release_energy_theory", r.release_theory},
+            {"notch_release_rel_error", r.release_rel_error}, {"notch_release_tolerance", r.release_tolerance},
+            {"notch_release_note", "elastic: W_notched - W_unnotched at sigma = 1 Pa (W = f.u / 2) against (pi sigma^2 t / E') "
+                                   "int_0^a a' F(a'/W)^2 da'; tolerance d ln W / d ln a x mean radius / a (the notch tip to "
+                                   "within a disc)"}, {"traction", r.traction}, {"gauge_strain", r.strain},
             {"broken_bonds", r.broken_history}};
   char line[400];
   std::snprintf(line, sizeof line,
                 "SENT (%zu discs, seed %llu, a/W %.2f): sigma_peak %.4g Pa, LEFM %.4g Pa (%+.2f %%); E' %.4g Pa; %zu broken, "
-                "%zu damaged, %zu snapped; %.0f s",
+                "%zu damaged, %zu snapped; notch release energy %+.2f %% of LEFM (tolerance %.1f %%); %.0f s",
                 r.particles, (unsigned long long)o.seed, o.notch, r.sigma_peak, r.sigma_theory, 100 * r.rel_error, r.E,
-                r.broken, r.damaged, r.snapped, r.wall_seconds);
+                r.broken, r.damaged, r.snapped, 100 * r.release_rel_error, 100 * r.release_tolerance, r.wall_seconds);
   tbc::log_info(line);
   return d;
 }
@@ -307,6 +312,7 @@ int fracture_study(int argc, char** argv) {
     else if (key == "height" && c == "sent") s.height = std::stod(v);
     else if (key == "grip" && c == "sent") s.grip = std::stod(v);
     else if (key == "load_max" && c == "sent") s.load_max = std::stod(v);
+    else if (key == "fracture" && c == "sent") s.fracture = v != "0";
     else throw tbc::InputError("fracture-study: unknown key '" + key + "' for case " + c);
   }
   json j;

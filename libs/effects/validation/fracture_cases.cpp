@@ -237,12 +237,16 @@ SentResult sent_tension(const SentOptions& o) {
     for (auto p : lower) sl += u[3 * std::size_t(p) + 1];
     return (su / double(upper.size()) - sl / double(lower.size())) / W;
   };
+  double work_unnotched = 0;
   {  // E': the unnotched strip's traction over its gauge strain (one elastic solve)
     Lattice el = build_lattice(pk, micro, b);
     const DofMap map = conditions(el);
     ImplicitSolver solver(el, map);
-    const std::vector<double> u = solver.solve(unit_load(el), 1e6);
+    std::vector<double> f = unit_load(el);
+    for (double& v : f) v *= 1e6;
+    const std::vector<double> u = solver.solve(f);
     r.E = 1e6 / strain(u);
+    for (std::size_t d = 0; d < u.size(); ++d) work_unnotched += 0.5 * f[d] * u[d];
   }
   MaterialSet mats;
   mats.add(constant_layer("BC", kBondCoat, r.E, 0.25, 0.0));
@@ -268,10 +272,34 @@ SentResult sent_tension(const SentOptions& o) {
   }
   Lattice lat = build_lattice(pk, micro, b);
   r.bonds = lat.bonds.size();
-  const double x = o.notch;
-  r.F = 1.12 - 0.231 * x + 10.55 * x * x - 21.72 * x * x * x + 30.39 * x * x * x * x;
+  auto geometry_factor = [](double x) { return 1.12 - 0.231 * x + 10.55 * x * x - 21.72 * x * x * x + 30.39 * x * x * x * x; };
+  r.F = geometry_factor(o.notch);
   r.K_Ic = std::sqrt(r.E * o.G_c);
   r.sigma_theory = r.K_Ic / (r.F * std::sqrt(std::numbers::pi * r.a));
+  {  // The energy the notch releases (elastic), at sigma = 1 MPa, against LEFM.
+    const DofMap map = conditions(lat);
+    ImplicitSolver solver(lat, map);
+    std::vector<double> f = unit_load(lat);
+    for (double& v : f) v *= 1e6;
+    const std::vector<double> u = solver.solve(f);
+    double work = 0;
+    for (std::size_t d = 0; d < u.size(); ++d) work += 0.5 * f[d] * u[d];
+    r.release = (work - work_unnotched) / 1e12;
+    const int n = 2000;  // midpoint rule of int_0^a a' F(a'/W)^2 da'
+    double integral = 0, y_a = 0;
+    for (int k = 0; k < n; ++k) {
+      const double ak = (k + 0.5) * r.a / n;
+      integral += ak * std::pow(geometry_factor(ak / W), 2) * r.a / n;
+    }
+    y_a = r.a * r.a * std::pow(r.F, 2) / integral;  // d ln W / d ln a
+    r.release_theory = std::numbers::pi * b / r.E * integral;
+    r.release_rel_error = r.release / r.release_theory - 1;
+    r.release_tolerance = y_a * r.mean_radius / r.a;
+  }
+  if (!o.fracture) {
+    r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return r;
+  }
   const double sigma_max = o.load_max * r.sigma_theory;
   MechanicalLoad load;
   load.f_unit = unit_load(lat);

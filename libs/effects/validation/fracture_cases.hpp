@@ -86,6 +86,7 @@ struct SentOptions {
   double load_max = 1.4;           ///< the traction ramp's end over the LEFM failure stress
   int increments = 280;            ///< output increments of the ramp
   std::uint64_t seed = 31;
+  bool fracture = true;            ///< false: the elastic notch only (release_*), no traction ramp
 };
 
 struct SentResult {
@@ -96,6 +97,12 @@ struct SentResult {
   double sigma_peak = 0;          ///< the largest traction with an equilibrium [Pa]
   double rel_error = 0;           ///< sigma_peak / sigma_theory - 1
   double a = 0;                   ///< notch length [m]
+  /// The elastic energy the notch releases at the unit traction sigma = 1 Pa, W_notched - W_unnotched
+  /// (W = f.u / 2 of the same end forces), against LEFM, int_0^a G t da' = (pi sigma^2 t / E')
+  /// int_0^a a' F(a'/W)^2 da' [J]; its tolerance: d ln W / d ln a (= 3.33 at a/W = 0.4) times one
+  /// mean radius over a, the notch tip's position to within a disc (the last removed and the first
+  /// kept crossing bond).
+  double release = 0, release_theory = 0, release_rel_error = 0, release_tolerance = 0;
   std::size_t particles = 0, bonds = 0, notch_bonds = 0, broken = 0, damaged = 0, snapped = 0, increments = 0;
   double mean_radius = 0;
   double wall_seconds = 0;
