@@ -9,7 +9,14 @@
 #   make -C pipelines/validation fracture -> out/fracture.json (dcb_mode_I: a double-cantilever beam
 #        along a cohesive interface, bond_failure, mode I, 2000 discs of a random packing: peak load
 #        against the corrected beam theory, tolerance 10 %, pass; the initial compliance against the
-#        theory's; G from the secant compliance while the crack grows; the load-opening curve; ~2 min)
+#        theory's; G from the secant compliance while the crack grows; the load-opening curve; ~2 min),
+#        out/fracture_modes.json (dcb_mode_II, dcb_mixed: the same DCB with both arms' ends moved up
+#        together, pure mode II, and with the top arm's end alone moved, G_II / G = 0.37; peak load
+#        against the corrected beam theory with Benzeggagh-Kenane, tolerance 10 %; ~5 min) and
+#        out/fracture_sent.json (sent_4000_seed31/32, sent_16000_seed31: a single-edge-notched strip,
+#        a/W = 0.4, brittle bonds with G_c, uniform traction with free rotation: failure stress against
+#        LEFM with Tada's F(a/W), tolerance 10 %; size_objectivity: 16,000 against 4,000 discs,
+#        tolerance 10 %; the notch's elastic release energy against LEFM; ~1 h on one core)
 # Until `simulate` runs these scenes, they are run by build/bin/effects_validation (source:
 # libs/effects/validation/), built on demand in BUILD: the folder above $(BIN) when the Makefile
 # sets BIN (its default $(ROOT)/build/bin), else ../../build. The results depend on the binary's
@@ -25,7 +32,7 @@ EFFECTS_VALIDATION := $(BUILD)/bin/effects_validation
 .PHONY: creep thermal fracture
 creep: out/creep.json
 thermal: out/thermal.json
-fracture: out/fracture.json
+fracture: out/fracture.json out/fracture_modes.json out/fracture_sent.json
 
 # Built when it is missing.
 $(EFFECTS_VALIDATION):
@@ -43,3 +50,13 @@ out/fracture.json: $(EFFECTS_VALIDATION)
 	@mkdir -p out
 	$(EFFECTS_VALIDATION) fracture $@.tmp > out/log.fracture 2>&1 && mv $@.tmp $@
 	@grep 'DCB mode I' out/log.fracture
+
+out/fracture_modes.json: $(EFFECTS_VALIDATION)
+	@mkdir -p out
+	$(EFFECTS_VALIDATION) fracture-modes $@.tmp > out/log.fracture_modes 2>&1 && mv $@.tmp $@
+	@grep 'DCB mode' out/log.fracture_modes
+
+out/fracture_sent.json: $(EFFECTS_VALIDATION)
+	@mkdir -p out
+	$(EFFECTS_VALIDATION) fracture-sent $@.tmp > out/log.fracture_sent 2>&1 && mv $@.tmp $@
+	@grep 'SENT' out/log.fracture_sent

@@ -424,13 +424,8 @@ std::string non_finite_state(const Lattice& lat, const std::vector<double>& u, c
 
 /// After bonds broke: "" when every group of particles still joined by unbroken bonds holds a
 /// prescribed DOF or an unbroken mirror bond, else what came loose (a fragment held by nothing
-/// but the broken bonds' residual stiffness: the structure has failed). Loose particles that no
-/// external force acts on (f_unit zero on their DOFs) and that are together under 1 % of the
-/// particles are discs fallen out of a crack, not a failure: "" as well, their number in `fallen`
-/// (the residual stiffness holds them where their neighbours are; nothing drives them away).
-std::string loose_fragment(const Lattice& lat, const DofMap& map, const std::vector<double>& factor,
-                           const std::vector<double>& f_unit, std::size_t& fallen) {
-  fallen = 0;
+/// but the broken bonds' residual stiffness: the structure has failed).
+std::string loose_fragment(const Lattice& lat, const DofMap& map, const std::vector<double>& factor) {
   const std::size_t n = lat.particles();
   std::vector<std::size_t> parent(n);
   for (std::size_t p = 0; p < n; ++p) parent[p] = p;
@@ -465,16 +460,7 @@ std::string loose_fragment(const Lattice& lat, const DofMap& map, const std::vec
   }
   if (worst == n) return "";
   std::size_t loose = 0;
-  bool loaded = false;
-  for (std::size_t p = 0; p < n; ++p)
-    if (!root_held[root(p)]) {
-      ++loose;
-      for (std::size_t c = 0; c < 3; ++c) loaded = loaded || (3 * p + c < f_unit.size() && f_unit[3 * p + c] != 0);
-    }
-  if (!loaded && 100 * loose < n) {
-    fallen = loose;
-    return "";
-  }
+  for (std::size_t p = 0; p < n; ++p) loose += !root_held[root(p)];
   std::ostringstream os;
   os << loose << " particle(s) are held by no support any more; the largest loose fragment has " << size[worst]
      << " particle(s) around (" << sx[worst] / double(size[worst]) << ", " << sy[worst] / double(size[worst]) << ") m";
@@ -665,7 +651,7 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
   // until no bond changes; stops early once more than `bound` bonds broke. Returns the bonds
   // that broke. NumericalError when a fragment comes loose or the cascade does not settle.
   constexpr std::size_t kMaxCascade = 500;
-  std::size_t cascade_solves = 0, unstable_notes = 0, fallen_out = 0, fallen_notes = 0;
+  std::size_t cascade_solves = 0, unstable_notes = 0;
   if (rs && !on_damage.empty()) {
     const auto& dc = rs->ints("loop/damage_counts");
     if (dc.size() != 2) throw IoError(rs->source + ": loop/damage_counts: expected 2 values");
@@ -682,14 +668,7 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
       broke += broke_now;
       if (!changed) break;
       if (broke_now) {
-        std::size_t fallen = 0;
-        const std::string loose = loose_fragment(lat, map, ctx.bond_stiffness_factor, load.f_unit, fallen);
-        if (fallen > fallen_out) {
-          if (fallen_notes++ < 10)
-            rep.notes.push_back("bond failure: " + std::to_string(fallen) + " particle(s) without load are loose at t = " +
-                                format_number(time, 6) + " s (fallen out of a crack; held by the broken bonds' residual stiffness)");
-          fallen_out = fallen;
-        }
+        const std::string loose = loose_fragment(lat, map, ctx.bond_stiffness_factor);
         if (!loose.empty())
           throw NumericalError("bond failure: the structure has failed: " + loose + " after " + std::to_string(broke) +
                                " bond(s) broke in this increment; the run stops here");
