@@ -9,13 +9,15 @@
 //   effects_validation thermal OUT.json   # free_expansion_rel_error, clamped_stress_rel_error, bimetal_rel_error
 //   effects_validation fracture OUT.json  # dcb_mode_I: the peak load of a cohesive DCB against beam theory
 //   effects_validation fracture-modes OUT.json  # dcb_mode_II, dcb_mixed: the same DCB loaded in mode II and mixed mode
-//   effects_validation fracture-sent OUT.json   # sent_4000_seed31/32, sent_16000_seed31: the SENT strip against
-//                                               # LEFM, and size_objectivity (16000 against 4000 discs)
+//   effects_validation fracture-sent OUT.json   # sent_4000_seed31/32/33, sent_16000_seed31: the SENT strip against
+//                                               # LEFM, and size_objectivity (the mean at 16000 against 4000 discs)
 //   effects_validation fracture-study dcb|sent [key=value ...]  # one case (particles, seed, mode, json=FILE, ...)
 // Called by pipelines/validation/effects.mk until `simulate` runs the same scenes.
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <string>
+#include <vector>
 #include <utility>
 
 #include <nlohmann/json.hpp>
@@ -429,19 +431,29 @@ int body(int argc, char** argv) {
     o.mode = "mixed";
     out["dcb_mixed"] = dcb_json(o);
   } else if (what == "fracture-sent") {
-    // Seeds 31 and 32 at 4000 discs, 31 at 16000 (the same strip, discs half the size): the
-    // failure stress against LEFM, and the 16000 against the 4000 of the same seed.
+    // Seeds 31, 32, 33 at 4000 discs, 31 at 16000 (the same strip, discs half the size): the
+    // failure stress against LEFM, and the mean at 16000 against the mean at 4000 (size objectivity).
     tbc::validation::SentOptions o;
-    for (auto [particles, seed] : {std::pair{4000, 31}, std::pair{4000, 32}, std::pair{16000, 31}}) {
+    std::map<int, std::vector<double>> peaks;
+    for (auto [particles, seed] : {std::pair{4000, 31}, std::pair{4000, 32}, std::pair{4000, 33}, std::pair{16000, 31}}) {
       o.particles = particles;
       o.seed = std::uint64_t(seed);
-      out["sent_" + std::to_string(particles) + "_seed" + std::to_string(seed)] = sent_json(o);
+      const std::string key = "sent_" + std::to_string(particles) + "_seed" + std::to_string(seed);
+      out[key] = sent_json(o);
+      peaks[particles].push_back(out[key]["sigma_peak"].get<double>() / out[key]["sigma_theory"].get<double>());
     }
-    const double s4 = out["sent_4000_seed31"]["sigma_peak"].get<double>(), s16 = out["sent_16000_seed31"]["sigma_peak"].get<double>();
-    out["size_objectivity"] = {{"criterion", "|sigma_peak(16000) / sigma_peak(4000) - 1| <= tolerance, seed 31, the same strip"},
-                               {"tolerance", 0.10}, {"ratio", s16 / s4}, {"rel_error", s16 / s4 - 1},
-                               {"pass", std::abs(s16 / s4 - 1) <= 0.10}};
-    tbc::log_info("SENT size objectivity: sigma_peak(16000) / sigma_peak(4000) = " + std::to_string(s16 / s4));
+    auto mean = [](const std::vector<double>& v) {
+      double m = 0;
+      for (double x : v) m += x / double(v.size());
+      return m;
+    };
+    const double m4 = mean(peaks[4000]), m16 = mean(peaks[16000]);
+    out["size_objectivity"] = {{"criterion", "|mean sigma_peak / sigma_theory at 16000 over that at 4000 - 1| <= tolerance (the same strip)"},
+                               {"tolerance", 0.10}, {"mean_4000", m4}, {"mean_16000", m16}, {"ratio", m16 / m4},
+                               {"rel_error", m16 / m4 - 1}, {"pass", std::abs(m16 / m4 - 1) <= 0.10},
+                               {"seeds_4000", peaks[4000]}, {"seeds_16000", peaks[16000]}};
+    tbc::log_info("SENT size objectivity: mean sigma_peak / LEFM " + std::to_string(m16) + " at 16000 discs, " +
+                  std::to_string(m4) + " at 4000");
   } else {
     throw tbc::InputError("effects_validation: unknown case set '" + what + "'; known: creep, thermal, fracture, fracture-modes, fracture-sent");
   }
