@@ -657,9 +657,7 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
     if (dc.size() != 2) throw IoError(rs->source + ": loop/damage_counts: expected 2 values");
     cascade_solves = std::size_t(dc[0]), unstable_notes = std::size_t(dc[1]);
   }
-  // check_now: look for loose fragments also when this cascade breaks nothing more (it continues
-  // one that stopped at the bound before its check).
-  auto cascade = [&](double time, std::size_t bound, bool check_now) {
+  auto cascade = [&](double time, std::size_t bound) {
     std::size_t broke = 0;
     for (std::size_t it = 0;; ++it) {
       std::size_t changed = 0, broke_now = 0;
@@ -668,18 +666,14 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
         changed += d.changed, broke_now += d.newly_broken;
       }
       broke += broke_now;
-      // Over the bound, the increment is taken again shorter from the state before it: what came
-      // loose in this trial is not yet a failure (at the shortest step the cascade goes on without
-      // the bound, and checks then).
-      if (broke > bound) break;
-      if (broke_now || check_now) {
-        check_now = false;
+      if (!changed) break;
+      if (broke_now) {
         const std::string loose = loose_fragment(lat, map, ctx.bond_stiffness_factor);
         if (!loose.empty())
           throw NumericalError("bond failure: the structure has failed: " + loose + " after " + std::to_string(broke) +
                                " bond(s) broke in this increment; the run stops here");
       }
-      if (!changed) break;
+      if (broke > bound) break;
       if (it >= kMaxCascade)
         throw NumericalError("bond failure: the structure has failed: damage still grows after " + std::to_string(kMaxCascade) +
                              " re-equilibrations at fixed load (no equilibrium: the load exceeds what the damaged "
@@ -693,7 +687,7 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
   if (!rs) {
     eq.solve(t);
     if (opt.equilibrium == EquilibriumRoute::kImplicit) rep.notes.back() += " in " + format_number(eq.solve_seconds(), 4) + " s";
-    if (!on_damage.empty()) cascade(t, std::numeric_limits<std::size_t>::max(), false);
+    if (!on_damage.empty()) cascade(t, std::numeric_limits<std::size_t>::max());
   }
   auto output = [&](double time) {
     if (!opt.on_output) return;
@@ -834,14 +828,14 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
         if (!on_rate.empty()) get_state(y);
       }
       if (!on_damage.empty()) {
-        std::size_t broke = cascade(t, damage_bound, false);
+        std::size_t broke = cascade(t, damage_bound);
         const double h = t - t0, h_floor = std::max(opt.min_step, 1e-6 * t_out);
         if (broke > damage_bound && h <= h_floor * (1 + 1e-9)) {
           // Even the shortest increment breaks more than the bound: the crack grows at fixed
           // load (unstable growth); the cascade runs to its end at this time.
           eq.solve(t);
           ++cascade_solves;
-          broke += cascade(t, std::numeric_limits<std::size_t>::max(), true);
+          broke += cascade(t, std::numeric_limits<std::size_t>::max());
           if (unstable_notes++ < 10)
             rep.notes.push_back("bond failure: " + std::to_string(broke) + " bonds broke at fixed load at t = " + format_number(t, 4) +
                                 " s (unstable crack growth: more than max_breaks_per_increment = " +
