@@ -10,9 +10,10 @@
 #        along a cohesive interface, bond_failure, mode I, 2000 discs of a random packing: peak load
 #        against the corrected beam theory, tolerance 10 %, pass; the initial compliance against the
 #        theory's; G from the secant compliance while the crack grows; the load-opening curve; ~2 min),
-#        out/fracture_modes.json (dcb_mode_II, dcb_mixed: the same DCB with both arms' ends moved up
-#        together, pure mode II, and with the top arm's end alone moved, G_II / G = 0.37; peak load
-#        against the corrected beam theory with Benzeggagh-Kenane, tolerance 10 %; ~5 min) and
+#        out/fracture_modes.json (dcb_mode_II_seed11/12, dcb_mixed_seed11/12/13: the same DCB with
+#        both arms' ends moved up together, pure mode II, and with the top arm's end alone moved,
+#        G_II / G = 0.37; peak load against the corrected beam theory with Benzeggagh-Kenane,
+#        tolerance 10 %; ~15 min) and
 #        out/fracture_sent.json (sent_4000_seed31/32/33, sent_16000_seed31: a single-edge-notched
 #        strip, a/W = 0.4, brittle bonds with G_c, uniform traction with free rotation: failure stress
 #        against LEFM with Tada's F(a/W), tolerance 10 %; size_objectivity: the mean at 16,000 against

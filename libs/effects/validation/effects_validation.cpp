@@ -8,7 +8,8 @@
 //                                         # default: the paper's law; scene_default: a bare [effects.norton_creep]
 //   effects_validation thermal OUT.json   # free_expansion_rel_error, clamped_stress_rel_error, bimetal_rel_error
 //   effects_validation fracture OUT.json  # dcb_mode_I: the peak load of a cohesive DCB against beam theory
-//   effects_validation fracture-modes OUT.json  # dcb_mode_II, dcb_mixed: the same DCB loaded in mode II and mixed mode
+//   effects_validation fracture-modes OUT.json  # dcb_mode_II_seed11/12, dcb_mixed_seed11/12/13: the same DCB loaded
+//                                               # in mode II and mixed mode
 //   effects_validation fracture-sent OUT.json   # sent_4000_seed31/32/33, sent_16000_seed31: the SENT strip against
 //                                               # LEFM, and size_objectivity (the mean at 16000 against 4000 discs)
 //   effects_validation fracture-study dcb|sent [key=value ...]  # one case (particles, seed, mode, json=FILE, ...)
@@ -425,11 +426,14 @@ int body(int argc, char** argv) {
   } else if (what == "fracture") {
     out["dcb_mode_I"] = dcb_json(tbc::validation::DcbOptions{});  // 2000 discs, random packing
   } else if (what == "fracture-modes") {
+    // Mode II on packings 11 and 12, mixed on 11, 12, 13 (2000 discs each).
     tbc::validation::DcbOptions o;
-    o.mode = "II";
-    out["dcb_mode_II"] = dcb_json(o);
-    o.mode = "mixed";
-    out["dcb_mixed"] = dcb_json(o);
+    for (auto [mode, seed] : {std::pair{"II", 11}, std::pair{"II", 12}, std::pair{"mixed", 11}, std::pair{"mixed", 12},
+                              std::pair{"mixed", 13}}) {
+      o.mode = mode;
+      o.seed = std::uint64_t(seed);
+      out[std::string(mode == std::string("II") ? "dcb_mode_II" : "dcb_mixed") + "_seed" + std::to_string(seed)] = dcb_json(o);
+    }
   } else if (what == "fracture-sent") {
     // Seeds 31, 32, 33 at 4000 discs, 31 at 16000 (the same strip, discs half the size): the
     // failure stress against LEFM, and the mean at 16000 against the mean at 4000 (size objectivity).
