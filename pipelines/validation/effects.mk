@@ -14,10 +14,11 @@
 #        both arms' ends moved up together, pure mode II, and with the top arm's end alone moved,
 #        G_II / G = 0.37; peak load against the corrected beam theory with Benzeggagh-Kenane,
 #        tolerance 10 %; ~15 min) and
-#        out/fracture_sent.json (sent_4000_seed31/32/33, sent_16000_seed31: a single-edge-notched
+#        out/fracture_sent.json (sent_4000_seed31/32/33, sent_16000_seed31/32: a single-edge-notched
 #        strip, a/W = 0.4, brittle bonds with G_c, uniform traction with free rotation: failure stress
 #        against LEFM with Tada's F(a/W), tolerance 10 %; size_objectivity: the mean at 16,000 against
-#        that at 4,000 discs, tolerance 10 %; the notch's elastic release energy against LEFM; ~1 h)
+#        that at 4,000 discs, tolerance 10 %; the notch's elastic release energy against LEFM; about
+#        1.5 h on one core)
 # Until `simulate` runs these scenes, they are run by build/bin/effects_validation (source:
 # libs/effects/validation/), built on demand in BUILD: the folder above $(BIN) when the Makefile
 # sets BIN (its default $(ROOT)/build/bin), else ../../build. The results depend on the binary's

@@ -10,7 +10,7 @@
 //   effects_validation fracture OUT.json  # dcb_mode_I: the peak load of a cohesive DCB against beam theory
 //   effects_validation fracture-modes OUT.json  # dcb_mode_II_seed11/12, dcb_mixed_seed11/12/13: the same DCB loaded
 //                                               # in mode II and mixed mode
-//   effects_validation fracture-sent OUT.json   # sent_4000_seed31/32/33, sent_16000_seed31: the SENT strip against
+//   effects_validation fracture-sent OUT.json   # sent_4000_seed31/32/33, sent_16000_seed31/32: the SENT strip against
 //                                               # LEFM, and size_objectivity (the mean at 16000 against 4000 discs)
 //   effects_validation fracture-study dcb|sent [key=value ...]  # one case (particles, seed, mode, json=FILE, ...)
 // Called by pipelines/validation/effects.mk until `simulate` runs the same scenes.
@@ -435,12 +435,18 @@ int body(int argc, char** argv) {
       out[std::string(mode == std::string("II") ? "dcb_mode_II" : "dcb_mixed") + "_seed" + std::to_string(seed)] = dcb_json(o);
     }
   } else if (what == "fracture-sent") {
-    // Seeds 31, 32, 33 at 4000 discs, 31 at 16000 (the same strip, discs half the size): the
-    // failure stress against LEFM, and the mean at 16000 against the mean at 4000 (size objectivity).
+    // Seeds 31, 32, 33 at 4000 discs, 31 and 32 at 16000 (the same strip, discs half the size;
+    // seed 32 at 16000 in 140 increments, 1 % steps, as measured): the failure stress against
+    // LEFM, and the mean at 16000 against the mean at 4000 (size objectivity).
     tbc::validation::SentOptions o;
     std::map<int, std::vector<double>> peaks;
-    for (auto [particles, seed] : {std::pair{4000, 31}, std::pair{4000, 32}, std::pair{4000, 33}, std::pair{16000, 31}}) {
+    struct Run {
+      int particles, seed, increments;
+    };
+    for (const Run run : {Run{4000, 31, 280}, Run{4000, 32, 280}, Run{4000, 33, 280}, Run{16000, 31, 280}, Run{16000, 32, 140}}) {
+      const int particles = run.particles, seed = run.seed;
       o.particles = particles;
+      o.increments = run.increments;
       o.seed = std::uint64_t(seed);
       const std::string key = "sent_" + std::to_string(particles) + "_seed" + std::to_string(seed);
       out[key] = sent_json(o);
