@@ -63,26 +63,13 @@
 BIN        ?= ../../build/bin
 PARTICLES  ?= 45000
 SEED       ?= 1
-EDGES      ?= cut
-GRADING    ?= 2,1e-6
 IMAGE      ?= ../../data/sem/synthetic_tbc.png
 PIXEL_SIZE ?= 5e-8
 OUT        ?=
-EFFECTS    ?= thermal_expansion,temperature_dependent_elasticity,norton_creep,tgo_growth
-PLANE      ?= stress
-SOLVER     ?= implicit
-SYMMETRY   ?= mirror
-RIGHT      ?= $(if $(filter mirror,$(SYMMETRY)),mirror_coupled,coupled)
-DWELL      ?= 36000
-CYCLES     ?= 1
-PROBE_RADIUS   ?= 2.5e-7
-PROBE_FIT_RADIUS ?=
-STEP_TOLERANCE ?= 1e-2
-CREEP_STRESS ?= halo
-CREEP_CALIBRATION ?= none
-CREEP_ROTATION ?= compatible
-HEAT_FRAMES    ?= 10
-DWELL_FRAMES   ?= 20
+# The model's defaults (GRADING, EDGES, EFFECTS, PLANE, SOLVER, SYMMETRY, RIGHT, DWELL, CYCLES,
+# PROBE_RADIUS, PROBE_FIT_RADIUS, STEP_TOLERANCE, CREEP_*, HEAT_FRAMES, DWELL_FRAMES, the FEM's
+# effects): one file, which pipelines/studies/accuracy reads too.
+include $(dir $(lastword $(MAKEFILE_LIST)))defaults.mk
 FEM_CASES  ?= elastic-stress creep-stress elastic-strain creep-strain
 FEM_OUT    ?= ../fem/out
 FEM_SIZE   ?=
@@ -109,7 +96,6 @@ ROOT       := $(abspath ../..)
 run = $(1) 2> $(2) || { cat $(2); exit 1; }; cat $(2)
 # Seconds since the epoch, to the nanosecond.
 now = $$(date +%s.%N)
-comma := ,
 
 ifneq ($(and $(OUT),$(filter fem-compare,$(MAKECMDGOALS)),$(filter reference-cell all,$(MAKECMDGOALS))),)
   $(error OUT=$(OUT) names one run's folder: make reference-cell and fem-compare in two calls)
@@ -128,7 +114,7 @@ reference-cell: $(CELL_DIR)/report.json
 # fem-compare configurations take their effects and plane from their names (below).
 fem_kind   = $(word 1,$(subst -, ,$(1)))
 fem_plane  = $(word 2,$(subst -, ,$(1)))
-fem_effects = thermal_expansion,temperature_dependent_elasticity$(if $(filter creep,$(call fem_kind,$(1))),$(comma)norton_creep,)
+fem_effects = $(if $(filter creep,$(call fem_kind,$(1))),$(FEM_CREEP_EFFECTS),$(FEM_ELASTIC_EFFECTS))
 is_fem      = $(filter $(FEM_DIR)/%,$(1))
 run_effects = $(if $(call is_fem,$(1)),$(call fem_effects,$(notdir $(1))),$(EFFECTS))
 run_plane   = $(if $(call is_fem,$(1)),$(call fem_plane,$(notdir $(1))),$(PLANE))

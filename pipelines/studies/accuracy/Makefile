@@ -72,7 +72,6 @@
 ROOT := $(abspath ../../..)
 BIN  ?= $(ROOT)/build/bin
 SEED ?= 1
-PROBE_RADIUS ?= 2e-6
 EDGE_MARGIN ?= 2e-6
 WINDOWS ?= BC_valley:BC:5,9.9,7,11.9 BC_peak_l:BC:0,19.5,1.5,21.5 BC_peak_r:BC:10.5,19.5,12,21.5 \
   TGO_valley:TGO:5,10.5,7,12.5 TGO_valley_top:TGO:5,15.8,7,17.8 TGO_peak_l:TGO:0,20.5,1.5,22.5 TGO_peak_r:TGO:10.5,20.5,12,22.5 \
@@ -81,6 +80,7 @@ QUICK ?=
 ifeq ($(QUICK),1)
 PARTICLES  ?= 1000 2000 4000
 TOLERANCES ?= 3e-2 1e-2 1e-3 1e-4
+RKC_EXTRA  ?=
 HEUN_RUNS  ?= 1000:1e-2 1000:1e-3
 ELASTIC_PARTICLES ?= 1000
 CREEP_CASES ?= tensile_constant shear
@@ -93,6 +93,7 @@ EXPLICIT_OUTPUTS ?= 2
 else
 PARTICLES  ?= 1000 4000 16000 45000
 TOLERANCES ?= 3e-2 1e-2 1e-3 1e-4
+RKC_EXTRA  ?=
 HEUN_RUNS  ?= 1000:1e-2 1000:1e-3 4000:1e-2 4000:1e-3 16000:1e-2
 ELASTIC_PARTICLES ?= 1000 4000
 CREEP_CASES ?= tensile_constant tensile_linear tensile_cyclic tensile_n3 tensile_n5 shear relaxation
@@ -103,6 +104,20 @@ CREEP_HALO_PARTICLES ?= 1000 4000 16000
 EXPLICIT_RUNS ?= tensile_constant:60:1e-2:1e-2 tensile_constant:60:1e-2:1e-3 tensile_constant:60:1e-2:1e-4 shear:60:1e-2:1e-3
 EXPLICIT_OUTPUTS ?= 2
 endif
+# The main job's model (pipelines/tbc/defaults.mk, the file pipelines/tbc/Makefile reads: graded
+# packing, creep law, probe size, ...), passed to every run's scene (make_scene.sh reads them from
+# the environment) and to pack. STEP_TOLERANCE there is the main job's setting (MAIN_TOLERANCE), the
+# step tolerance of the FEM runs; each sweep run gives its own.
+include $(ROOT)/pipelines/tbc/defaults.mk
+export MODEL_VARIABLES $(MODEL_VARIABLES)
+MAIN_TOLERANCE := $(STEP_TOLERANCE)
+# The finite-element reference (pipelines/fem, no oxide growth, creep, the main job's PLANE): the
+# runs of FEM_PARTICLES at FEM_TOLERANCE with the FEM's effects (FEM_CREEP_EFFECTS) and everything
+# else of the main job, reported against its probes (post report --fem).
+FEM_PARTICLES ?= $(PARTICLES)
+FEM_TOLERANCE ?= $(MAIN_TOLERANCE)
+FEM_OUT       ?= $(ROOT)/pipelines/fem/out
+FEM_PROBES    := $(FEM_OUT)/creep$(if $(filter strain,$(PLANE)),-strain,)/fem_probes.json
 export OPENBLAS_NUM_THREADS ?= 1
 # One OpenMP thread per run as well: make -j2 runs two at a time on the two cores, and the bond
 # kernel's threads (from 32,768 bonds on: 16k discs and more) would oversubscribe them, with
@@ -113,9 +128,12 @@ export OMP_WAIT_POLICY ?= passive
 RUN_DIR := out/runs
 rkc_name  = tbc-rkc-n$(1)-t$(2)
 heun_name = tbc-heun-n$(1)-t$(2)
-RKC_RUNS  := $(foreach n,$(PARTICLES),$(foreach t,$(TOLERANCES),$(call rkc_name,$(n),$(t))))
+fem_name  = tbc-fem-n$(1)-t$(2)
+RKC_RUNS  := $(foreach n,$(PARTICLES),$(foreach t,$(TOLERANCES),$(call rkc_name,$(n),$(t)))) \
+             $(foreach r,$(RKC_EXTRA),$(call rkc_name,$(word 1,$(subst :, ,$(r))),$(word 2,$(subst :, ,$(r)))))
+FEM_RUNS  := $(foreach n,$(FEM_PARTICLES),$(call fem_name,$(n),$(FEM_TOLERANCE)))
 HEUN_NAMES := $(foreach r,$(HEUN_RUNS),$(call heun_name,$(word 1,$(subst :, ,$(r))),$(word 2,$(subst :, ,$(r)))))
-REPORTS := $(foreach r,$(RKC_RUNS) $(HEUN_NAMES),$(RUN_DIR)/$(r)/report.json)
+REPORTS := $(foreach r,$(RKC_RUNS) $(HEUN_NAMES) $(FEM_RUNS),$(RUN_DIR)/$(r)/report.json)
 MEASURES := $(REPORTS:report.json=measures.txt)
 ELASTIC := $(foreach n,$(ELASTIC_PARTICLES),out/elastic/n$(n).json)
 CREEP := $(foreach c,$(CREEP_CASES),$(foreach n,$(CREEP_PARTICLES),$(foreach t,$(CREEP_TOLERANCES),out/creep/$(c)-implicit-n$(n)-t$(t).json)))
@@ -128,12 +146,12 @@ EXPLICIT := $(foreach r,$(EXPLICIT_RUNS),out/creep/$(call ex_w,$(r),1)-explicit-
 TWINS := $(sort $(foreach r,$(EXPLICIT_RUNS),out/creep/$(call ex_w,$(r),1)-implicit-n$(call ex_w,$(r),2)-t$(call ex_w,$(r),3)-o$(EXPLICIT_OUTPUTS).json))
 
 .PHONY: all clean seeds ensemble
-all: out/runs.csv out/pareto.png out/table.md
+all: out/runs.csv out/pareto.png out/table.md out/fem_table.md
 
 # the sweep's settings: a change (QUICK=1 and back, other PARTICLES, ...) gathers out/runs.csv again.
 # Compared at parse time and rewritten only when they differ (no phony prerequisite: an unchanged
 # sweep reruns nothing).
-CONFIG = $(REFERENCE) | $(PARTICLES) | $(TOLERANCES) | $(HEUN_RUNS) | $(ELASTIC_PARTICLES) | $(CREEP_CASES) | $(CREEP_PARTICLES) | $(CREEP_TOLERANCES) | $(CREEP_HALO_CASES) | $(CREEP_HALO_PARTICLES) | $(EXPLICIT_RUNS) | $(EXPLICIT_OUTPUTS) | $(PROBE_RADIUS) | $(EDGE_MARGIN) | $(WINDOWS)
+CONFIG = $(REFERENCE) | $(PARTICLES) | $(TOLERANCES) | $(RKC_EXTRA) | $(FEM_PARTICLES) | $(FEM_TOLERANCE) | $(HEUN_RUNS) | $(ELASTIC_PARTICLES) | $(CREEP_CASES) | $(CREEP_PARTICLES) | $(CREEP_TOLERANCES) | $(CREEP_HALO_CASES) | $(CREEP_HALO_PARTICLES) | $(EXPLICIT_RUNS) | $(EXPLICIT_OUTPUTS) | $(PROBE_RADIUS) | $(EDGE_MARGIN) | $(WINDOWS)
 differ = $(subst $(1),,$(2))$(subst $(2),,$(1))
 ifneq ($(wildcard out/config.txt),)
   ifneq ($(call differ,$(strip $(file <out/config.txt)),$(strip $(CONFIG))),)
@@ -142,25 +160,44 @@ ifneq ($(wildcard out/config.txt),)
 endif
 out/config.txt:
 	@mkdir -p $(@D); echo '$(CONFIG)' > $@
+# the model (the main job's variables): a change packs and runs everything again
+MODEL = $(foreach v,$(MODEL_VARIABLES),$(v)=$($(v)))
+ifneq ($(wildcard out/model.txt),)
+  ifneq ($(call differ,$(strip $(file <out/model.txt)),$(strip $(MODEL))),)
+    $(file >out/model.txt,$(MODEL))
+  endif
+endif
+out/model.txt:
+	@mkdir -p $(@D); echo '$(MODEL)' > $@
 
 # --- packings, one per particle count (shared by the runs; their seconds count in each run's)
-out/packings/n%/packing.h5 out/packings/n%/pack.json: | $(BIN)/pack
+# (pack as pipelines/tbc packs the reference cell: --edges, --grading from the model)
+PACK_MODEL = --edges $(EDGES) $(if $(GRADING),--grading $(GRADING),)
+out/packings/n%/packing.h5 out/packings/n%/pack.json: out/model.txt | $(BIN)/pack
 	@mkdir -p $(@D)
-	$(BIN)/pack --reference-cell --particles $* --seed $(SEED) -q -o $(@D)/packing.h5 --summary $(@D)/pack.json 2> $(@D)/log.pack \
+	$(BIN)/pack --reference-cell --particles $* --seed $(SEED) $(PACK_MODEL) -q -o $(@D)/packing.h5 --summary $(@D)/pack.json 2> $(@D)/log.pack \
 	  || { cat $(@D)/log.pack; exit 1; }
 
 # --- TBC runs: name tbc-<integrator>-n<N>-t<TOL>. run_case.sh writes report.json and measures.txt
 # (one grouped rule). After a change of measure.sh only, a run whose results.h5 was kept
 # (KEEP_RESULTS=1) is measured again without a rerun; else the case is run again.
 define tbc_run
-$(RUN_DIR)/$(1)/report.json $(RUN_DIR)/$(1)/measures.txt &: out/packings/n$(3)/packing.h5 run_case.sh measure.sh | $(BIN)/simulate
+$(RUN_DIR)/$(1)/report.json $(RUN_DIR)/$(1)/measures.txt &: out/packings/n$(3)/packing.h5 out/model.txt run_case.sh measure.sh $(6) | $(BIN)/simulate
 	@d=$(RUN_DIR)/$(1); if [ -f $$$$d/results.h5 ] && [ $$$$d/report.json -nt out/packings/n$(3)/packing.h5 ] && [ $$$$d/report.json -nt run_case.sh ]; then \
 	  DIR=$$$$d BIN=$(BIN) WINDOWS="$(WINDOWS)" bash measure.sh && touch $$$$d/report.json $$$$d/measures.txt; \
-	else DIR=$$$$d PACKING=out/packings/n$(3)/packing.h5 BIN=$(BIN) ROOT=$(ROOT) STEP_TOLERANCE=$(4) \
-	  INTEGRATOR=$(2) PROBE_RADIUS=$(PROBE_RADIUS) EDGE_MARGIN=$(EDGE_MARGIN) WINDOWS="$(WINDOWS)" PARTICLES=$(3) SEED=$(SEED) KEEP_RESULTS=$(KEEP_RESULTS) bash run_case.sh; fi
+	else DIR=$$$$d PACKING=out/packings/n$(3)/packing.h5 BIN=$(BIN) ROOT=$(ROOT) STEP_TOLERANCE=$(4) $(if $(5),EFFECTS=$(5)) FEM=$(6) \
+	  INTEGRATOR=$(2) EDGE_MARGIN=$(EDGE_MARGIN) WINDOWS="$(WINDOWS)" PARTICLES=$(3) SEED=$(SEED) KEEP_RESULTS=$(KEEP_RESULTS) bash run_case.sh; fi
 endef
 
 $(foreach n,$(PARTICLES),$(foreach t,$(TOLERANCES),$(eval $(call tbc_run,$(call rkc_name,$(n),$(t)),rkc,$(n),$(t)))))
+$(foreach r,$(filter-out $(foreach n,$(PARTICLES),$(foreach t,$(TOLERANCES),$(n):$(t))),$(RKC_EXTRA)),\
+  $(eval $(call tbc_run,$(call rkc_name,$(word 1,$(subst :, ,$(r))),$(word 2,$(subst :, ,$(r)))),rkc,$(word 1,$(subst :, ,$(r))),$(word 2,$(subst :, ,$(r))))))
+$(foreach n,$(FEM_PARTICLES),$(eval $(call tbc_run,$(call fem_name,$(n),$(FEM_TOLERANCE)),rkc,$(n),$(FEM_TOLERANCE),$(FEM_CREEP_EFFECTS),$(FEM_PROBES))))
+# The FEM's probes, when missing (pipelines/fem, about 5-17 min of CalculiX); none of this
+# Makefile's variables pass down (GRADING and OUT mean other things there).
+$(FEM_PROBES):
+	env -u MAKEFLAGS -u MFLAGS -u GRADING -u OUT -u SIZE $(MAKE) -C $(ROOT)/pipelines/fem creep PLANE=$(PLANE) OUT=$(abspath $(FEM_OUT))
+.SECONDARY: $(FEM_PROBES)
 $(foreach r,$(HEUN_RUNS),$(eval $(call tbc_run,$(call heun_name,$(word 1,$(subst :, ,$(r))),$(word 2,$(subst :, ,$(r)))),heun,$(word 1,$(subst :, ,$(r))),$(word 2,$(subst :, ,$(r))))))
 
 # --- creep sweep against theory: effects_validation study, one JSON per run (name:
@@ -190,8 +227,8 @@ REFERENCE ?=
 # (with a REFERENCE, the seed ensembles of out/ensemble.txt join the table and the plot as routes
 # implicit-rkc-mean-of-K)
 ENSEMBLE ?= $(if $(REFERENCE),$(wildcard out/ensemble.txt))
-out/runs.csv out/reference.txt &: $(MEASURES) $(ELASTIC) $(CREEP) $(TWINS) $(EXPLICIT) gather.sh errors.awk out/config.txt $(REFERENCE) $(ENSEMBLE)
-	@RUNS="$(RKC_RUNS) $(HEUN_NAMES)" ELASTIC="$(ELASTIC)" CREEP="$(CREEP) $(TWINS) $(EXPLICIT)" REF_OUT=out/reference.txt \
+out/runs.csv out/reference.txt out/reference_fem.txt &: $(MEASURES) $(ELASTIC) $(CREEP) $(TWINS) $(EXPLICIT) gather.sh errors.awk out/config.txt $(REFERENCE) $(ENSEMBLE)
+	@RUNS="$(RKC_RUNS) $(HEUN_NAMES)" FEM_RUNS="$(FEM_RUNS)" REF_OUT_FEM=out/reference_fem.txt ELASTIC="$(ELASTIC)" CREEP="$(CREEP) $(TWINS) $(EXPLICIT)" REF_OUT=out/reference.txt \
 	  REF_IN="$(REFERENCE)" ENSEMBLE="$(ENSEMBLE)" ENSEMBLE_TOLERANCE=$(SEED_TOLERANCE) bash gather.sh > out/runs.csv.tmp && mv out/runs.csv.tmp out/runs.csv
 	@echo "runs: out/runs.csv ($$(($$(wc -l < out/runs.csv) - 1)) rows)"
 
@@ -201,6 +238,10 @@ out/pareto.png: out/runs.csv | $(BIN)/post
 out/table.md: out/runs.csv recommend.sh
 	@bash recommend.sh $< > $@.tmp && mv $@.tmp $@
 	@cat $@
+
+# the FEM runs side by side against the FEM (post fem-table: every probe, A to D)
+out/fem_table.md out/fem_table.json &: $(foreach r,$(FEM_RUNS),$(RUN_DIR)/$(r)/report.json) | $(BIN)/post
+	$(BIN)/post -q fem-table $(foreach r,$(FEM_RUNS),$(r)=$(RUN_DIR)/$(r)/report.json) -o out/fem_table.json 2> out/log.fem-table || { cat out/log.fem-table; exit 1; }
 
 # --- packing scatter (make seeds): the cell at SEED_PARTICLES on each of SEEDS, step tolerance
 # SEED_TOLERANCE; out/seed_scatter.txt gives, per size, the largest standard deviation over the seeds
@@ -212,14 +253,14 @@ seed_name = tbc-rkc-n$(1)-t$(SEED_TOLERANCE)-s$(2)
 # SEEDS_<N> (e.g. SEEDS_180000="1 2") gives one size its own seeds
 seeds_of = $(or $(SEEDS_$(1)),$(SEEDS))
 SEED_RUNS := $(foreach n,$(SEED_PARTICLES),$(foreach s,$(call seeds_of,$(n)),$(call seed_name,$(n),$(s))))
-out/seeds/packings/n%/packing.h5 out/seeds/packings/n%/pack.json: | $(BIN)/pack
+out/seeds/packings/n%/packing.h5 out/seeds/packings/n%/pack.json: out/model.txt | $(BIN)/pack
 	@mkdir -p $(@D)
-	$(BIN)/pack --reference-cell --particles $(word 1,$(subst -s, ,$*)) --seed $(word 2,$(subst -s, ,$*)) -q -o $(@D)/packing.h5 \
+	$(BIN)/pack --reference-cell --particles $(word 1,$(subst -s, ,$*)) --seed $(word 2,$(subst -s, ,$*)) $(PACK_MODEL) -q -o $(@D)/packing.h5 \
 	  --summary $(@D)/pack.json 2> $(@D)/log.pack || { cat $(@D)/log.pack; exit 1; }
 define seed_run
-out/seeds/$(call seed_name,$(1),$(2))/measures.txt: out/seeds/packings/n$(1)-s$(2)/packing.h5 run_case.sh measure.sh | $(BIN)/simulate
+out/seeds/$(call seed_name,$(1),$(2))/measures.txt: out/seeds/packings/n$(1)-s$(2)/packing.h5 out/model.txt run_case.sh measure.sh | $(BIN)/simulate
 	@DIR=out/seeds/$(call seed_name,$(1),$(2)) PACKING=$$< BIN=$(BIN) ROOT=$(ROOT) STEP_TOLERANCE=$(SEED_TOLERANCE) \
-	  INTEGRATOR=rkc PROBE_RADIUS=$(PROBE_RADIUS) EDGE_MARGIN=$(EDGE_MARGIN) WINDOWS="$(WINDOWS)" PARTICLES=$(1) SEED=$(2) bash run_case.sh
+	  INTEGRATOR=rkc EDGE_MARGIN=$(EDGE_MARGIN) WINDOWS="$(WINDOWS)" PARTICLES=$(1) SEED=$(2) bash run_case.sh
 endef
 $(foreach n,$(SEED_PARTICLES),$(foreach s,$(call seeds_of,$(n)),$(eval $(call seed_run,$(n),$(s)))))
 out/seed_scatter.txt out/seeds/manifest.txt out/seeds/long.txt &: $(foreach r,$(SEED_RUNS),out/seeds/$(r)/measures.txt) seed_scatter.awk

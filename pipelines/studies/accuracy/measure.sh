@@ -2,8 +2,9 @@
 # The convergent measures of one TBC run of the accuracy study (issue 8), from DIR/results.h5 and
 # DIR/flat.txt (post report flattened). Writes DIR/measures.txt, "key value" lines:
 #   probe.<P>.<X> <sigma_xx> and probe.<P>.<X>.count <n>   P1..P6 at the points X of POINTS: the
-#       mean over the particles of the probe's layer within PROBE_RADIUS (post report; null probes
-#       are left out)
+#       probe's value of post report (the main job's probes: recovered by a least-squares fit over
+#       the particles of the probe's layer within the fit radius; count: the fit's particles,
+#       fit_count, else the particles within the probe radius; null probes are left out)
 #   window.<W>.<X> <sigma_xx> and .count <n>   the area-weighted mean sigma_xx over a fixed box W of
 #       one layer (post table --region): the convergent stand-in for the layer extremes
 #   mean.<L>.<X> <sigma_xx>   the interior mean of layer L (post report with a fixed --edge-margin)
@@ -27,8 +28,9 @@ for X in $POINTS; do
   awk -v X="$X" '
     $1 ~ "^probes\\.P[0-9]+\\." X "\\.sigma_xx$" && $2 != "null" { split($1, k, "."); print "probe." k[2] "." X, $2 }
     $1 ~ "^probes\\.P[0-9]+\\." X "\\.count$" { split($1, k, "."); c[k[2]] = $2 }
+    $1 ~ "^probes\\.P[0-9]+\\." X "\\.fit_count$" { split($1, k, "."); f[k[2]] = $2 }
     $1 ~ "^layers\\.[A-Za-z]+\\." X "\\.interior\\.sigma_xx_mean$" { split($1, k, "."); print "mean." k[2] "." X, $2 }
-    END { for (p in c) print "probe." p "." X ".count", c[p] }' "$flat" >> "$out"
+    END { for (p in c) print "probe." p "." X ".count", (p in f) ? f[p] : c[p] }' "$flat" >> "$out"
 done
 [[ -f $DIR/results.h5 ]] || { echo "measure.sh: no $DIR/results.h5 (windows need it: rerun the case)" >&2; exit 1; }
 times=$(tr ',' '\n' < "$DIR/points" | awk -F= -v P="$POINTS" 'BEGIN { n = split(P, p, " "); for (i = 1; i <= n; ++i) want[p[i]] = 1 } ($1 in want) { print $1, $2 }')
