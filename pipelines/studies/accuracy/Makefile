@@ -10,6 +10,11 @@
 #                                settings, and a change gathers out/runs.csv again)
 #   make -j2 PARTICLES="1000 4000 16000 45000 180000"   adds the 180k cell to the extrapolation
 #                                (not run yet: 180k at 1e-2 took 13 min idle on 2026-12-12)
+#   make -j2 PARTICLES="1000 4000 16000" RKC_EXTRA=45000:1e-2 FIT_TOLERANCE=1e-2 HEUN_RUNS="1000:1e-2 1000:1e-3"
+#       SEED_PARTICLES="4000 16000" all ensemble
+#                                the reduced sweep of 2026-12-21 (docs/accuracy.md): the 45k cell at
+#                                the main job's step tolerance only, the extrapolation from the runs
+#                                at that tolerance
 #   make -j2 seeds              the packing scatter: the cell at SEED_PARTICLES (4k 16k 45k) on SEEDS
 #                                (1..4) at SEED_TOLERANCE (1e-3): out/seed_scatter.txt (12 min idle)
 #   make -j2 ensemble            the same runs as seed ensembles (ensemble.sh): the mean over the seeds
@@ -21,12 +26,19 @@
 #   make clean
 #
 # What runs:
-#   case tbc_cell       the TBC reference cell of pipelines/tbc (docs/conventions.md case 3, all four effects,
-#                       mirror conditions, the 10 h reference cycle) through run_case.sh: every
-#                       PARTICLES x TOLERANCES with the RKC creep integrator (route implicit-rkc), and
+#   case tbc_cell       the TBC reference cell of the main job, `make -C pipelines/tbc reference-cell`
+#                       (docs/conventions.md case 3, all four effects, mirror conditions, the 10 h
+#                       reference cycle), with the main job's model: every variable of
+#                       pipelines/tbc/defaults.mk (graded packing GRADING, creep stress and rotation,
+#                       probe radius and fit, ...; the same file pipelines/tbc/Makefile reads, so the
+#                       study follows its defaults; a 1k run's probes agree with make reference-cell's
+#                       to 1e-13, 2026-12-21), through run_case.sh: every
+#                       PARTICLES x TOLERANCES (and RKC_EXTRA, N:TOL pairs) with the RKC creep
+#                       integrator (route implicit-rkc), and
 #                       HEUN_RUNS with Heun's (route implicit-heun). Measured (measure.sh) at the cycle
 #                       points A (end of heating) and D (back at 25 degC): the probes P1..P6 (sigma_xx
-#                       averaged over the particles of the probe's layer within PROBE_RADIUS), the
+#                       as the main job's report gives it: recovered by a least-squares fit over the
+#                       particles of the probe's layer; PROBE_RADIUS, PROBE_FIT_RADIUS), the
 #                       WINDOWS (sigma_xx averaged over fixed boxes of one layer where the interior
 #                       extremes sit) and the interior layer means (a fixed EDGE_MARGIN).
 #                       Why windows, not the per-layer extremes of issue 8: the extreme of a per-particle
@@ -38,6 +50,20 @@
 #                       tolerance (q = q* + c r^p, one p fitted to all probes and windows by least
 #                       squares), so the finest run carries its own size error; with 4 or more sizes the
 #                       extrapolation from the finest 3 gives the reference's uncertainty.
+#                       (FIT_TOLERANCE: the runs at that tolerance instead of the tightest.)
+#   case tbc_cell_nogrowth, tbc_cell_nogrowth_vs_fem
+#                       the FEM's variant (no oxide growth: FEM_CREEP_EFFECTS of defaults.mk; the rest
+#                       the main job's) at FEM_PARTICLES x FEM_TOLERANCE (the main job's step
+#                       tolerance), the runs `make -C pipelines/tbc fem-compare` makes for creep-stress,
+#                       reported against the FEM's probes (FEM_OUT: pipelines/fem, made there when
+#                       missing) by post report --fem. Errors against their own extrapolation
+#                       (out/reference_fem.txt) as for tbc_cell, and against the FEM (error_fem: the
+#                       report's fem.worst, the largest |ours - FEM| of sigma_xx and sigma_yy over
+#                       P1..P6 over the FEM's largest |value| at A and at D, the larger of the two; the
+#                       FEM has probes only, no windows). The _vs_fem rows carry error_fem as their
+#                       error, so that the plot shows both. out/fem_table.md: post fem-table over them
+#                       (every probe, A to D). The main variant grows the TGO, which the FEM does not:
+#                       it has no FEM error.
 #   case tensile_*, shear, relaxation
 #                       the creep checks of pipelines/validation as a sweep: effects_validation study
 #                       CASE particles=N tolerance=T for CREEP_CASES x CREEP_PARTICLES x
@@ -58,12 +84,15 @@
 # Outputs: out/runs.csv (one row per run, columns in gather.sh), out/reference.txt (the extrapolated
 # values and fitted orders), out/pareto.png (post pareto: error against wall time, log-log, one marker
 # per route), out/table.md (recommended settings per accuracy class, convergence orders, the creep
-# sweep), out/runs/<name>/ (one folder per TBC run), out/creep/ (one JSON per creep run).
+# sweep), out/reference_fem.txt (the FEM variant's extrapolation), out/fem_table.md / .json (post
+# fem-table), out/model.txt (the model variables: a change packs and runs again), out/runs/<name>/
+# (one folder per TBC run), out/creep/ (one JSON per creep run).
 #
 # Variables: BIN (the tools), PARTICLES, TOLERANCES (creep step tolerances, loosest first),
-# HEUN_RUNS (N:TOL pairs), ELASTIC_PARTICLES, PROBE_RADIUS (m; 2 um: at 0.5 um P1 and P3 held no
-# particle at 1k discs; at 2 um P1 holds 5, the others 10-25 at A, but P6 at D 1: the top coat there
-# has turned to oxide; probe_min_count / window_min_count in runs.csv), EDGE_MARGIN (m),
+# RKC_EXTRA (N:TOL pairs), HEUN_RUNS (N:TOL pairs), ELASTIC_PARTICLES, FIT_TOLERANCE, FEM_PARTICLES,
+# FEM_TOLERANCE, FEM_OUT, the model variables of pipelines/tbc/defaults.mk (PROBE_RADIUS, GRADING,
+# CREEP_STRESS, ...: give one to study another model; probe_min_count / window_min_count in runs.csv:
+# the fewest particles behind a value; P6 at D holds few: the top coat there has turned to oxide), EDGE_MARGIN (m),
 # WINDOWS (name:layer:x0,y0,x1,y1 in um), CREEP_CASES, CREEP_PARTICLES, CREEP_TOLERANCES,
 # CREEP_HALO_CASES, CREEP_HALO_PARTICLES,
 # EXPLICIT_RUNS, SEED, KEEP_RESULTS=1 (keep each run's results.h5, 150 MB at 45k; measure.sh needs
@@ -151,7 +180,7 @@ all: out/runs.csv out/pareto.png out/table.md out/fem_table.md
 # the sweep's settings: a change (QUICK=1 and back, other PARTICLES, ...) gathers out/runs.csv again.
 # Compared at parse time and rewritten only when they differ (no phony prerequisite: an unchanged
 # sweep reruns nothing).
-CONFIG = $(REFERENCE) | $(PARTICLES) | $(TOLERANCES) | $(RKC_EXTRA) | $(FEM_PARTICLES) | $(FEM_TOLERANCE) | $(HEUN_RUNS) | $(ELASTIC_PARTICLES) | $(CREEP_CASES) | $(CREEP_PARTICLES) | $(CREEP_TOLERANCES) | $(CREEP_HALO_CASES) | $(CREEP_HALO_PARTICLES) | $(EXPLICIT_RUNS) | $(EXPLICIT_OUTPUTS) | $(PROBE_RADIUS) | $(EDGE_MARGIN) | $(WINDOWS)
+CONFIG = $(REFERENCE) | $(FIT_TOLERANCE) | $(PARTICLES) | $(TOLERANCES) | $(RKC_EXTRA) | $(FEM_PARTICLES) | $(FEM_TOLERANCE) | $(HEUN_RUNS) | $(ELASTIC_PARTICLES) | $(CREEP_CASES) | $(CREEP_PARTICLES) | $(CREEP_TOLERANCES) | $(CREEP_HALO_CASES) | $(CREEP_HALO_PARTICLES) | $(EXPLICIT_RUNS) | $(EXPLICIT_OUTPUTS) | $(PROBE_RADIUS) | $(EDGE_MARGIN) | $(WINDOWS)
 differ = $(subst $(1),,$(2))$(subst $(2),,$(1))
 ifneq ($(wildcard out/config.txt),)
   ifneq ($(call differ,$(strip $(file <out/config.txt)),$(strip $(CONFIG))),)
@@ -224,11 +253,14 @@ out/elastic/n%.json out/elastic/packing-n%.h5 out/elastic/n%.time: | $(BIN)/pack
 # REFERENCE=FILE: the TBC runs' errors against a given reference ("ref key value" lines, e.g.
 # out/ensemble_finest.txt of make ensemble) instead of the extrapolation from the sweep's own runs
 REFERENCE ?=
+# FIT_TOLERANCE=T: the extrapolation fits the RKC runs at step tolerance T (default: the tightest of
+# the sweep), e.g. the main job's 1e-2 where only that tolerance reaches the finest size (RKC_EXTRA)
+FIT_TOLERANCE ?=
 # (with a REFERENCE, the seed ensembles of out/ensemble.txt join the table and the plot as routes
 # implicit-rkc-mean-of-K)
 ENSEMBLE ?= $(if $(REFERENCE),$(wildcard out/ensemble.txt))
 out/runs.csv out/reference.txt out/reference_fem.txt &: $(MEASURES) $(ELASTIC) $(CREEP) $(TWINS) $(EXPLICIT) gather.sh errors.awk out/config.txt $(REFERENCE) $(ENSEMBLE)
-	@RUNS="$(RKC_RUNS) $(HEUN_NAMES)" FEM_RUNS="$(FEM_RUNS)" REF_OUT_FEM=out/reference_fem.txt ELASTIC="$(ELASTIC)" CREEP="$(CREEP) $(TWINS) $(EXPLICIT)" REF_OUT=out/reference.txt \
+	@FIT_TOLERANCE=$(FIT_TOLERANCE) RUNS="$(RKC_RUNS) $(HEUN_NAMES)" FEM_RUNS="$(FEM_RUNS)" REF_OUT_FEM=out/reference_fem.txt ELASTIC="$(ELASTIC)" CREEP="$(CREEP) $(TWINS) $(EXPLICIT)" REF_OUT=out/reference.txt \
 	  REF_IN="$(REFERENCE)" ENSEMBLE="$(ENSEMBLE)" ENSEMBLE_TOLERANCE=$(SEED_TOLERANCE) bash gather.sh > out/runs.csv.tmp && mv out/runs.csv.tmp out/runs.csv
 	@echo "runs: out/runs.csv ($$(($$(wc -l < out/runs.csv) - 1)) rows)"
 

@@ -4,7 +4,7 @@
 # MANIFEST: "name integrator particles mean_radius_um step_tolerance" per run; LONG: "name key value"
 # (each run's measures.txt, measure.sh: probe.P.X, window.W.X, mean.L.X and their .count).
 #
-# The reference: the RKC runs at the tightest step tolerance, one per particle count (3 or more;
+# The reference: the RKC runs at the tightest step tolerance (or at FIT_TOL when given), one per particle count (3 or more;
 # the coarsest are left out while a probe or window of theirs holds fewer than MINC = 5 particles
 # and 3 sizes remain: single-particle values are not in the asymptotic range). Every quantity q
 # (probe, window, layer mean) is fitted as q(r) = q* + c_q r^p over those runs, by least squares
@@ -30,8 +30,10 @@
 # window_min_count worst": error_same_n against the same packing at the tightest tolerance (the step error
 # alone), error_size of that tightest run against q* (the size error alone), compared = quantities
 # compared, *_min_count = the fewest particles behind a probe / window value of the run, worst = the
-# quantity of the largest error.
+# quantity of the largest error; then "probes_A probes_D windows_A windows_D": the probe and window
+# errors at the cycle points A and D alone ("-" where none is compared).
 function abs(x) { return x < 0 ? -x : x }
+function g6(arr, x) { return (x in arr) ? sprintf("%.6g", arr[x]) : "-" }
 function group(k) { return k ~ /^mean\./ ? "mean" : "err" }
 function layer_of(k,   a, b) { split(k, a, "."); split(a[2], b, "_"); return b[1] }   # window.BC_valley.A -> BC
 function point_of(k,   a) { split(k, a, "."); return a[3] }
@@ -72,10 +74,12 @@ function set_norms(ref,   k, x, l) {
 }
 # errors of run a against values ref[] (keys present in both); sets e_p, e_w, e_m, ncmp
 function compare(a, ref,   k, n, e) {
-  e_p = e_w = e_m = 0; ncmp = 0; worst = "-"; ew_ = 0
+  e_p = e_w = e_m = 0; ncmp = 0; worst = "-"; ew_ = 0; delete e_px; delete e_wx
   for (k in ref) if ((a, k) in val) {
     n = norm_of(k); if (!(n > 0)) continue
     e = abs(val[a, k] - ref[k]) / n; ++ncmp
+    if (k ~ /^probe\./ && e > e_px[point_of(k)]) e_px[point_of(k)] = e
+    if (k ~ /^window\./ && e > e_wx[point_of(k)]) e_wx[point_of(k)] = e
     if (k !~ /^mean\./ && e > ew_) { ew_ = e; worst = k }
     if (k ~ /^probe\./ && e > e_p) e_p = e
     if (k ~ /^window\./ && e > e_w) e_w = e
@@ -92,6 +96,10 @@ file == 2 {
 END {
   tight = ""
   for (i = 1; i <= nr; ++i) if (integ[name[i]] == "rkc" && (tight == "" || tol[name[i]] + 0 < tight + 0)) tight = tol[name[i]]
+  if (FIT_TOL != "") {   # the fit's step tolerance given (e.g. the main job's, where only it reaches the finest size)
+    for (i = 1; i <= nr; ++i) if (integ[name[i]] == "rkc" && tol[name[i]] + 0 == FIT_TOL + 0) tight = tol[name[i]]
+    if (tight + 0 != FIT_TOL + 0) { print "errors.awk: FIT_TOL=" FIT_TOL ": no RKC run at that step tolerance" > "/dev/stderr"; exit 2 }
+  }
   nf = 0
   for (i = 1; i <= nr; ++i) if (integ[name[i]] == "rkc" && tol[name[i]] + 0 == tight + 0) fr[++nf] = name[i]
   for (i = 1; i <= nf; ++i) for (j = i + 1; j <= nf; ++j) if (rad[fr[j]] + 0 > rad[fr[i]] + 0) { t = fr[i]; fr[i] = fr[j]; fr[j] = t }
@@ -162,6 +170,7 @@ END {
       if (k ~ /^window\./ && (wm == "" || cnt[a, k] + 0 < wm + 0)) wm = cnt[a, k]
     }
     emax = e_p > e_w ? e_p : e_w
-    printf "%s %.6g %.6g %.6g %.6g %s %s %d %s %s %s\n", a, emax, e_p, e_w, e_m, esn == "" ? "-" : esn, es == "" ? "-" : es, ncmp, pm == "" ? "-" : pm, wm == "" ? "-" : wm, worst
+    printf "%s %.6g %.6g %.6g %.6g %s %s %d %s %s %s %s %s %s %s\n", a, emax, e_p, e_w, e_m, esn == "" ? "-" : esn, es == "" ? "-" : es, ncmp, pm == "" ? "-" : pm, wm == "" ? "-" : wm, worst,
+      g6(e_px, "A"), g6(e_px, "D"), g6(e_wx, "A"), g6(e_wx, "D")
   }
 }

@@ -20,7 +20,8 @@
 #   same packing at the tightest tolerance: the step error alone), error_size (TBC: that tightest run
 #   against the extrapolation: the size error alone), compared (quantities compared),
 #   probe_min_count / window_min_count (the fewest particles behind one probe / window value), worst
-#   (TBC: the probe or window of the largest error), error_fem (the FEM's variant: the larger of
+#   (TBC: the probe or window of the largest error), error_probes_A / _D, error_windows_A / _D (the
+#   probe and window errors at A and at D alone), error_fem (the FEM's variant: the larger of
 #   error_fem_A and error_fem_D, each the report's fem.worst ratio at that point: the largest
 #   |ours - FEM| of sigma_xx and sigma_yy over P1..P6 over the FEM's largest |value| there, the
 #   measure of post fem-table), fem_worst (point, probe and component of error_fem),
@@ -28,7 +29,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/../../lib/json.sh"  # jget KEY FILE
-echo "case,route,integrator,particles,mean_radius_um,tolerance,step_tolerance,relaxation_tolerance,seconds,simulate_seconds,pack_seconds,peak_rss_mb,creep_steps,rejected_steps,factorisations,relaxation_steps,error,error_probes,error_windows,error_means,error_same_n,error_size,compared,probe_min_count,window_min_count,worst,error_fem,error_fem_A,error_fem_D,fem_worst,reference,name"
+echo "case,route,integrator,particles,mean_radius_um,tolerance,step_tolerance,relaxation_tolerance,seconds,simulate_seconds,pack_seconds,peak_rss_mb,creep_steps,rejected_steps,factorisations,relaxation_steps,error,error_probes,error_windows,error_means,error_same_n,error_size,compared,probe_min_count,window_min_count,worst,error_probes_A,error_probes_D,error_windows_A,error_windows_D,error_fem,error_fem_A,error_fem_D,fem_worst,reference,name"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 # what a given reference is called in the rows (the TBC runs' and the ensembles')
 [[ -n ${REF_IN:-} ]] && ref_in_label="the seed-ensemble mean of $(basename "$REF_IN") ($(head -1 "$REF_IN" | sed -e 's/^# *//' -e 's/,/;/g'))"
@@ -45,11 +46,11 @@ tbc_rows() {
     echo "$name $integ $(jget particles "$d/simulate.json") $r $tol" >> "$tmp/manifest"
     awk -v n="$name" '{ print n, $1, $2 }' "$d/measures.txt" >> "$tmp/long"
   done
-  awk -v REF_OUT="$ref_out" -v REF_IN="$ref_in" -f "$here/errors.awk" "$tmp/manifest" "$tmp/long" > "$tmp/errors"
+  awk -v REF_OUT="$ref_out" -v REF_IN="$ref_in" -v FIT_TOL="${FIT_TOLERANCE:-}" -f "$here/errors.awk" "$tmp/manifest" "$tmp/long" > "$tmp/errors"
   refw=$(awk '$1 == "sizes" { $1 = ""; s = $0 } $1 == "tolerance" { t = $2 } $1 == "extrapolated" { e = $2 } $1 == "finest" { f = $2 }
     END { gsub(/^ /, "", s); gsub(/ /, "/", s); print (e == 1 ? "extrapolated from " s " discs at tol " t : "the finest run " f " (not extrapolated)") }' "${ref_out:-/dev/null}")
   [[ -n $ref_in ]] && refw=$ref_in_label
-  while read -r name e ep ew em esn es nc pm wm worst; do
+  while read -r name e ep ew em esn es nc pm wm worst epa epd ewa ewd; do
     d=out/runs/$name
     integ=$(echo "$name" | cut -d- -f2); [[ $integ == fem ]] && integ=rkc; tol=${name##*-t}
     ss=$(jget seconds "$d/simulate.json"); ps=$(jget seconds "$d/pack.json")
@@ -65,16 +66,16 @@ tbc_rows() {
         -v r="$(jget mean_radius "$d/pack.json")" -v tol="$tol" -v ss="$ss" -v ps="$ps" -v sm="$sm" -v pm="$pm2" \
         -v steps="$(jget creep_steps "$d/simulate.json")" -v rej="$(jget rejected_steps "$d/simulate.json")" \
         -v fac="$(jget factorisations "$d/simulate.json")" -v e="$e" -v ep="$ep" -v ew="$ew" -v em="$em" -v esn="$esn" -v es="$es" \
-        -v nc="$nc" -v pmin="$pm" -v wmin="$wm" -v worst="$worst" -v ref="$refw" -v fa="$fa" -v fd="$fd" -v fw="$fw" -v femref="${FEM_LABEL:-the FEM}" \
+        -v nc="$nc" -v pmin="$pm" -v wmin="$wm" -v worst="$worst" -v epa="$epa" -v epd="$epd" -v ewa="$ewa" -v ewd="$ewd" -v ref="$refw" -v fa="$fa" -v fd="$fd" -v fw="$fw" -v femref="${FEM_LABEL:-the FEM}" \
         'function d(x) { return x == "-" ? "" : x }
          function g(x) { return x == "" ? "" : sprintf("%.4g", x) }
          BEGIN { fe = fa == "" ? "" : (fa + 0 > fd + 0 ? fa : fd)
                  row = sprintf("%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s,%s", "implicit-" integ, integ, n, sprintf("%.4g", r * 1e6), tol, tol, "", sprintf("%.2f", ss + ps),
                        sprintf("%.2f", ss), sprintf("%.2f", ps), sprintf("%.1f", sm > pm ? sm : pm), steps, rej, fac, "")
                  print case, row, sprintf("%.4g", e), sprintf("%.4g", ep), sprintf("%.4g", ew), sprintf("%.4g", em), d(esn), d(es), nc, d(pmin), d(wmin), d(worst),
-                       g(fe), g(fa), g(fd), fw, ref, name
+                       d(epa), d(epd), d(ewa), d(ewd), g(fe), g(fa), g(fd), fw, ref, name
                  # the same run against the FEM, as a row of its own (error = error_fem: the Pareto plot shows both)
-                 if (fe != "") print case "_vs_fem", row, g(fe), g(fe), "", "", "", "", "", d(pmin), "", fw, g(fe), g(fa), g(fd), fw, femref, name }'
+                 if (fe != "") print case "_vs_fem", row, g(fe), g(fe), "", "", "", "", "", d(pmin), "", fw, "", "", "", "", g(fe), g(fa), g(fd), fw, femref, name }'
   done < "$tmp/errors"
 }
 tbc_rows tbc_cell "${RUNS:-}" "${REF_OUT:-}" "${REF_IN:-}"
@@ -89,7 +90,7 @@ if [[ -n ${ENSEMBLE:-} ]]; then
   awk -v OFS=, -v tol="${ENSEMBLE_TOLERANCE:-}" -v ref="${ref_in_label:-}" \
     '$1 == "ensemble" && $5 + 0 > 0 {
        print "tbc_cell", "implicit-rkc-mean-of-" $4, "rkc", $3, "", tol, tol, "", sprintf("%.2f", $4 * $9), "", "", $10, "", "", "", "",
-             sprintf("%.4g", $5), sprintf("%.4g", $6), sprintf("%.4g", $7), sprintf("%.4g", $8), "", "", "", "", "", $11, "", "", "", "", ref, $2 "-k" $4 }' "$ENSEMBLE"
+             sprintf("%.4g", $5), sprintf("%.4g", $6), sprintf("%.4g", $7), sprintf("%.4g", $8), "", "", "", "", "", $11, "", "", "", "", "", "", "", "", ref, $2 "-k" $4 }' "$ENSEMBLE"
 fi
 # --- Elastic check: the explicit route (dynamic relaxation to a residual of 1e-8) and the implicit one
 # on the same packing; error: E against the target 183 GPa (the explicit route's E differs from the
@@ -100,9 +101,9 @@ for f in $ELASTIC; do
       -v xs="$(jget explicit_seconds "$f")" -v fs="$(jget implicit_factorisation_seconds "$f")" -v so="$(jget implicit_solve_seconds "$f")" \
       -v m="$(awk '{ print $1 / 1024 }' "$t")" -v steps="$(jget explicit_steps "$f")" -v name="$(basename "$f" .json)" \
       'BEGIN { print "elastic_tension", "explicit", "", n, "", "1e-8", "", "1e-8", sprintf("%.3f", xs), sprintf("%.3f", xs), "", sprintf("%.1f", m), "", "", "", steps,
-                     sprintf("%.4g", e + d), "", "", "", "", "", "", "", "", "", "", "", "", "", "theory: E = 183 GPa", "elastic-" name
+                     sprintf("%.4g", e + d), "", "", "", "", "", "", "", "", "", "", "", "", "", "", "", "", "", "theory: E = 183 GPa", "elastic-" name
                print "elastic_tension", "implicit", "", n, "", "", "", "", sprintf("%.3f", fs + so), sprintf("%.3f", fs + so), "", sprintf("%.1f", m), "", "", 1, "",
-                     sprintf("%.4g", e), "", "", "", "", "", "", "", "", "", "", "", "", "", "theory: E = 183 GPa", "elastic-" name }'
+                     sprintf("%.4g", e), "", "", "", "", "", "", "", "", "", "", "", "", "", "", "", "", "", "theory: E = 183 GPa", "elastic-" name }'
 done
 # --- Creep sweep against theory (effects_validation study CASE particles= tolerance= route= ...):
 # error = the case's max_rel_error (the gauge's particle-mean creep strain against the analytic one,
@@ -120,5 +121,5 @@ for f in ${CREEP:-}; do
                r = route == "explicit" ? "explicit" : route == "halo" ? "implicit-" integ "-halo" : "implicit-" integ
                if (route == "halo") c = c "+halo"
                print c, r, integ, n, "", route == "explicit" ? rt : st, st, route == "explicit" ? rt : "", sprintf("%.3f", s), sprintf("%.3f", ws), "",
-                     sprintf("%.1f", m), steps, rej, "", route == "explicit" ? rs : "", sprintf("%.6g", e), "", "", "", "", "", "", "", "", "", "", "", "", "", "theory", name }'
+                     sprintf("%.1f", m), steps, rej, "", route == "explicit" ? rs : "", sprintf("%.6g", e), "", "", "", "", "", "", "", "", "", "", "", "", "", "", "", "", "", "theory", name }'
 done
