@@ -265,7 +265,7 @@ out/runs.csv out/reference.txt out/reference_fem.txt &: $(MEASURES) $(ELASTIC) $
 	@echo "runs: out/runs.csv ($$(($$(wc -l < out/runs.csv) - 1)) rows)"
 
 out/pareto.png: out/runs.csv | $(BIN)/post
-	$(BIN)/post -q pareto $< --title "Accuracy against time: TBC cell vs $(if $(REFERENCE),the finest seed-ensemble mean,extrapolation), creep vs theory" -o $@
+	$(BIN)/post -q pareto $< --title "Accuracy against time: TBC cell vs $(if $(REFERENCE),the finest seed-ensemble mean,extrapolation) and vs FEM (no growth)$(if $(CREEP),$(comma) creep vs theory)" -o $@
 
 out/table.md: out/runs.csv recommend.sh
 	@bash recommend.sh $< > $@.tmp && mv $@.tmp $@

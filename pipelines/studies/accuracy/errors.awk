@@ -105,9 +105,11 @@ END {
   for (i = 1; i <= nf; ++i) for (j = i + 1; j <= nf; ++j) if (rad[fr[j]] + 0 > rad[fr[i]] + 0) { t = fr[i]; fr[i] = fr[j]; fr[j] = t }
   finest = fr[nf]
   # the fit's runs: the coarsest dropped while a probe or window of it holds fewer than MINC
-  # particles and 3 sizes remain (pre-asymptotic: its values are single particles)
+  # particles and 3 sizes remain (pre-asymptotic: its values are single particles). Only the
+  # quantities the finest run has count (the others cannot be in the reference: with oxide growth
+  # the top-coat probes P5, P6 lie in the oxide at D and hold no top-coat particle at 45k)
   for (i = 1; i <= nf; ++i) { mc[fr[i]] = ""
-    for (k in Q) if ((fr[i], k) in cnt && k !~ /^mean\./ && (mc[fr[i]] == "" || cnt[fr[i], k] + 0 < mc[fr[i]] + 0)) mc[fr[i]] = cnt[fr[i], k] }
+    for (k in Q) if ((fr[i], k) in cnt && (fr[i], k) in val && (finest, k) in val && k !~ /^mean\./ && (mc[fr[i]] == "" || cnt[fr[i], k] + 0 < mc[fr[i]] + 0)) mc[fr[i]] = cnt[fr[i], k] }
   lo = 1; while (nf - lo + 1 > 3 && mc[fr[lo]] != "" && mc[fr[lo]] + 0 < MINC) ++lo
   if (nf - lo + 1 == 3 && mc[fr[lo]] != "" && mc[fr[lo]] + 0 < MINC && nf >= 4) ++lo   # 3 left, the coarsest still unresolved
   nall = nf; for (i = 1; i <= nf; ++i) fa[i] = fr[i]
