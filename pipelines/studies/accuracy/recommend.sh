@@ -3,7 +3,7 @@
 # (errors.awk) the cheapest TBC-cell setting within 10 % ("quick look"), 2 % ("design") and
 # 0.5 % ("reference") of the converged values, what each costs, the measured convergence orders,
 # the creep sweep against theory and the explicit route beside the implicit one.
-#   error        max over the probes P1..P6 (sigma_xx over PROBE_RADIUS) and the fixed windows
+#   error        max over the probes P1..P6 (sigma_xx, the main job's probe values) and the fixed windows
 #                (sigma_xx over 2 x 2 um boxes of one layer where the interior extremes sit) at A and
 #                D, against the Richardson extrapolation in the particle radius (errors.awk). Not the
 #                per-layer extremes: the max of a noisy per-particle field grows with the particle
@@ -45,7 +45,7 @@ END {
     printf "Error: against a given reference, %s (%s; make REFERENCE=...): not extrapolated, so its own size error is unknown.\n\n", info["reference_file"], ref_head
   } else printf "Error: against the finest run %s (fewer than 3 particle counts: not extrapolated, so the finest run'"'"'s own size error is unknown and its error is 0 by construction).\n\n", info["finest"]
   split("error|error_means", meas, "|")
-  split("probe sigma_xx at A, D (P1..P6, averaged over the probe radius) and the window means of sigma_xx (fixed 2 x 2 um boxes where the interior extremes sit)|the interior layer means of sigma_xx at A, D: a smoother quantity, for comparison", mwords, "|")
+  split("probe sigma_xx at A, D (P1..P6, the probe values of the main job) and the window means of sigma_xx (fixed 2 x 2 um boxes where the interior extremes sit)|the interior layer means of sigma_xx at A, D: a smoother quantity, for comparison", mwords, "|")
   for (q = 1; q <= 2; ++q) {
     printf "By %s (column `%s`):\n\n", mwords[q], meas[q]
     print "| class | target | setting | error | seconds | peak memory |"
