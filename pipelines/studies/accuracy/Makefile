@@ -85,7 +85,8 @@
 # values and fitted orders), out/pareto.png (post pareto: error against wall time, log-log, one marker
 # per route), out/table.md (recommended settings per accuracy class, convergence orders, the creep
 # sweep), out/reference_fem.txt (the FEM variant's extrapolation), out/fem_table.md / .json (post
-# fem-table), out/model.txt (the model variables: a change packs and runs again), out/runs/<name>/
+# fem-table), out/fem_converged.txt (the FEM variant's extrapolated and finest probe values against
+# the FEM, fem_converged.sh), out/model.txt (the model variables: a change packs and runs again), out/runs/<name>/
 # (one folder per TBC run), out/creep/ (one JSON per creep run).
 #
 # Variables: BIN (the tools), PARTICLES, TOLERANCES (creep step tolerances, loosest first),
@@ -175,7 +176,7 @@ EXPLICIT := $(foreach r,$(EXPLICIT_RUNS),out/creep/$(call ex_w,$(r),1)-explicit-
 TWINS := $(sort $(foreach r,$(EXPLICIT_RUNS),out/creep/$(call ex_w,$(r),1)-implicit-n$(call ex_w,$(r),2)-t$(call ex_w,$(r),3)-o$(EXPLICIT_OUTPUTS).json))
 
 .PHONY: all clean seeds ensemble
-all: out/runs.csv out/pareto.png out/table.md out/fem_table.md
+all: out/runs.csv out/pareto.png out/table.md out/fem_table.md $(if $(FEM_RUNS),out/fem_converged.txt)
 
 # the sweep's settings: a change (QUICK=1 and back, other PARTICLES, ...) gathers out/runs.csv again.
 # Compared at parse time and rewritten only when they differ (no phony prerequisite: an unchanged
@@ -270,6 +271,12 @@ out/pareto.png: out/runs.csv | $(BIN)/post
 out/table.md: out/runs.csv recommend.sh
 	@bash recommend.sh $< > $@.tmp && mv $@.tmp $@
 	@cat $@
+
+# does the lattice converge onto the FEM? The FEM variant's extrapolated probe values and its finest
+# run (the last of FEM_PARTICLES) against the FEM's probes (fem_converged.sh)
+out/fem_converged.txt: out/reference_fem.txt $(RUN_DIR)/$(lastword $(FEM_RUNS))/measures.txt $(FEM_PROBES) fem_converged.sh
+	@REF_FEM=out/reference_fem.txt FINEST=$(RUN_DIR)/$(lastword $(FEM_RUNS))/measures.txt FEM_PROBES=$(FEM_PROBES) bash fem_converged.sh > $@.tmp && mv $@.tmp $@
+	@echo "the converged lattice against the FEM: $@"; grep '^worst' $@
 
 # the FEM runs side by side against the FEM (post fem-table: every probe, A to D)
 out/fem_table.md out/fem_table.json &: $(foreach r,$(FEM_RUNS),$(RUN_DIR)/$(r)/report.json) | $(BIN)/post
