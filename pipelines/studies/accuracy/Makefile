@@ -6,15 +6,16 @@
 #                                per run; 50 min on 2026-12-13, loaded and with two OpenMP threads per
 #                                run oversubscribing the cores)
 #   make -j2 QUICK=1             a small version (1k, 2k, 4k discs, 2 creep cases; 2 min 38 s from
-#                                scratch); it writes the same out/ files (out/config.txt notes the
-#                                settings, and a change gathers out/runs.csv again)
+#                                scratch on 2026-12-19; 8 min 46 s on 2026-12-21 under a load of 10,
+#                                2 min 19 s of CPU); it writes the same out/ files (out/config.txt notes
+#                                the settings, and a change gathers out/runs.csv again)
 #   make -j2 PARTICLES="1000 4000 16000 45000 180000"   adds the 180k cell to the extrapolation
 #                                (not run yet: 180k at 1e-2 took 13 min idle on 2026-12-12)
 #   make -j2 PARTICLES="1000 4000 16000" RKC_EXTRA=45000:1e-2 FIT_TOLERANCE=1e-2 HEUN_RUNS="1000:1e-2 1000:1e-3"
 #       SEED_PARTICLES="4000 16000" all ensemble
 #                                the reduced sweep of 2026-12-21 (docs/accuracy.md): the 45k cell at
 #                                the main job's step tolerance only, the extrapolation from the runs
-#                                at that tolerance
+#                                at that tolerance (43 min under a load of 8-13, 10 min of CPU)
 #   make -j2 seeds              the packing scatter: the cell at SEED_PARTICLES (4k 16k 45k) on SEEDS
 #                                (1..4) at SEED_TOLERANCE (1e-3): out/seed_scatter.txt (12 min idle)
 #   make -j2 ensemble            the same runs as seed ensembles (ensemble.sh): the mean over the seeds
