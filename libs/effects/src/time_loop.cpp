@@ -21,6 +21,19 @@
 namespace tbc {
 namespace {
 
+/// Adds the wall time of its scope to a phase, and one call unless `count` is false.
+class PhaseScope {
+ public:
+  explicit PhaseScope(PhaseTime& p, bool count = true) : p_(p) { p_.count += count; }
+  ~PhaseScope() { p_.seconds += clock_.seconds(); }
+  PhaseScope(const PhaseScope&) = delete;
+  PhaseScope& operator=(const PhaseScope&) = delete;
+
+ private:
+  PhaseTime& p_;
+  Stopwatch clock_;
+};
+
 /// Equilibrium solves with factor reuse and counters.
 class Equilibrium {
  public:
@@ -36,12 +49,18 @@ class Equilibrium {
     if (factored) {
       TBC_VERIFY(factored->size() == lat.bonds.size(), "factored sections of another lattice");
       for (std::size_t k = 0; k < lat.bonds.size(); ++k) std::swap(lat.bonds[k].section, (*factored)[k]);
-      solver_ = std::make_unique<ImplicitSolver>(lat, map);
+      {
+        PhaseScope timer(rep_.timings.factorisation);
+        solver_ = std::make_unique<ImplicitSolver>(lat, map);
+      }
       remember_moduli();
       for (std::size_t k = 0; k < lat.bonds.size(); ++k) std::swap(lat.bonds[k].section, (*factored)[k]);
       return;
     }
-    solver_ = std::make_unique<ImplicitSolver>(lat, map);
+    {
+      PhaseScope timer(rep_.timings.factorisation);
+      solver_ = std::make_unique<ImplicitSolver>(lat, map);
+    }
     remember_moduli();
     ++rep_.factorisations;
     std::ostringstream os;
@@ -102,13 +121,12 @@ class Equilibrium {
     const double a = load_.factor(t);
     std::vector<double> f(load_.f_unit.size());
     for (std::size_t d = 0; d < f.size(); ++d) f[d] = a * load_.f_unit[d];
-    u_ = solver_->solve(f, a);
-    ++rep_.solves;
+    direct_solve(f, a);
     if (stale_ && !conjugate_gradients(f)) {
       refactorise();
-      u_ = solver_->solve(f, a);
-      ++rep_.solves;
+      direct_solve(f, a);
     }
+    PhaseScope timer(rep_.timings.solve, false);
     derive_from_u();
   }
 
@@ -121,6 +139,7 @@ class Equilibrium {
   /// masses of the current sections, O(bonds), small against the relaxation itself) with the
   /// increment's force scale: the external forces plus the eigen-forces f_int(0) of the effects.
   void relax(double t) {
+    PhaseScope timer(rep_.timings.solve);
     ctx_.sections_changed = false;
     const double a = load_.factor(t);
     std::vector<double> f(load_.f_unit.size()), zero(lat_.dofs(), 0.0), f_eig, r;
@@ -174,7 +193,13 @@ class Equilibrium {
     factored_.resize(lat_.bonds.size());
     for (std::size_t k = 0; k < lat_.bonds.size(); ++k) factored_[k] = lat_.bonds[k].section;
   }
+  void direct_solve(const std::vector<double>& f, double a) {
+    PhaseScope timer(rep_.timings.solve);
+    u_ = solver_->solve(f, a);
+    ++rep_.solves;
+  }
   void refactorise() {
+    PhaseScope timer(rep_.timings.factorisation);
     solver_->refactorise();
     remember_moduli();
     ++rep_.factorisations;
@@ -186,6 +211,7 @@ class Equilibrium {
   /// the old factor, preconditioned by the old factor. False if it needs more than kMaxCg
   /// iterations. Products: K p = f_int(0) - f_int(p) (the lattice is affine in u).
   bool conjugate_gradients(const std::vector<double>& f) {
+    PhaseScope timer(rep_.timings.cg, false);
     const std::size_t nr = std::size_t(map_.reduced);
     if (rep_dof_.size() != nr) {  // one full DOF per reduced unknown, to read reduced values off
       rep_dof_.assign(nr, 0);
@@ -234,6 +260,7 @@ class Equilibrium {
         dmax = std::max(dmax, std::abs(alpha * p[k]));
       }
       ++rep_.refinement_iterations;
+      ++rep_.timings.cg.count;
       if (dmax <= opt_.refinement_tolerance * umax || rz == 0) {
         expand(map_, x, 0.0, full);
         for (std::size_t d = 0; d < u_.size(); ++d) u_[d] += full[d];
@@ -510,10 +537,14 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
   }
   ctx.time = 0;
   ctx.temperature = history(0.0);  // init sees the state at t = 0 (tgo_growth starts its clock there)
-  for (auto& e : effects) e->init(ctx);
+  {
+    PhaseScope timer(rep.timings.effects, false);
+    for (auto& e : effects) e->init(ctx);
+  }
   auto effect_prefix = [&](std::size_t k) { return "effect/" + std::to_string(k) + "_" + effects[k]->name() + "/"; };
 
   auto set_temperature = [&](double t) {
+    PhaseScope timer(rep.timings.effects);
     ctx.time = t;
     ctx.temperature = history(t);
     for (Effect* e : on_T) e->on_temperature(ctx, ctx.temperature);
@@ -574,23 +605,27 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
     }
   };
   auto set_state = [&](const std::vector<double>& in) {
+    PhaseScope timer(rep.timings.effects);
     for (std::size_t r = 0; r < on_rate.size(); ++r) {
       part.assign(in.begin() + std::ptrdiff_t(offset[r]), in.begin() + std::ptrdiff_t(offset[r] + on_rate[r]->state_size()));
       on_rate[r]->set_state(ctx, part);
     }
   };
   auto rates = [&](std::vector<double>& out) {
+    PhaseScope timer(rep.timings.creep_law);
     for (std::size_t r = 0; r < on_rate.size(); ++r) {
       on_rate[r]->rate(ctx, part);
       std::copy(part.begin(), part.end(), out.begin() + std::ptrdiff_t(offset[r]));
     }
   };
   auto stable_step = [&]() {
+    PhaseScope timer(rep.timings.creep_law);
     double dt = opt.max_increment;
     for (Effect* e : on_rate) dt = std::min(dt, e->stable_step(ctx));
     return dt;
   };
   auto scale = [&]() {
+    PhaseScope timer(rep.timings.creep_law);
     double s = 0;
     for (Effect* e : on_rate) s = std::max(s, e->state_scale(ctx));
     return s > 0 ? s : 1.0;
@@ -661,9 +696,12 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
     std::size_t broke = 0;
     for (std::size_t it = 0;; ++it) {
       std::size_t changed = 0, broke_now = 0;
-      for (Effect* e : on_damage) {
-        const DamageUpdate d = e->update_damage(ctx);
-        changed += d.changed, broke_now += d.newly_broken;
+      {
+        PhaseScope timer(rep.timings.effects);
+        for (Effect* e : on_damage) {
+          const DamageUpdate d = e->update_damage(ctx);
+          changed += d.changed, broke_now += d.newly_broken;
+        }
       }
       broke += broke_now;
       if (!changed) break;
@@ -691,6 +729,7 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
   }
   auto output = [&](double time) {
     if (!opt.on_output) return;
+    PhaseScope timer(rep.timings.output);
     TimeLoopFrame fr{time, ctx.temperature, &eq.u(), &eq.stress(), &eq.bond_forces(), &effects, &ctx};
     opt.on_output(fr);
   };
@@ -700,6 +739,7 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
     return os.str();
   };
   auto checkpoint = [&]() {
+    PhaseScope timer(rep.timings.checkpoint);
     Archive a;
     for (std::size_t k = 0; k < effects.size(); ++k) effects[k]->save(a, effect_prefix(k));
     save_lattice(lat, a);
@@ -763,6 +803,7 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
         const std::vector<double> y0 = y;
         double rho = 0;  // RKC: spectral radius bound at y0, with a margin of 2 for the bound itself
         if (rkc) {
+          PhaseScope timer(rep.timings.creep_law);
           for (Effect* e : on_rate) rho = std::max(rho, 2.0 * e->spectral_radius(ctx));
           dt = std::min(dt, rkc_largest_step(rho));
           if (t + dt > t_end - 1e-9 * dt) dt = t_end - t;
@@ -823,7 +864,10 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
       if (!(rkc && rate_now)) eq.solve(t);  // an RKC step ends at its equilibrium already
       if (!on_incr.empty()) {
         ctx.geometry_changed = false;
-        for (Effect* e : on_incr) e->end_increment(ctx, t0, t);
+        {
+          PhaseScope timer(rep.timings.effects);
+          for (Effect* e : on_incr) e->end_increment(ctx, t0, t);
+        }
         if (ctx.sections_changed || ctx.geometry_changed) eq.solve(t);  // re-equilibrate after discrete changes
         if (!on_rate.empty()) get_state(y);
       }
@@ -855,7 +899,10 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
         }
         if (broke <= damage_bound / 2 && std::isfinite(dt_damage)) dt_damage *= 2;
       }
-      for (Effect* e : on_update) e->update_state(ctx);
+      if (!on_update.empty()) {
+        PhaseScope timer(rep.timings.effects);
+        for (Effect* e : on_update) e->update_state(ctx);
+      }
       // NaN / Inf anywhere stops the run here, before a checkpoint could keep the bad state.
       const std::string bad = non_finite_state(lat, eq.u(), eq.stress(), on_rate, y, offset);
       if (!bad.empty()) throw NumericalError("non-finite " + bad);
@@ -894,6 +941,11 @@ TimeLoopReport run_time_loop(Lattice& lat, const DofMap& map, const MaterialSet&
     rep.notes.push_back("bond failure: " + std::to_string(cascade_solves) + " re-equilibration(s) after damage" +
                         (rep.rejected ? ", " + std::to_string(rep.rejected) + " increment(s) taken again shorter or rejected" : std::string()));
   rep.wall_seconds = wall_before + clock.seconds();
+  TimeLoopTimings& tm = rep.timings;
+  tm.other.seconds = clock.seconds();
+  for (const PhaseTime* p : {&tm.factorisation, &tm.solve, &tm.cg, &tm.creep_law, &tm.effects, &tm.output, &tm.checkpoint})
+    tm.other.seconds -= p->seconds;
+  tm.other.seconds = std::max(tm.other.seconds, 0.0);
   return rep;
 }
 
@@ -936,6 +988,13 @@ nlohmann::json summary_json(const TimeLoopReport& r) {
   j["stages"] = r.stages;
   j["notes"] = r.notes;
   j["wall_seconds"] = r.wall_seconds;
+  const TimeLoopTimings& tm = r.timings;
+  nlohmann::json t = nlohmann::json::object();
+  for (const auto& [name, p] : {std::pair<const char*, const PhaseTime*>{"factorisation", &tm.factorisation}, {"solve", &tm.solve},
+                                {"cg", &tm.cg}, {"creep_law", &tm.creep_law}, {"effects", &tm.effects}, {"output", &tm.output},
+                                {"checkpoint", &tm.checkpoint}, {"other", &tm.other}})
+    t[name] = {{"seconds", p->seconds}, {"count", p->count}};
+  j["timings"] = std::move(t);
   return j;
 }
 

@@ -445,6 +445,7 @@ json report_json(const ResultsFile& res, const ReportOptions& o) {
     for (const char* key : {"particles", "bonds", "frames", "steps", "creep_steps", "rejected_steps", "factorisations", "solves",
                             "refinement_iterations", "peak_rss_mb", "solver", "wall_seconds"})
       if (s.contains(key) && (s[key].is_number() || s[key].is_string())) sj[key] = s[key];
+    if (s.contains("timings") && s["timings"].is_object()) sj["timings"] = s["timings"];  // simulate's phases
     total += s["seconds"].get<double>();
     stages[name] = sj;
   }
@@ -701,6 +702,15 @@ std::string report_markdown(const json& r) {
     md << "| " << k << " | " << format_number(v["seconds"].get<double>(), 4) << " |\n";
   }
   md << "| total | " << format_number(r["stages"]["total_seconds"].get<double>(), 4) << " |\n\n";
+  for (const auto& [k, v] : r["stages"].items()) {  // a stage's phases (simulate's timings)
+    if (!v.is_object() || !v.contains("timings") || !v["timings"].is_object()) continue;
+    md << "Phases of " << k << ":\n\n| phase | seconds | count |\n|---|---|---|\n";
+    for (const auto& [p, t] : v["timings"].items())
+      if (t.is_object() && t.contains("seconds") && t["seconds"].is_number())
+        md << "| " << p << " | " << format_number(t["seconds"].get<double>(), 3) << " | "
+           << (t.contains("count") && t["count"].is_number() ? t["count"].dump() : std::string("-")) << " |\n";
+    md << "\n";
+  }
   // Cycle points.
   std::vector<std::string> pts;
   for (const auto& [k, v] : r["points"].items()) pts.push_back(k);

@@ -494,10 +494,12 @@ nlohmann::json run_scene_with_effects(const Scene& scene, const RunOptions& run,
     throw NumericalError(std::string(e.what()) + ckpt.last_good());
   }
   for (const auto& note : report.notes) log_info(note);
+  const Stopwatch commit_clock;
   probes.write(out);
   out.commit();
   ckpt.remove_files_after_commit();
   nlohmann::json j = summary_json(report);
+  j["timings"]["results"] = {{"seconds", commit_clock.seconds()}, {"count", 1}};
   j["particles"] = n;
   j["bonds"] = lat.bonds.size();
   j["solver"] = scene.solver == "explicit" ? std::string("explicit/dynamic-relaxation") : "implicit/" + ImplicitSolver::backend();
@@ -591,6 +593,10 @@ nlohmann::json run_scene(const Scene& scene, const RunOptions& run) {
     check_rigid_body_modes(lat, map);
     nlohmann::json j = run_scene_with_effects(scene, run, lat, map, f1, probe_ids, micro, packing.bonds());
     j["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    // setup: reading the scene's files, building the lattice, the effects' set-up (the rest)
+    double phases = 0;
+    for (const auto& [name, p] : j["timings"].items()) phases += p["seconds"].get<double>();
+    j["timings"]["setup"] = {{"seconds", std::max(0.0, j["seconds"].get<double>() - phases)}, {"count", 1}};
     return j;
   }
   std::unique_ptr<ImplicitSolver> imp;

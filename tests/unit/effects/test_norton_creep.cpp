@@ -368,6 +368,19 @@ TEST(NortonCreep, TenHourDwellInOneIntervalIsSplitAndReported) {
   EXPECT_EQ(j["effects"][0], "norton_creep");
   EXPECT_EQ(j["creep_steps"].get<std::size_t>(), rep.steps);
   EXPECT_EQ(j["time_steps"]["size"].size(), rep.steps);
+  // The phase table: counts as the report's, times non-negative and within the loop's wall time.
+  const auto& tm = j["timings"];
+  EXPECT_EQ(tm["factorisation"]["count"].get<std::size_t>(), rep.factorisations);
+  EXPECT_EQ(tm["solve"]["count"].get<std::size_t>(), rep.solves);
+  EXPECT_EQ(tm["output"]["count"].get<std::size_t>(), 1u);
+  EXPECT_EQ(tm["checkpoint"]["count"].get<std::size_t>(), 0u);
+  EXPECT_GE(tm["creep_law"]["count"].get<std::size_t>(), rep.steps);
+  double phases = 0;
+  for (const auto& [name, p] : tm.items()) {
+    EXPECT_GE(p["seconds"].get<double>(), 0.0) << name;
+    phases += p["seconds"].get<double>();
+  }
+  EXPECT_NEAR(phases, rep.wall_seconds, 1e-3 + 1e-3 * rep.wall_seconds);
   // Bounded and right: for n = 1 the whole-body Omega-mean creep rate is B (<sxx> - <syy>/2), and
   // the virial fixes <sxx> = F Lc / (t sum Omega) (Lc between the loaded and the held edge
   // centres) and <syy> = 0, so the 10 h in one interval must give B <sxx> t within 1 %.

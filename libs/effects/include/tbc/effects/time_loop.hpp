@@ -99,6 +99,24 @@ struct TimeLoopOptions {
   const Archive* resume = nullptr;
 };
 
+/// Wall time and number of calls of one phase of the time loop.
+struct PhaseTime {
+  double seconds = 0;
+  std::size_t count = 0;
+};
+
+/// Where the time loop's wall time went (this process: a resumed run counts from the resume).
+/// factorisation: assembly and Cholesky factorisation (count: factorisations); solve: direct
+/// solves with their right-hand side and the bond forces and Zhou stress of the result (count:
+/// solves); cg: conjugate-gradient iterations on a stale factor with their preconditioner solves
+/// (count: iterations); creep_law: the rate effects' rates, spectral radii, stable steps and
+/// scales (count: calls); effects: temperature, rate-state, increment and update hooks (count:
+/// calls); output: frames (count: frames); checkpoint (count: checkpoints); other: the rest
+/// (step control, the section-change scan, the damage cascade's bookkeeping).
+struct TimeLoopTimings {
+  PhaseTime factorisation, solve, cg, creep_law, effects, output, checkpoint, other;
+};
+
 /// What ran and how: for the summary JSON (effects, creep_steps, the step history).
 struct TimeLoopReport {
   std::vector<std::string> effects;             ///< names, in scene order
@@ -113,6 +131,7 @@ struct TimeLoopReport {
   std::size_t stages = 0;                       ///< RKC stages in all (accepted and rejected steps)
   double smallest_step = std::numeric_limits<double>::infinity(), largest_step = 0;  ///< [s]
   double wall_seconds = 0;
+  TimeLoopTimings timings;  ///< by phase ("timings" of the summary)
   /// Human-readable lines ("output interval [0, 36000] s split into 874 steps (0.12 .. 61 s)").
   std::vector<std::string> notes;
 };
@@ -132,7 +151,8 @@ TimeLoopReport run_time_loop(Lattice& lattice, const DofMap& map, const Material
 
 /// The summary JSON keys of issue 4 for `simulate --summary`: "effects" (names that ran),
 /// "creep_steps" (accepted increments), "rejected_steps", "time_steps" ({"end": [...], "size":
-/// [...]} in s), "interval_steps", "factorisations", "solves", "refinement_iterations", "notes".
+/// [...]} in s), "interval_steps", "factorisations", "solves", "refinement_iterations", "notes",
+/// "timings" ({phase: {"seconds", "count"}}, TimeLoopTimings).
 nlohmann::json summary_json(const TimeLoopReport& report);
 
 }  // namespace tbc
