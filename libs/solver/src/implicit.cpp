@@ -13,6 +13,9 @@
 #ifdef TBC_HAVE_CHOLMOD
 #include <Eigen/CholmodSupport>
 #endif
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace tbc {
 
@@ -21,6 +24,27 @@ using SpMat = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
+
+/// OpenMP regions run on the calling thread alone while it lives. CHOLMOD 3 (SuiteSparse 5)
+/// opens an OpenMP region of 4 threads (a num_threads clause, deaf to OMP_NUM_THREADS) for each
+/// of its supernodal factorisation's bookkeeping loops (clearing and filling maps), thousands
+/// per factorisation: 4 threads woken and joined each time, on 2 cores 3 of them fighting the
+/// others for a core. Its arithmetic is in BLAS (OpenBLAS's own threads, OPENBLAS_NUM_THREADS),
+/// which this leaves alone. Results are the same bits (the loops are element-wise).
+class SerialOpenMp {
+ public:
+#ifdef _OPENMP
+  SerialOpenMp() : levels_(omp_get_max_active_levels()) { omp_set_max_active_levels(0); }
+  ~SerialOpenMp() { omp_set_max_active_levels(levels_); }
+#endif
+  SerialOpenMp(const SerialOpenMp&) = delete;
+  SerialOpenMp& operator=(const SerialOpenMp&) = delete;
+
+ private:
+#ifdef _OPENMP
+  int levels_;
+#endif
+};
 }  // namespace
 
 struct ImplicitSolver::Impl {
@@ -96,7 +120,10 @@ void ImplicitSolver::assemble_and_factorise(const std::vector<double>* u) {
   impl_->K = impl_->scale.asDiagonal() * K * impl_->scale.asDiagonal();
   timings_.assembly = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
-  impl_->llt.compute(impl_->K);
+  {
+    const SerialOpenMp serial;
+    impl_->llt.compute(impl_->K);
+  }
   timings_.factorisation = seconds_since(t0);
   if (impl_->llt.info() != Eigen::Success)
     throw NumericalError("the stiffness matrix could not be factorised (" + backend() +
