@@ -175,10 +175,12 @@ ParticleStress NortonCreep::creep_stress(const EffectContext& ctx) const {
 
 void NortonCreep::add_rotation_conjugate(const EffectContext& ctx, ParticleStress& st) const {
   const Lattice& lat = *ctx.lattice;
-  std::vector<double> f;
-  std::vector<BondForces> bf;
-  internal_forces(lat, *ctx.u, Kinematics::kLinear, f, &bf);
-  const auto G = rotation_conjugate(lat, current_stencil(lat, ctx.rotation_stencil), bf);
+  std::vector<BondForces> own;
+  if (!ctx.bond_forces) {  // outside the time loop: the bond forces of u
+    std::vector<double> f;
+    internal_forces(lat, *ctx.u, Kinematics::kLinear, f, &own);
+  }
+  const auto G = rotation_conjugate(lat, current_stencil(lat, ctx.rotation_stencil), ctx.bond_forces ? *ctx.bond_forces : own);
   for (std::size_t p = 0; p < lat.particles(); ++p) {
     const double c = -1.0 / (st.omega[p] * lat.thickness);
     st.xx[p] += c * G[p][0];

@@ -188,6 +188,7 @@ class Equilibrium {
     stress_ = zhou_stress(lat_, zero_, bond_forces_, omega_);
     ctx_.u = &u_;
     ctx_.stress = &stress_;
+    ctx_.bond_forces = &bond_forces_;
   }
   void remember_moduli() {
     factored_.resize(lat_.bonds.size());

@@ -94,6 +94,8 @@ struct EffectContext {
   double temperature = kReferenceTemperature;          ///< current uniform temperature [degC]
   const std::vector<double>* u = nullptr;              ///< last equilibrium displacements [m, rad]
   const ParticleStress* stress = nullptr;              ///< last equilibrium Zhou stress [Pa]
+  /// The last equilibrium's bond forces (of u; nullptr outside the time loop: compute them)
+  const std::vector<BondForces>* bond_forces = nullptr;
   /// "bond_half_reference": per bond, the two halves' stress-free lengths at 25 degC [m]
   /// (length0 / 2 each at start; tgo_growth rescales a converted particle's half).
   std::vector<std::array<double, 2>> half_reference;
