@@ -73,6 +73,32 @@ void HaloSmoothing::apply(const std::vector<double>& in, std::vector<double>& ou
   }
 }
 
+void HaloSmoothing::apply_interleaved(std::vector<double>& v, std::size_t fields) const {
+  constexpr std::size_t kMax = 4;
+  if (fields > kMax) {  // component by component
+    const std::size_t n = offset_.size() - 1;
+    std::vector<double> comp(n), smooth;
+    for (std::size_t c = 0; c < fields; ++c) {
+      for (std::size_t p = 0; p < n; ++p) comp[p] = v[fields * p + c];
+      apply(comp, smooth);
+      for (std::size_t p = 0; p < n; ++p) v[fields * p + c] = smooth[p];
+    }
+    return;
+  }
+  const std::size_t n = offset_.size() - 1;
+  std::vector<double> out(v.size(), 0.0);
+  for (std::size_t p = 0; p < n; ++p) {
+    double s[kMax] = {0, 0, 0, 0};
+    for (std::size_t k = offset_[p]; k < offset_[p + 1]; ++k) {
+      const double w = weight_[k];
+      const double* x = &v[fields * std::size_t(index_[k])];
+      for (std::size_t c = 0; c < fields; ++c) s[c] += w * x[c];
+    }
+    for (std::size_t c = 0; c < fields; ++c) out[fields * p + c] = s[c];
+  }
+  v.swap(out);
+}
+
 double HaloSmoothing::mean_halo_size() const {
   if (offset_.empty()) return 0;
   std::size_t c = 0;

@@ -36,6 +36,9 @@ class HaloSmoothing {
   void update(const Lattice& lat, const std::vector<double>& omega);
   /// out = S in (one scalar field, one value per particle).
   void apply(const std::vector<double>& in, std::vector<double>& out) const;
+  /// S applied to each of the `fields` components of an interleaved field (value c of particle p
+  /// at v[fields * p + c]), in place: one pass over the halos, the same sums as apply().
+  void apply_interleaved(std::vector<double>& v, std::size_t fields) const;
   /// Mean number of same-layer particles in a halo (the particle included).
   double mean_halo_size() const;
   bool empty() const { return offset_.empty(); }

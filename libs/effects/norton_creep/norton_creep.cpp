@@ -123,6 +123,7 @@ void NortonCreep::init(EffectContext& ctx) {
 
 void NortonCreep::set_state(EffectContext& ctx, const std::vector<double>& s) {
   strain_ = s;
+  ++state_count_;
   const Lattice& lat = *ctx.lattice;
   const std::size_t nc = nc_;
   // In-plane eigenstrain the lattice sees: in plane strain the out-of-plane constraint adds
@@ -198,10 +199,17 @@ ParticleStress NortonCreep::law_stress(const EffectContext& ctx, std::vector<dou
   szz = out_of_plane_stress(ctx, st);  // 0 in plane stress
   if (halo_radius_ > 0) {
     halo_.update(*ctx.lattice, st.omega);
-    std::vector<double> tmp;
-    for (std::vector<double>* c : {&st.xx, &st.yy, &st.xy, &szz}) {
-      halo_.apply(*c, tmp);
-      c->swap(tmp);
+    // the components interleaved, smoothed in one pass (plane stress: szz = 0 stays 0)
+    const std::size_t n = st.xx.size(), nc = ctx.plane_strain ? 4 : 3;
+    std::vector<double> v(nc * n);
+    for (std::size_t p = 0; p < n; ++p) {
+      v[nc * p] = st.xx[p], v[nc * p + 1] = st.yy[p], v[nc * p + 2] = st.xy[p];
+      if (nc == 4) v[nc * p + 3] = szz[p];
+    }
+    halo_.apply_interleaved(v, nc);
+    for (std::size_t p = 0; p < n; ++p) {
+      st.xx[p] = v[nc * p], st.yy[p] = v[nc * p + 1], st.xy[p] = v[nc * p + 2];
+      if (nc == 4) szz[p] = v[nc * p + 3];
     }
   }
   if (calibrate_) {
@@ -223,19 +231,41 @@ ParticleStress NortonCreep::law_stress(const EffectContext& ctx, std::vector<dou
   return st;
 }
 
+const NortonCreep::LawStress& NortonCreep::law(const EffectContext& ctx) const {
+  if (ctx.equilibrium_count == 0 || law_.equilibrium != ctx.equilibrium_count || law_.state != state_count_ ||
+      law_.temperature != ctx.temperature || law_.layers != ctx.lattice->layer) {
+    law_.st = law_stress(ctx, law_.szz);
+    law_.equilibrium = ctx.equilibrium_count, law_.state = state_count_, law_.temperature = ctx.temperature;
+    law_.layers = ctx.lattice->layer;
+  }
+  return law_;
+}
+
 void NortonCreep::rate(const EffectContext& ctx, std::vector<double>& r) const {
-  std::vector<double> szz;
-  const ParticleStress st = law_stress(ctx, szz);
+  const LawStress& ls = law(ctx);
+  const ParticleStress& st = ls.st;
+  const std::vector<double>& szz = ls.szz;
   const std::size_t n = ctx.lattice->particles(), nc = nc_;
   r.assign(nc * n, 0.0);
   const double T = ctx.temperature;
+  // The law's coefficients per layer at T: factor B(T) and n(T) - 1 (0: not creeping at T).
+  struct Coefficients {
+    bool known = false, active = false;
+    double fB = 0, n1 = 0;
+  };
+  std::array<Coefficients, 256> layer{};
   for (std::size_t p = 0; p < n; ++p) {
-    const MaterialTable& m = ctx.material_of(p);
-    if (!m.creep_active(T)) continue;
+    Coefficients& k = layer[ctx.lattice->layer[p]];
+    if (!k.known) {
+      const MaterialTable& m = ctx.material_of(p);
+      k.known = true, k.active = m.creep_active(T);
+      if (k.active) k.fB = factor_ * m.norton_B(T), k.n1 = m.norton_n(T) - 1.0;
+    }
+    if (!k.active) continue;
     const double sxx = st.xx[p], syy = st.yy[p], sxy = st.xy[p], sz = szz[p];
     const double se = von_mises_3d(sxx, syy, sz, sxy);
     if (!(se > 0)) continue;  // zero stress: zero rate (and no 0^(n-1) with n < 1)
-    const double c = factor_ * m.norton_B(T) * std::pow(se, m.norton_n(T) - 1.0);
+    const double c = k.fB * (k.n1 == 0.0 ? 1.0 : std::pow(se, k.n1));
     const double mean = (sxx + syy + sz) / 3.0;
     r[nc * p] = c * (sxx - mean);
     r[nc * p + 1] = c * (syy - mean);
@@ -244,19 +274,15 @@ void NortonCreep::rate(const EffectContext& ctx, std::vector<double>& r) const {
   }
   if (halo_radius_ <= 0) return;
   // rate = S g(S sigma): the same symmetric S again, so the creep operator stays self-adjoint
-  std::vector<double> comp(n), smooth;
-  for (std::size_t k = 0; k < nc; ++k) {
-    for (std::size_t p = 0; p < n; ++p) comp[p] = r[nc * p + k];
-    halo_.apply(comp, smooth);
-    for (std::size_t p = 0; p < n; ++p) r[nc * p + k] = smooth[p];
-  }
+  halo_.apply_interleaved(r, nc);
 }
 
 double NortonCreep::spectral_radius(const EffectContext& ctx) const {
   // With the halo: S is doubly stochastic and self-adjoint (norm 1), so the smoothed stress's
   // per-particle bound bounds S dg S too.
-  std::vector<double> szz;
-  const ParticleStress st = law_stress(ctx, szz);
+  const LawStress& ls = law(ctx);
+  const ParticleStress& st = ls.st;
+  const std::vector<double>& szz = ls.szz;
   const double T = ctx.temperature;
   double rate_max = 0;  // largest 1 / tau
   for (std::size_t p = 0; p < ctx.lattice->particles(); ++p) {

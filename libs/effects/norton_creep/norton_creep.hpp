@@ -72,6 +72,20 @@ class NortonCreep : public Effect {
   /// The stress of the rate law (creep_stress, halo-smoothed when asked, then calibrated when
   /// asked) and its sigma_zz (plane strain: of the in-plane stress as calibrated).
   ParticleStress law_stress(const EffectContext& ctx, std::vector<double>& szz) const;
+  /// law_stress, kept from the last call while the equilibrium (EffectContext::equilibrium_count),
+  /// the temperature, the layers and this effect's state are those it was computed at: the time
+  /// loop asks it for a step's first rate and spectral radius, and the last stage's rate is the
+  /// next step's first.
+  struct LawStress {
+    std::uint64_t equilibrium = 0, state = 0;
+    double temperature = 0;
+    std::vector<std::uint8_t> layers;
+    ParticleStress st;
+    std::vector<double> szz;
+  };
+  const LawStress& law(const EffectContext& ctx) const;
+  mutable LawStress law_;
+  std::uint64_t state_count_ = 1;  ///< set_state calls (+1), the key of law_
   double halo_radius_ = 0;  ///< 0: no smoothing; else the halo radius in mean particle radii
   bool compatible_rotation_ = false;  ///< eigen_rotation = "compatible"
   /// Adds to st the stress conjugate to the creep strain through the bonds' eigen_rotation.

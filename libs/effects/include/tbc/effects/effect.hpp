@@ -96,6 +96,9 @@ struct EffectContext {
   const ParticleStress* stress = nullptr;              ///< last equilibrium Zhou stress [Pa]
   /// The last equilibrium's bond forces (of u; nullptr outside the time loop: compute them)
   const std::vector<BondForces>* bond_forces = nullptr;
+  /// Equilibria the time loop has published so far (u, stress, bond_forces change with it; 0
+  /// outside the time loop): effects may keep what they derive from one equilibrium until it moves.
+  std::uint64_t equilibrium_count = 0;
   /// "bond_half_reference": per bond, the two halves' stress-free lengths at 25 degC [m]
   /// (length0 / 2 each at start; tgo_growth rescales a converted particle's half).
   std::vector<std::array<double, 2>> half_reference;
