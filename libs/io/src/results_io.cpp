@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <future>
 #include <sstream>
 
 #include "tbc/core/atomic_file.hpp"
@@ -475,6 +476,12 @@ struct ResultsWriter::Impl {
   std::unique_ptr<h5::File> file;
   std::vector<ProbeSeries> probes;  // spool: written at commit, after the frames
   bool committed = false;
+  /// spool: the frame file in writing on a second thread (compression and fsync overlap the
+  /// next increments); the only HDF5 calls in flight while it runs.
+  std::future<void> pending;
+  void wait() {
+    if (pending.valid()) pending.get();  // rethrows the writer's error
+  }
 };
 
 std::filesystem::path ResultsWriter::spool_folder(const std::filesystem::path& target) {
@@ -528,6 +535,12 @@ ResultsWriter::ResultsWriter(const std::filesystem::path& target, const ResultsP
 }
 
 ResultsWriter::~ResultsWriter() {
+  if (impl_ && impl_->pending.valid()) {
+    try {
+      impl_->pending.get();
+    } catch (...) {  // the run is failing already; the frame's temporary file is removed by its writer
+    }
+  }
   if (!impl_ || impl_->committed || impl_->spool.empty()) return;
   std::error_code ec;  // a spool without frames is of no use: nothing is left behind
   if (frames_ == 0 && std::filesystem::is_empty(impl_->spool, ec)) std::filesystem::remove(impl_->spool, ec);
@@ -556,18 +569,23 @@ void ResultsWriter::write_frame(const FrameInfo& info, const std::map<std::strin
   }
   if (impl_->spool.empty()) {
     write_frame_group(*impl_->file, frame_group(frames_), info, fields, layer, bond_fields);
-  } else {  // a complete one-frame results file, published atomically
-    write_file_atomic(spool_frame(impl_->spool, frames_), [&](const std::filesystem::path& tmp) {
-      h5::File h = h5::File::create(tmp);
-      write_header(h, impl_->particles, impl_->thickness, impl_->attributes, impl_->effects);
-      h.write_attribute("/", "spool_frame", std::int64_t(frames_));
-      write_frame_group(h, frame_group(0), info, fields, layer, bond_fields);
-      h.write_attribute("/", "frames", std::int64_t(1));
-      h.close();
+  } else {  // a complete one-frame results file, published atomically, written on a second thread
+    impl_->wait();  // one frame in flight at most
+    impl_->pending = std::async(std::launch::async, [im = impl_.get(), k = frames_, info, fields, layer, bond_fields] {
+      write_file_atomic(spool_frame(im->spool, k), [&](const std::filesystem::path& tmp) {
+        h5::File h = h5::File::create(tmp);
+        write_header(h, im->particles, im->thickness, im->attributes, im->effects);
+        h.write_attribute("/", "spool_frame", std::int64_t(k));
+        write_frame_group(h, frame_group(0), info, fields, layer, bond_fields);
+        h.write_attribute("/", "frames", std::int64_t(1));
+        h.close();
+      });
     });
   }
   ++frames_;
 }
+
+void ResultsWriter::flush() { impl_->wait(); }
 
 void ResultsWriter::write_probe(const ProbeSeries& p) {
   const std::string& t = impl_->target.string();
@@ -584,6 +602,7 @@ void ResultsWriter::write_probe(const ProbeSeries& p) {
 
 void ResultsWriter::commit() {
   if (impl_->committed) return;
+  impl_->wait();
   if (!impl_->spool.empty()) {  // gather the spooled frames into the target
     impl_->out = std::make_unique<AtomicOutput>(impl_->target);
     impl_->file = std::make_unique<h5::File>(h5::File::create(impl_->out->temp_path()));

@@ -478,6 +478,7 @@ nlohmann::json run_scene_with_effects(const Scene& scene, const RunOptions& run,
     return scene.checkpoint.enabled() && ckpt.due(steps);
   };
   opt.on_checkpoint = [&](Archive& a) {
+    out.flush();  // the k frames it counts are in the spool
     probes.save(a);
     a.put_int("run/frames", std::int64_t(k));
     ckpt.write(a, steps_now, a.reals("loop/state")[0]);
@@ -643,6 +644,7 @@ nlohmann::json run_scene(const Scene& scene, const RunOptions& run) {
                      {"kinematics", std::string(scene.kinematics == Kinematics::kLinear ? "linear" : "corotational")}},
                     ResultsSpool{true, run.resume != nullptr, k0});
   auto checkpoint = [&](std::size_t frames, double t) {
+    out.flush();  // the frames it counts are in the spool
     Archive a;
     probes.save(a);
     a.put_int("run/frames", std::int64_t(frames));

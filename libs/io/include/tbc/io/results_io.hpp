@@ -185,6 +185,10 @@ class ResultsWriter {
   void write_frame(const FrameInfo& info, const std::map<std::string, std::vector<double>>& fields,
                    const std::vector<std::uint8_t>& layer = {},
                    const std::map<std::string, std::vector<double>>& bond_fields = {});
+  /// With a spool, a frame's file is written on a second thread while the caller goes on (one
+  /// frame in flight; the next write_frame, flush and commit wait for it and rethrow its error).
+  /// flush: every frame given so far is in the spool (before a checkpoint counts them).
+  void flush();
   /// Writes a probe's series (each of `frames()` values, "time" among them).
   void write_probe(const ProbeSeries& probe);
   std::size_t frames() const { return frames_; }
