@@ -189,6 +189,7 @@ class Equilibrium {
     ctx_.u = &u_;
     ctx_.stress = &stress_;
     ctx_.bond_forces = &bond_forces_;
+    ++ctx_.equilibrium_count;
   }
   void remember_moduli() {
     factored_.resize(lat_.bonds.size());
@@ -214,22 +215,11 @@ class Equilibrium {
   bool conjugate_gradients(const std::vector<double>& f) {
     PhaseScope timer(rep_.timings.cg, false);
     const std::size_t nr = std::size_t(map_.reduced);
-    if (rep_dof_.size() != nr) {  // one full DOF per reduced unknown, to read reduced values off
-      rep_dof_.assign(nr, 0);
-      for (std::size_t d = map_.index.size(); d-- > 0;)
-        if (map_.index[d] >= 0) rep_dof_[std::size_t(map_.index[d])] = d;
-    }
     std::vector<double> zero(lat_.dofs(), 0.0), f_eig, full, tmp;
     internal_forces(lat_, zero, Kinematics::kLinear, f_eig);
     auto precondition = [&](const std::vector<double>& r, std::vector<double>& z) {
-      // solve(g, 0) returns K_old^-1 restrict(g + f_eig): put r on one DOF of each unknown
-      std::vector<double> g(lat_.dofs(), 0.0);
-      for (std::size_t k = 0; k < nr; ++k) g[rep_dof_[k]] = r[k];
-      for (std::size_t d = 0; d < g.size(); ++d) g[d] -= f_eig[d];
-      const std::vector<double> zf = solver_->solve(g, 0.0);
+      z = solver_->solve_reduced(r);  // K_old^-1 r
       ++rep_.solves;
-      z.resize(nr);
-      for (std::size_t k = 0; k < nr; ++k) z[k] = zf[rep_dof_[k]];
     };
     auto dot = [](const std::vector<double>& a, const std::vector<double>& b) {
       double s = 0;
@@ -296,7 +286,6 @@ class Equilibrium {
   /// 0.025 s, one OpenBLAS thread), rounded up.
   static constexpr double kSolveRate = 1.5;
   std::vector<BeamSection> factored_;  ///< the sections the factor was built from
-  std::vector<std::size_t> rep_dof_;
   std::vector<double> weights_;  ///< dynamic relaxation: residual weights per reduced unknown
   bool stale_ = false, refactor_next_ = false;
   std::vector<double> u_, fint_, zero_;

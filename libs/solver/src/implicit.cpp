@@ -210,6 +210,13 @@ std::vector<double> ImplicitSolver::solve_corotational(const std::vector<double>
   throw NumericalError(os.str());
 }
 
+std::vector<double> ImplicitSolver::solve_reduced(const std::vector<double>& r) const {
+  if (r.size() != std::size_t(map_.reduced)) throw std::invalid_argument("solve_reduced: not a reduced vector");
+  Eigen::VectorXd b = impl_->scale.cwiseProduct(Eigen::Map<const Eigen::VectorXd>(r.data(), Eigen::Index(r.size())));
+  const Eigen::VectorXd y = impl_->scale.cwiseProduct(Eigen::VectorXd(impl_->llt.solve(b)));
+  return std::vector<double>(y.data(), y.data() + y.size());
+}
+
 std::vector<double> ImplicitSolver::solve(const std::vector<double>& f_ext, double factor) {
   const auto t0 = std::chrono::steady_clock::now();
   // Right-hand side: f_ext + internal force of the prescribed part and of the eigen-elongations,

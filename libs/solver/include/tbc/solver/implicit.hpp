@@ -30,6 +30,9 @@ class ImplicitSolver {
   /// Displacements (full DOF vector) for external forces f_ext (full) and prescribed DOFs scaled
   /// by `factor`; includes the bonds' eigen-elongations. NumericalError if not finite.
   std::vector<double> solve(const std::vector<double>& f_ext, double factor = 1.0);
+  /// K^-1 r on the reduced unknowns alone (r and the result one value per reduced unknown): the
+  /// substitutions without the right-hand side's loads and eigen-elongations.
+  std::vector<double> solve_reduced(const std::vector<double>& r) const;
 
   /// Geometrically nonlinear equilibrium: Newton iterations on the co-rotational lattice from the
   /// state u0 (full; empty: the reference state), each with the co-rotational tangent at the
