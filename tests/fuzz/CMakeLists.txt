@@ -46,8 +46,10 @@ foreach(entry ${fuzz_targets})
     string(REPLACE "_content" "" kind ${name})
     target_include_directories(fuzz_${name} SYSTEM PRIVATE ${HDF5_INCLUDE_DIRS})
     target_link_libraries(fuzz_${name} PRIVATE ${HDF5_C_LIBRARIES})
-    set(template ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${kind}_reader/${kind}_template.h5)
+    # Templates: corpus/<kind>_reader/*template.h5 (results: a format 1 and a format 2 file).
+    file(GLOB templates ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${kind}_reader/*template.h5)
+    list(JOIN templates ":" template_list)
     set_tests_properties(fuzz.${name} PROPERTIES ENVIRONMENT
-      "TBC_FUZZ_TEMPLATE=${template};LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/hdf5.supp")
+      "TBC_FUZZ_TEMPLATE=${template_list};LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/hdf5.supp")
   endif()
 endforeach()
