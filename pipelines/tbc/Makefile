@@ -164,12 +164,19 @@ endef
 $(foreach d,$(RUN_DIRS),$(eval $(call scene,$(d))))
 
 # --- simulate (simulate.json beside results.h5; a new run invalidates the report)
+# Threads per run: the cores shared out among make's jobs (-jN: nproc / N; -j alone: one each; no
+# -j: all), unless OPENBLAS_NUM_THREADS / OMP_NUM_THREADS are set. Otherwise two runs under make -j2
+# on two cores would each start a BLAS thread per core. (MAKEFLAGS names -jN only in recipes.)
+thread_env = jobs=$$(echo " $$MAKEFLAGS " | sed -n 's/.* -j\([0-9][0-9]*\) .*/\1/p'); \
+  case " $$MAKEFLAGS " in *" -j "*) jobs=$$(nproc);; esac; \
+  t=$$(( $$(nproc) / $${jobs:-1} )); [ "$$t" -ge 1 ] || t=1; \
+  export OPENBLAS_NUM_THREADS=$${OPENBLAS_NUM_THREADS:-$$t} OMP_NUM_THREADS=$${OMP_NUM_THREADS:-$$t};
 # A run stopped by Ctrl-C / SIGTERM (or killed) left results.checkpoint.h5: continue it, unless the
 # scene or the packing changed since (simulate refuses the resume; then the run starts afresh).
 %/results.h5 %/simulate.json: %/scene.toml %/packing.h5 $(BIN)/simulate
 	@echo "simulate: $*/scene.toml (log: $*/log.simulate)"
 	@rm -f $*/report.json $*/report.md
-	@if [ -f $*/results.checkpoint.h5 ] && $(BIN)/simulate --resume $*/results.checkpoint.h5 --summary $*/simulate.json 2> $*/log.simulate; then \
+	@$(thread_env) if [ -f $*/results.checkpoint.h5 ] && $(BIN)/simulate --resume $*/results.checkpoint.h5 --summary $*/simulate.json 2> $*/log.simulate; then \
 	  cat $*/log.simulate; \
 	else \
 	  $(call run,$(BIN)/simulate $*/scene.toml -o $*/results.h5 --summary $*/simulate.json,$*/log.simulate); \
