@@ -1,8 +1,8 @@
 // The generic effect test (house style 9): one TOML per effect, libs/effects/<name>/effect_case.toml
 // or tests/effects/<name>.toml, each a two-bond
 // scene (three discs in a row, particle 0 clamped, an axial force on particle 2) with the expected
-// chain strain, stored energy (sum N^2 L / (2 E A)) and, for tgo_growth, the number of converted
-// discs, each with its tolerance. Every registered effect must have a file.
+// chain strain, stored energy (sum N^2 L / (2 E A)) and, where given, the number of discs whose layer
+// the effect changed (tgo_growth), each with its tolerance. Every registered effect must have a file.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,7 +12,6 @@
 
 #include "tbc/effects/registry.hpp"
 #include "tbc/effects/time_loop.hpp"
-#include "tgo_growth/tgo_growth.hpp"
 
 namespace {
 using namespace tbc;
@@ -90,8 +89,10 @@ TEST_P(EffectCase, TwoBondSceneMatchesExpectation) {
     energy += N * N * b.length0 / (2 * b.section.E * b.section.A);
   }
   EXPECT_NEAR(energy, ex["energy"].value<double>().value(), ex["energy_tolerance"].value<double>().value()) << GetParam();
-  if (auto c = ex["converted"].value<int>()) {
-    EXPECT_EQ(int(dynamic_cast<const TgoGrowth*>(fx[0].get())->converted()), *c);
+  if (auto c = ex["converted"].value<int>()) {  // particles whose layer the effect changed
+    int changed = 0;
+    for (std::size_t k = 0; k < p.layer.size(); ++k) changed += lat.layer[k] != p.layer[k];
+    EXPECT_EQ(changed, *c) << GetParam();
   }
 }
 
