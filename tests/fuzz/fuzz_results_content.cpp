@@ -6,38 +6,18 @@
 // allocate without bound.
 #include <unistd.h>
 
-#include <algorithm>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <string>
-#include <vector>
 
 #include "h5_mutate.hpp"
 #include "readers.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const std::vector<std::vector<char>> templates = [] {
-    std::vector<std::vector<char>> files;
-    const char* names = std::getenv("TBC_FUZZ_TEMPLATE");
-    std::string list = names ? names : "";
-    for (std::size_t a = 0; a <= list.size();) {
-      const std::size_t b = std::min(list.find(':', a), list.size());
-      const std::string name = list.substr(a, b - a);
-      if (!name.empty() && std::filesystem::is_regular_file(name)) files.push_back(tbc_fuzz::read_bytes(name));
-      a = b + 1;
-    }
-    if (files.empty()) {
-      std::fprintf(stderr, "fuzz_results_content: TBC_FUZZ_TEMPLATE must name valid results files (separated by ':')\n");
-      std::abort();
-    }
-    return files;
-  }();
+  static const auto templates = tbc_fuzz::templates_from_environment("fuzz_results_content");
   static const auto path = std::filesystem::temp_directory_path() / ("fuzz_results_content_" + std::to_string(::getpid()) + ".h5");
   FuzzedDataProvider fdp(data, size);
-  tbc_fuzz::write_bytes(path, templates[fdp.ConsumeIntegralInRange<std::size_t>(0, templates.size() - 1)]);
-  tbc_fuzz::mutate(path, fdp);
+  tbc_fuzz::mutate_template(path, templates, fdp);
   tbc_fuzz::read_whole_results(path);
   return 0;
 }

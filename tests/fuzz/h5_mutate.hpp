@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -130,39 +132,64 @@ inline hid_t fuzzed_type(FuzzedDataProvider& fdp, std::size_t count, std::vector
   return type;
 }
 
-inline void write_dataset(hid_t file, const std::string& path, FuzzedDataProvider& fdp) {
+/// A fuzzed value: its dataspace, its type and the bytes of its elements (strings it points to
+/// kept alive beside them). Closes its HDF5 ids.
+struct FuzzedValue {
   std::size_t count = 0;
-  const hid_t space = fuzzed_space(fdp, count);
+  hid_t space = -1, type = -1;
   std::vector<unsigned char> bytes;
   std::vector<std::string> strings;
   std::vector<const char*> ptrs;
-  const hid_t type = fuzzed_type(fdp, count, bytes, strings, ptrs);
+  explicit FuzzedValue(FuzzedDataProvider& fdp) {
+    space = fuzzed_space(fdp, count);
+    type = fuzzed_type(fdp, count, bytes, strings, ptrs);
+  }
+  FuzzedValue(const FuzzedValue&) = delete;
+  FuzzedValue& operator=(const FuzzedValue&) = delete;
+  ~FuzzedValue() {
+    H5Tclose(type);
+    H5Sclose(space);
+  }
+};
+
+inline void write_dataset(hid_t file, const std::string& path, FuzzedDataProvider& fdp) {
+  const FuzzedValue v(fdp);
   const hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
   H5Pset_create_intermediate_group(lcpl, 1);
-  const hid_t ds = H5Dcreate2(file, path.c_str(), type, space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t ds = H5Dcreate2(file, path.c_str(), v.type, v.space, lcpl, H5P_DEFAULT, H5P_DEFAULT);
   if (ds >= 0) {
-    if (count > 0) H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data());
+    if (v.count > 0) H5Dwrite(ds, v.type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.bytes.data());
     H5Dclose(ds);
   }
   H5Pclose(lcpl);
-  H5Tclose(type);
-  H5Sclose(space);
 }
 
 inline void write_attribute(hid_t file, const std::string& object, const std::string& name, FuzzedDataProvider& fdp) {
-  std::size_t count = 0;
-  const hid_t space = fuzzed_space(fdp, count);
-  std::vector<unsigned char> bytes;
-  std::vector<std::string> strings;
-  std::vector<const char*> ptrs;
-  const hid_t type = fuzzed_type(fdp, count, bytes, strings, ptrs);
-  const hid_t attr = H5Acreate_by_name(file, object.c_str(), name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const FuzzedValue v(fdp);
+  const hid_t attr = H5Acreate_by_name(file, object.c_str(), name.c_str(), v.type, v.space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (attr >= 0) {
-    if (count > 0) H5Awrite(attr, type, bytes.data());
+    if (v.count > 0) H5Awrite(attr, v.type, v.bytes.data());
     H5Aclose(attr);
   }
-  H5Tclose(type);
-  H5Sclose(space);
+}
+
+/// The templates named by the environment variable TBC_FUZZ_TEMPLATE (':'-separated valid files
+/// of the fuzzer's kind); aborts, naming `fuzzer`, when it names none.
+inline std::vector<std::vector<char>> templates_from_environment(const char* fuzzer) {
+  std::vector<std::vector<char>> files;
+  const char* names = std::getenv("TBC_FUZZ_TEMPLATE");
+  const std::string list = names ? names : "";
+  for (std::size_t a = 0; a <= list.size();) {
+    const std::size_t b = std::min(list.find(':', a), list.size());
+    const std::string name = list.substr(a, b - a);
+    if (!name.empty() && std::filesystem::is_regular_file(name)) files.push_back(read_bytes(name));
+    a = b + 1;
+  }
+  if (files.empty()) {
+    std::fprintf(stderr, "%s: TBC_FUZZ_TEMPLATE must name valid files (separated by ':')\n", fuzzer);
+    std::abort();
+  }
+  return files;
 }
 
 template <class T>
@@ -220,6 +247,12 @@ inline void mutate(const std::filesystem::path& path, FuzzedDataProvider& fdp) {
     }
   }
   H5Fclose(file);
+}
+
+/// Writes one of `templates` (chosen by the input) to `path`, then mutates it.
+inline void mutate_template(const std::filesystem::path& path, const std::vector<std::vector<char>>& templates, FuzzedDataProvider& fdp) {
+  write_bytes(path, templates[fdp.ConsumeIntegralInRange<std::size_t>(0, templates.size() - 1)]);
+  mutate(path, fdp);
 }
 
 }  // namespace tbc_fuzz
