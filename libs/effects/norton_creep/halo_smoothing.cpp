@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 
 #include "tbc/core/errors.hpp"
 #include "tbc/core/point_grid.hpp"
@@ -64,27 +66,13 @@ void HaloSmoothing::update(const Lattice& lat, const std::vector<double>& omega)
 }
 
 void HaloSmoothing::apply(const std::vector<double>& in, std::vector<double>& out) const {
-  const std::size_t n = offset_.size() - 1;
-  out.assign(n, 0.0);
-  for (std::size_t p = 0; p < n; ++p) {
-    double s = 0;
-    for (std::size_t k = offset_[p]; k < offset_[p + 1]; ++k) s += weight_[k] * in[std::size_t(index_[k])];
-    out[p] = s;
-  }
+  out = in;
+  apply_interleaved(out, 1);
 }
-
 void HaloSmoothing::apply_interleaved(std::vector<double>& v, std::size_t fields) const {
-  constexpr std::size_t kMax = 4;
-  if (fields > kMax) {  // component by component
-    const std::size_t n = offset_.size() - 1;
-    std::vector<double> comp(n), smooth;
-    for (std::size_t c = 0; c < fields; ++c) {
-      for (std::size_t p = 0; p < n; ++p) comp[p] = v[fields * p + c];
-      apply(comp, smooth);
-      for (std::size_t p = 0; p < n; ++p) v[fields * p + c] = smooth[p];
-    }
-    return;
-  }
+  constexpr std::size_t kMax = 4;  // the stress components with sigma_zz
+  if (fields == 0 || fields > kMax)
+    throw std::invalid_argument("HaloSmoothing::apply_interleaved: 1 to 4 fields, not " + std::to_string(fields));
   const std::size_t n = offset_.size() - 1;
   std::vector<double> out(v.size(), 0.0);
   for (std::size_t p = 0; p < n; ++p) {

@@ -34,10 +34,10 @@ class HaloSmoothing {
   /// Rebuilds the row scaling when the layer labels or the areas differ from the last call's
   /// (tgo_growth converts particles); cheap otherwise.
   void update(const Lattice& lat, const std::vector<double>& omega);
-  /// out = S in (one scalar field, one value per particle).
+  /// out = S in (one scalar field, one value per particle): apply_interleaved with one field.
   void apply(const std::vector<double>& in, std::vector<double>& out) const;
   /// S applied to each of the `fields` components of an interleaved field (value c of particle p
-  /// at v[fields * p + c]), in place: one pass over the halos, the same sums as apply().
+  /// at v[fields * p + c]; 1 to 4 fields), in place: one pass over the halos.
   void apply_interleaved(std::vector<double>& v, std::size_t fields) const;
   /// Mean number of same-layer particles in a halo (the particle included).
   double mean_halo_size() const;

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 #include "effects_test_util.hpp"
 #include "norton_creep/halo_smoothing.hpp"
@@ -55,6 +56,29 @@ TEST(HaloSmoothing, UniformStaysUniformTotalKeptSelfAdjoint) {
   EXPECT_NEAR(t.dot(sa, b), t.dot(a, sb), 1e-12 * std::sqrt(t.dot(a, a) * t.dot(b, b)));
   // It smooths: the scatter of a random field drops by well over half.
   EXPECT_LT(t.dot(sa, sa), 0.25 * t.dot(a, a));
+}
+
+// The stress components smoothed in one pass (apply_interleaved, the creep law's path) are the
+// same sums, in the same order, as each component smoothed alone: equal bit for bit.
+TEST(HaloSmoothing, InterleavedComponentsEqualEachAlone) {
+  TwoLayers t;
+  HaloSmoothing s(t.lat, 4.0);
+  s.update(t.lat, t.omega);
+  const std::size_t n = t.lat.particles();
+  for (std::size_t fields : {std::size_t(3), std::size_t(4)}) {
+    std::vector<std::vector<double>> alone(fields);
+    std::vector<double> v(fields * n);
+    for (std::size_t c = 0; c < fields; ++c) {
+      const auto a = random_field(n, unsigned(10 + c));
+      for (std::size_t p = 0; p < n; ++p) v[fields * p + c] = a[p];
+      s.apply(a, alone[c]);
+    }
+    s.apply_interleaved(v, fields);
+    for (std::size_t c = 0; c < fields; ++c)
+      for (std::size_t p = 0; p < n; ++p) ASSERT_EQ(v[fields * p + c], alone[c][p]) << "field " << c << " particle " << p;
+  }
+  std::vector<double> five(5 * n, 0.0);
+  EXPECT_THROW(s.apply_interleaved(five, 5), std::invalid_argument);
 }
 
 TEST(HaloSmoothing, NothingCrossesALayerInterface) {
